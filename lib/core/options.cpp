@@ -1,0 +1,114 @@
+#include "core/options.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/version.h"
+
+namespace csi::core {
+namespace {
+
+nlohmann::json TypedValue(const std::string& text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  if (text.empty()) return text;
+  char* end = nullptr;
+  long long as_int = std::strtoll(text.c_str(), &end, 10);
+  if (*end == '\0') return as_int;
+  double as_real = std::strtod(text.c_str(), &end);
+  if (*end == '\0') return as_real;
+  return text;
+}
+
+std::string ScalarText(const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) {
+    throw UsageError("config key '" + key + "' must be a scalar or a list of scalars",
+                     "config files are flat maps of option names to values");
+  }
+  return node.Scalar();
+}
+
+nlohmann::json& InvocationStorage() {
+  static nlohmann::json invocation = {
+      {"tool", "csi-test"}, {"version", kVersion}, {"git_commit", kGitCommit}, {"options", nlohmann::json::object()}};
+  return invocation;
+}
+
+}  // namespace
+
+std::string YamlConfig::to_config(const CLI::App* app, bool, bool, std::string) const {
+  std::ostringstream out;
+  for (const auto& [name, value] : ResolvedOptions(*app).items()) out << name << ": " << value.dump() << "\n";
+  return out.str();
+}
+
+std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const {
+  YAML::Node root;
+  try {
+    root = YAML::Load(input);
+  } catch (const YAML::Exception& e) {
+    throw UsageError(std::string("config file is not valid YAML: ") + e.what(), "check indentation and quoting");
+  }
+  std::vector<CLI::ConfigItem> items;
+  if (root.IsNull()) return items;
+  if (!root.IsMap()) throw UsageError("config file must be a YAML map of option names to values");
+  for (const auto& entry : root) {
+    CLI::ConfigItem item;
+    item.name = entry.first.as<std::string>();
+    const YAML::Node& value = entry.second;
+    if (value.IsSequence()) {
+      for (const auto& element : value) item.inputs.push_back(ScalarText(element, item.name));
+    } else {
+      item.inputs.push_back(ScalarText(value, item.name));
+    }
+    items.push_back(std::move(item));
+  }
+  return items;
+}
+
+void AddCommonOptions(CLI::App& app, std::string* log_level) {
+  app.config_formatter(std::make_shared<YamlConfig>());
+  app.set_config("--config", "", "YAML file of option values (command-line values win)");
+  app.allow_config_extras(CLI::config_extras_mode::error);
+  app.add_option("--log_level", *log_level, "debug, info, warning, error or quiet")->capture_default_str();
+}
+
+nlohmann::json ResolvedOptions(const CLI::App& app) {
+  nlohmann::json resolved = nlohmann::json::object();
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->get_lnames().empty() && option->get_single_name().empty()) continue;
+    std::string name = option->get_lnames().empty() ? option->get_single_name() : option->get_lnames().front();
+    if (name == "help" || name == "config" || name == "log_level") continue;
+    if (option->count() > 0) {
+      const auto& results = option->results();
+      if (option->get_expected_max() == 0) {  // a flag
+        resolved[name] = true;
+      } else if (results.size() == 1 && option->get_expected_max() <= 1) {
+        resolved[name] = TypedValue(results.front());
+      } else {
+        nlohmann::json list = nlohmann::json::array();
+        for (const auto& r : results) list.push_back(TypedValue(r));
+        resolved[name] = list;
+      }
+    } else if (option->get_expected_max() == 0) {
+      resolved[name] = false;
+    } else if (option->get_expected_max() > 1) {
+      resolved[name] = nlohmann::json::array();  // a list option left empty
+    } else {
+      resolved[name] = TypedValue(option->get_default_str());
+    }
+  }
+  return resolved;
+}
+
+void SetInvocation(const std::string& tool, const nlohmann::json& options) {
+  InvocationStorage()["tool"] = tool;
+  InvocationStorage()["options"] = options;
+}
+
+const nlohmann::json& Invocation() { return InvocationStorage(); }
+
+}  // namespace csi::core

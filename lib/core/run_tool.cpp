@@ -1,0 +1,62 @@
+#include "core/run_tool.h"
+
+#include <chrono>
+#include <cstdio>
+#include <new>
+
+#include "core/error.h"
+#include "core/interrupt.h"
+#include "core/log.h"
+#include "core/options.h"
+#include "core/progress.h"
+
+namespace csi::core {
+
+int ReportError(const std::string& message, const std::string& hint, int exit_code) {
+  std::fprintf(stderr, "%s: error: %s\n", ToolName().c_str(), message.c_str());
+  if (!hint.empty()) std::fprintf(stderr, "hint: %s\n", hint.c_str());
+  return exit_code;
+}
+
+int RunTool(int argc, char** argv, const ToolSpec& spec, const std::function<void(CLI::App&)>& register_options,
+            const std::function<void()>& run) {
+  SetToolName(spec.name);
+  InstallInterruptHandler();
+  auto start = std::chrono::steady_clock::now();
+  try {
+    CLI::App app(spec.description, spec.name);
+    app.option_defaults()->always_capture_default();
+    std::string log_level = "info";
+    AddCommonOptions(app, &log_level);
+    register_options(app);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::printf("%s", app.help().c_str());
+      return 0;
+    } catch (const CLI::CallForAllHelp&) {
+      std::printf("%s", app.help("", CLI::AppFormatMode::All).c_str());
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      return ReportError(e.what(), "run '" + spec.name + " --help' for the options", static_cast<int>(ExitCode::kUsage));
+    }
+    SetLogLevel(ParseLogLevel(log_level));
+    nlohmann::json options = ResolvedOptions(app);
+    SetInvocation(spec.name, options);
+    LogInfo("options: ", options.dump());
+    run();
+    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::string warnings = WarningCount() > 0 ? " with " + std::to_string(WarningCount()) + " warning(s)" : "";
+    LogInfo("done in ", FormatDuration(elapsed), warnings);
+    return 0;
+  } catch (const Error& e) {
+    return ReportError(e.what(), e.hint(), static_cast<int>(e.code()));
+  } catch (const std::bad_alloc&) {
+    return ReportError("out of memory", "reduce the batch or the number of environments",
+                       static_cast<int>(ExitCode::kFailure));
+  } catch (const std::exception& e) {
+    return ReportError(e.what(), "", static_cast<int>(ExitCode::kFailure));
+  }
+}
+
+}  // namespace csi::core

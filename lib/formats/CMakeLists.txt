@@ -1,0 +1,2 @@
+add_library(csi_formats STATIC array.cpp artifact.cpp schema.cpp zip.cpp)
+target_link_libraries(csi_formats PUBLIC csi_core PRIVATE ZLIB::ZLIB)

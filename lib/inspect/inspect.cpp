@@ -1,0 +1,156 @@
+#include "inspect/inspect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "formats/artifact.h"
+#include "formats/schema.h"
+#include "robot/kinematics.h"
+#include "robot/robot_config.h"
+
+namespace csi::inspect {
+namespace fs = std::filesystem;
+namespace {
+
+void PrintTree(const robot::RobotModel& model, int link, int depth) {
+  const robot::Link& l = model.links()[link];
+  std::string indent(2 * depth, ' ');
+  if (l.parent_joint >= 0) {
+    const robot::Joint& j = model.joints()[l.parent_joint];
+    std::printf("%s%s --[%s %s", indent.c_str(), model.links()[j.parent_link].name.c_str(), JointTypeName(j.type),
+                j.name.c_str());
+    if (j.q_idx >= 0) std::printf(" q%d axis (%.3g %.3g %.3g)", j.q_idx, j.axis.x(), j.axis.y(), j.axis.z());
+    std::printf("]--> %s  %.3f kg\n", l.name.c_str(), l.inertial.mass);
+  } else {
+    std::printf("%s  %.3f kg (root)\n", l.name.c_str(), l.inertial.mass);
+  }
+  for (const robot::Joint& j : model.joints())
+    if (j.parent_link == link) PrintTree(model, j.child_link, depth + 1);
+}
+
+void InspectRobot(const Options& options) {
+  robot::Robot robot = robot::LoadRobot(options.path, options.package_paths, !options.skip_meshes);
+  const robot::RobotModel& model = robot.model;
+  std::printf("robot %s  (%s)\n", model.name().c_str(), robot.config.urdf.c_str());
+  std::printf("links %zu  joints %zu  dof %d  floating base %s  mass %.3f kg\n", model.links().size(),
+              model.joints().size(), model.nq(), model.floating_base() ? "yes" : "no", model.TotalMass());
+  std::printf("\nkinematic tree\n");
+  PrintTree(model, 0, 0);
+  std::printf("\n%-3s %-28s %-10s %9s %9s %8s %8s %7s %7s %8s\n", "q", "joint", "type", "lower", "upper", "effort",
+              "vel", "kp", "kd", "default");
+  for (int i = 0; i < model.nq(); ++i) {
+    const robot::Joint& j = model.actuated_joint(i);
+    const robot::JointConfig& c = robot.config.joints[i];
+    std::printf("%-3d %-28s %-10s %9.3f %9.3f %8.2f %8.2f %7.1f %7.2f %8.3f\n", i, j.name.c_str(),
+                JointTypeName(j.type), j.limits.lower, j.limits.upper, j.limits.effort, j.limits.velocity, c.kp, c.kd,
+                c.default_pos);
+  }
+  robot::RobotData data(model);
+  Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+  ForwardKinematics(model, data, root, robot.DefaultPose());
+  Eigen::Vector3d lower, upper;
+  if (GeometryBounds(model, data, &lower, &upper)) {
+    std::printf("\ndefault pose bounds  x [%.3f, %.3f]  y [%.3f, %.3f]  z [%.3f, %.3f]  height %.3f m\n", lower.x(),
+                upper.x(), lower.y(), upper.y(), lower.z(), upper.z(), upper.z() - lower.z());
+  }
+  std::printf("\njoint frames in the default pose (root frame)\n");
+  for (int i = 0; i < model.nq(); ++i) {
+    const robot::Joint& j = model.actuated_joint(i);
+    int idx = model.FindJoint(j.name);
+    Eigen::Vector3d p = data.world_from_joint[idx].translation();
+    Eigen::Vector3d a = data.world_from_joint[idx].linear() * j.axis;
+    std::printf("  %-28s at (%7.4f, %7.4f, %7.4f)  axis (%6.3f, %6.3f, %6.3f)\n", j.name.c_str(), p.x(), p.y(), p.z(),
+                a.x(), a.y(), a.z());
+  }
+  if (!robot.config.end_effectors.empty()) {
+    std::printf("\nend-effectors (default pose, root frame)\n");
+    for (const auto& ee : robot.config.end_effectors) {
+      Eigen::Vector3d p = data.world_from_link[model.FindLink(ee.link)] * ee.offset_in_link;
+      bool foot = std::count(robot.config.feet.begin(), robot.config.feet.end(), ee.name) > 0;
+      std::printf("  %-16s link %-24s at (%.3f, %.3f, %.3f)%s  mirror %s\n", ee.name.c_str(), ee.link.c_str(), p.x(),
+                  p.y(), p.z(), foot ? "  foot" : "", ee.mirror.c_str());
+    }
+  }
+  if (!robot.config.termination_contacts.empty()) {
+    std::printf("\ntermination contacts:");
+    for (const auto& link : robot.config.termination_contacts) std::printf(" %s", link.c_str());
+    std::printf("\n");
+  }
+  std::vector<std::string> problems = robot::MirrorProblems(robot);
+  for (const auto& p : problems) core::LogWarning(p);
+  if (options.validate && !problems.empty()) {
+    throw core::FormatError(options.path + ": " + problems.front(), "fix the mirror map in the robot yaml");
+  }
+  if (options.validate) std::printf("\nvalid\n");
+}
+
+void InspectNpz(const Options& options) {
+  formats::Artifact artifact = formats::ReadNpz(options.path);
+  const auto& meta = artifact.meta();
+  if (meta.empty()) {
+    std::printf("%s: plain .npz (no meta.json)\n", options.path.c_str());
+  } else {
+    std::printf("%s: %s artifact, format_version %d\n", options.path.c_str(), artifact.format().c_str(),
+                artifact.format_version());
+    nlohmann::json header = meta;
+    header.erase("fields");
+    std::printf("%s\n", header.dump(2).c_str());
+  }
+  std::printf("\n%-16s %-8s %-16s %12s %12s %12s\n", "array", "dtype", "shape", "min", "max", "mean");
+  for (const auto& [name, array] : artifact.arrays()) {
+    std::vector<double> v = array.AsDoubles();
+    if (v.empty()) {
+      std::printf("%-16s %-8s %-16s\n", name.c_str(), formats::DTypeName(array.dtype), array.ShapeString().c_str());
+      continue;
+    }
+    auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+    std::printf("%-16s %-8s %-16s %12.5g %12.5g %12.5g\n", name.c_str(), formats::DTypeName(array.dtype),
+                array.ShapeString().c_str(), *lo, *hi, mean);
+  }
+  if (!options.validate) return;
+  if (meta.empty()) {
+    throw core::FormatError(options.path + ": no meta.json member, not a csi artifact",
+                            "csi artifacts are written by csi tools");
+  }
+  formats::ReadArtifact(options.path);  // version and field-table checks, throws the first problem
+  for (const auto& [name, array] : artifact.arrays()) {
+    for (double x : array.AsDoubles()) {
+      if (!std::isfinite(x)) throw core::FormatError(options.path + ": array '" + name + "' holds NaN or inf");
+    }
+  }
+  std::printf("\nvalid\n");
+}
+
+}  // namespace
+
+void Options::Register(CLI::App& app) {
+  app.add_option("path", path, "ROBOT.urdf, ROBOT.yaml or FILE.npz")->required();
+  app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
+  app.add_flag("--validate", validate, "exit 4 when the file has any problem");
+  app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
+}
+
+void Options::Check() const {
+  if (path.empty()) throw core::UsageError("no file given", "csi-inspect FILE.npz | ROBOT.urdf | ROBOT.yaml");
+}
+
+void Run(const Options& options) {
+  options.Check();
+  std::string ext = fs::path(options.path).extension().string();
+  if (ext == ".npz") {
+    InspectNpz(options);
+  } else if (ext == ".urdf" || ext == ".yaml" || ext == ".yml") {
+    InspectRobot(options);
+  } else {
+    throw core::UsageError("cannot inspect '" + options.path + "': unknown extension '" + ext + "'",
+                           "csi-inspect reads .npz artifacts, .urdf robots and robot .yaml files");
+  }
+}
+
+}  // namespace csi::inspect

@@ -1,0 +1,24 @@
+// csi-inspect: human-readable summaries of robots and artifacts, and validation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace csi::inspect {
+
+struct Options {
+  std::string path;                        // ROBOT.urdf, ROBOT.yaml or FILE.npz
+  std::vector<std::string> package_paths;  // for package:// URIs of a URDF
+  bool validate = false;                   // exit 4 when the file has any problem
+  bool skip_meshes = false;                // do not load mesh files (faster; no geometry bounds)
+
+  void Register(CLI::App& app);
+  void Check() const;
+};
+
+// Prints the summary on stdout; throws core errors (see README exit codes).
+void Run(const Options& options);
+
+}  // namespace csi::inspect

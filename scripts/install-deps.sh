@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian package csi needs to build, test and run (Debian 12, as root).
+# Idempotent: packages already present are skipped by apt; safe to call from make and CI.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # lib/core, lib/formats
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev libssl-dev
+  # lib/math
+  libeigen3-dev libsuitesparse-dev
+  # lib/robot, lib/mocap
+  liburdfdom-dev libtinyxml-dev libassimp-dev
+  # libtorch falls back to netlib reference BLAS (6x slower) unless OpenBLAS is installed.
+  libopenblas0-openmp
+  # tests: GoogleTest; numpy interop tests read and write our .npz files from Python
+  libgtest-dev python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: error: missing packages: ${missing[*]}" >&2
+  echo "hint: run as root, or: sudo apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
