@@ -1,1 +1,36 @@
+include(GoogleTest)
 
+# Third-party data lives beside the repository (../shared/data); tests that need it skip
+# with a message when it is absent.
+set(CSI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party test data")
+# Debian's python3 (with python3-numpy), not a user's pyenv or virtualenv.
+find_program(PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(PYTHON3 python3)
+
+# csi_test(<module> <name> SOURCES ... LIBS ... [LABELS ...]): one GoogleTest executable whose
+# cases become CTest tests named <module>/<Suite>.<Case>.
+function(csi_test module name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(target test_${module}_${name})
+  add_executable(${target} ${T_SOURCES})
+  target_link_libraries(${target} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    CSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CSI_SHARED_DATA="${CSI_SHARED_DATA}"
+    CSI_PYTHON3="${PYTHON3}" CSI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}/" DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+csi_test(core core SOURCES core/error_test.cpp core/options_test.cpp core/atomic_file_test.cpp
+  core/progress_test.cpp LIBS csi_core)
+csi_test(formats formats SOURCES formats/npy_test.cpp formats/zip_test.cpp formats/artifact_test.cpp
+  LIBS csi_formats)
+csi_test(formats numpy SOURCES formats/numpy_interop_test.cpp LIBS csi_formats)
+csi_test(robot robot SOURCES robot/urdf_loader_test.cpp robot/kinematics_test.cpp robot/robot_config_test.cpp
+  LIBS csi_robot)
+csi_test(robot vendor SOURCES robot/vendor_urdf_test.cpp LIBS csi_robot tinyxml LABELS shared-data)
+
+# Shell tests of each tool: success and every documented failure exit code.
+add_test(NAME tools/csi-inspect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_inspect_test.sh
+  $<TARGET_FILE:csi-inspect> ${PROJECT_SOURCE_DIR})

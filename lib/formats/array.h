@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -47,8 +48,12 @@ struct Array {
       throw core::FailureError("array of shape " + a.ShapeString() + " given " + std::to_string(values.size()) +
                                " values");
     }
-    a.bytes.resize(values.size() * sizeof(T));
-    if (!values.empty()) std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
+    if constexpr (std::is_same_v<T, bool>) {  // std::vector<bool> is packed; numpy bools are bytes
+      a.bytes.assign(values.begin(), values.end());
+    } else {
+      a.bytes.resize(values.size() * sizeof(T));
+      if (!values.empty()) std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
+    }
     return a;
   }
 
@@ -59,9 +64,13 @@ struct Array {
       throw core::FormatError(name_for_errors + " has dtype " + DTypeName(dtype) + ", expected " +
                               DTypeName(DTypeOf<T>()));
     }
-    std::vector<T> out(static_cast<size_t>(size()));
-    if (!out.empty()) std::memcpy(out.data(), bytes.data(), bytes.size());
-    return out;
+    if constexpr (std::is_same_v<T, bool>) {
+      return std::vector<bool>(bytes.begin(), bytes.end());
+    } else {
+      std::vector<T> out(static_cast<size_t>(size()));
+      if (!out.empty()) std::memcpy(out.data(), bytes.data(), bytes.size());
+      return out;
+    }
   }
 
   // Any numeric dtype converted to double (for inspection and generic checks).

@@ -130,7 +130,9 @@ std::vector<ZipMember> ReadZip(const std::string& archive, const std::string& na
       if (compressed != uncompressed) r.Fail("stored member '" + member.name + "' has inconsistent sizes");
       member.data = archive.substr(data_at, compressed);
     } else if (method == 8) {
-      if (uncompressed > (uint64_t{1} << 40)) r.Fail("member '" + member.name + "' claims an absurd size");
+      // Deflate cannot expand data more than 1032-fold: a larger claim is corruption, and
+      // trusting it would allocate gigabytes.
+      if (uncompressed > 1032 * compressed + 1024) r.Fail("member '" + member.name + "' claims an impossible size");
       member.data = Inflate(archive.data() + data_at, compressed, uncompressed, r);
     } else {
       r.Fail("member '" + member.name + "' uses unsupported compression method " + std::to_string(method));

@@ -18,15 +18,16 @@ Eigen::Isometry3d JointMotion(const Joint& joint, double q) {
   return motion;
 }
 
-// Points whose hull contains the geometry, in the geometry frame.
-std::vector<Eigen::Vector3d> HullPoints(const Geometry& g) {
+// Points whose hull, grown by `radius`, contains the geometry (geometry frame). Spheres and
+// capsules are their centre points grown by the radius, so their bounds are exact.
+std::vector<Eigen::Vector3d> HullPoints(const Geometry& g, double* radius) {
   std::vector<Eigen::Vector3d> points;
-  auto circle = [&](double radius, double z) {
+  *radius = 0.0;
+  auto circle = [&](double r, double z) {
     for (int k = 0; k < 32; ++k) {
       double a = 2 * M_PI * k / 32;
-      // The polygon is circumscribed so that it contains the circle.
-      double r = radius / std::cos(M_PI / 32);
-      points.emplace_back(r * std::cos(a), r * std::sin(a), z);
+      double outer = r / std::cos(M_PI / 32);  // circumscribed polygon contains the circle
+      points.emplace_back(outer * std::cos(a), outer * std::sin(a), z);
     }
   };
   switch (g.shape) {
@@ -40,13 +41,14 @@ std::vector<Eigen::Vector3d> HullPoints(const Geometry& g) {
       circle(g.size.x(), 0.5 * g.size.y());
       break;
     case Geometry::Shape::kCapsule:
-    case Geometry::Shape::kSphere: {
-      double r = g.size.x(), half = g.shape == Geometry::Shape::kCapsule ? 0.5 * g.size.y() : 0.0;
-      for (double z : {-half, half})
-        for (int i = 0; i < 8; ++i)
-          points.emplace_back(Eigen::Vector3d(i & 1 ? r : -r, i & 2 ? r : -r, (i & 4 ? r : -r) + z));
+      *radius = g.size.x();
+      points.emplace_back(0, 0, -0.5 * g.size.y());
+      points.emplace_back(0, 0, 0.5 * g.size.y());
       break;
-    }
+    case Geometry::Shape::kSphere:
+      *radius = g.size.x();
+      points.emplace_back(0, 0, 0);
+      break;
     case Geometry::Shape::kMesh:
       if (g.mesh)
         for (const auto& v : g.mesh->vertices) points.push_back(v.cast<double>());
@@ -119,10 +121,11 @@ bool GeometryBounds(const RobotModel& model, const RobotData& data, Eigen::Vecto
     const auto& geometries = link.visuals.empty() ? link.collisions : link.visuals;
     for (const Geometry& g : geometries) {
       Eigen::Isometry3d world_from_geometry = data.world_from_link[l] * g.link_from_geometry;
-      for (const Eigen::Vector3d& p : HullPoints(g)) {
+      double radius;
+      for (const Eigen::Vector3d& p : HullPoints(g, &radius)) {
         Eigen::Vector3d w = world_from_geometry * p;
-        *lower = lower->cwiseMin(w);
-        *upper = upper->cwiseMax(w);
+        *lower = lower->cwiseMin(w - Eigen::Vector3d::Constant(radius));
+        *upper = upper->cwiseMax(w + Eigen::Vector3d::Constant(radius));
         any = true;
       }
     }

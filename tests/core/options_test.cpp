@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/options.h"
+#include "core/run_tool.h"
+#include "test_util.h"
+
+namespace csi::core {
+namespace {
+
+struct Parsed {
+  int rc;
+  int iterations = 10;
+  double rate = 0.5;
+  std::vector<std::string> names;
+  nlohmann::json resolved;
+};
+
+Parsed Parse(std::vector<std::string> args) {
+  Parsed p;
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  p.rc = RunTool(
+      static_cast<int>(argv.size()), argv.data(), {"csi-test", "test"},
+      [&](CLI::App& app) {
+        app.add_option("--iterations", p.iterations);
+        app.add_option("--rate", p.rate);
+        app.add_option("--names", p.names);
+      },
+      [&] { p.resolved = Invocation()["options"]; });
+  return p;
+}
+
+TEST(YamlConfig, OverlaysDefaultsAndCommandLineWins) {
+  csi::testing::TempDir dir;
+  std::ofstream(dir / "c.yaml") << "iterations: 200\nrate: 0.25\nnames: [walk, run]\n";
+  Parsed from_file = Parse({"t", "--config", dir / "c.yaml"});
+  ASSERT_EQ(from_file.rc, 0);
+  EXPECT_EQ(from_file.iterations, 200);
+  EXPECT_DOUBLE_EQ(from_file.rate, 0.25);
+  EXPECT_EQ(from_file.names, (std::vector<std::string>{"walk", "run"}));
+
+  Parsed overridden = Parse({"t", "--config", dir / "c.yaml", "--iterations", "7"});
+  ASSERT_EQ(overridden.rc, 0);
+  EXPECT_EQ(overridden.iterations, 7);
+  EXPECT_DOUBLE_EQ(overridden.rate, 0.25);
+}
+
+TEST(YamlConfig, UnknownKeysNestedMapsAndBadYamlAreUsageErrors) {
+  csi::testing::TempDir dir;
+  std::ofstream(dir / "unknown.yaml") << "iteratons: 200\n";
+  std::ofstream(dir / "nested.yaml") << "iterations: {a: 1}\n";
+  std::ofstream(dir / "bad.yaml") << "iterations: [1, 2\n";
+  EXPECT_EQ(Parse({"t", "--config", dir / "unknown.yaml"}).rc, 2);
+  EXPECT_EQ(Parse({"t", "--config", dir / "nested.yaml"}).rc, 2);
+  EXPECT_EQ(Parse({"t", "--config", dir / "bad.yaml"}).rc, 2);
+  EXPECT_NE(Parse({"t", "--config", dir / "missing.yaml"}).rc, 0);
+}
+
+TEST(ResolvedOptions, AreTypedJson) {
+  Parsed p = Parse({"t", "--rate", "2.5", "--names", "a", "--names", "b"});
+  ASSERT_EQ(p.rc, 0);
+  EXPECT_EQ(p.resolved["iterations"], 10);
+  EXPECT_EQ(p.resolved["rate"], 2.5);
+  EXPECT_EQ(p.resolved["names"], nlohmann::json::array({"a", "b"}));
+  EXPECT_FALSE(p.resolved.contains("help"));
+}
+
+}  // namespace
+}  // namespace csi::core

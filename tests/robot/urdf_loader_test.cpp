@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <fstream>
+
+#include "core/error.h"
+#include "robot/robot_config.h"
+#include "robot/urdf_loader.h"
+#include "test_util.h"
+
+namespace csi::robot {
+namespace {
+
+std::string RobotUrdf(const std::string& name) { return csi::testing::SourcePath("data/robots/" + name + "/" + name + ".urdf"); }
+
+TEST(UrdfLoader, LoadsTheShippedRobots) {
+  struct Expect {
+    const char* name;
+    int nq;
+    double mass;
+  };
+  for (const Expect& e : {Expect{"h1", 19, 59.34}, Expect{"bruce", 10, 4.65}, Expect{"aliengo", 12, 24.94}}) {
+    RobotModel model = LoadUrdf(RobotUrdf(e.name), {});
+    EXPECT_EQ(model.nq(), e.nq) << e.name;
+    EXPECT_NEAR(model.TotalMass(), e.mass, 0.01) << e.name;
+    EXPECT_EQ(model.nv(), e.nq + 6);
+    for (const Link& link : model.links()) {
+      EXPECT_FALSE(link.collisions.empty()) << e.name << " " << link.name << " has no collision geometry";
+      if (link.inertial.mass > 0) {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(link.inertial.inertia);
+        EXPECT_GT(eig.eigenvalues().minCoeff(), 0) << link.name << " inertia is not positive definite";
+      }
+    }
+  }
+}
+
+TEST(UrdfLoader, ParsesEveryJointTypeGeometryAndCapsules) {
+  csi::testing::TempDir dir;
+  std::ofstream(dir / "toy.urdf") << R"(<?xml version="1.0"?>
+<robot name="toy">
+  <link name="base"><inertial><origin xyz="0 0 0.1" rpy="0 0 1.5707963"/><mass value="2"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/></inertial>
+    <collision><geometry><box size="0.1 0.2 0.3"/></geometry></collision>
+    <collision><origin xyz="0 0 0.5"/><geometry><capsule radius="0.05" length="0.2"/></geometry></collision></link>
+  <link name="a"><visual><geometry><cylinder radius="0.1" length="0.4"/></geometry></visual></link>
+  <link name="b"><visual><geometry><sphere radius="0.2"/></geometry></visual></link>
+  <link name="c"/>
+  <link name="d"/>
+  <joint name="j_rev" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 2"/>
+    <limit lower="-1" upper="1" effort="10" velocity="5"/></joint>
+  <joint name="j_cont" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint>
+  <joint name="j_pris" type="prismatic"><parent link="b"/><child link="c"/><origin xyz="0 0 1"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.5" effort="100" velocity="1"/></joint>
+  <joint name="j_fix" type="fixed"><parent link="base"/><child link="d"/></joint>
+</robot>)";
+  RobotModel model = LoadUrdf(dir / "toy.urdf", {});
+  ASSERT_EQ(model.nq(), 3);
+  EXPECT_EQ(model.ActuatedJointNames(), (std::vector<std::string>{"j_rev", "j_cont", "j_pris"}));
+  const Joint& rev = model.actuated_joint(0);
+  EXPECT_EQ(rev.type, JointType::kRevolute);
+  EXPECT_TRUE(rev.axis.isApprox(Eigen::Vector3d::UnitZ()));  // normalised
+  EXPECT_DOUBLE_EQ(rev.limits.upper, 1.0);
+  EXPECT_EQ(model.actuated_joint(1).type, JointType::kContinuous);
+  EXPECT_FALSE(model.actuated_joint(1).limits.has_position_limits);
+  EXPECT_EQ(model.actuated_joint(2).type, JointType::kPrismatic);
+  const Link& base = model.links()[0];
+  ASSERT_EQ(base.collisions.size(), 2u);
+  EXPECT_EQ(base.collisions[0].shape, Geometry::Shape::kBox);
+  EXPECT_EQ(base.collisions[1].shape, Geometry::Shape::kCapsule);
+  EXPECT_DOUBLE_EQ(base.collisions[1].size.y(), 0.2);
+  // Inertia rotated by the inertial frame's yaw of 90 degrees: ixx and iyy swap.
+  EXPECT_NEAR(base.inertial.inertia(0, 0), 2.0, 1e-6);
+  EXPECT_NEAR(base.inertial.inertia(1, 1), 1.0, 1e-6);
+  EXPECT_EQ(model.links()[model.FindLink("a")].visuals[0].shape, Geometry::Shape::kCylinder);
+  EXPECT_EQ(model.links()[model.FindLink("b")].visuals[0].shape, Geometry::Shape::kSphere);
+
+  UrdfOptions order;
+  order.actuated_joints = {"j_pris", "j_rev"};  // j_cont is locked
+  RobotModel locked = LoadUrdf(dir / "toy.urdf", order);
+  EXPECT_EQ(locked.ActuatedJointNames(), (std::vector<std::string>{"j_pris", "j_rev"}));
+  EXPECT_EQ(locked.joints()[locked.FindJoint("j_cont")].type, JointType::kFixed);
+  order.actuated_joints = {"j_fix"};
+  EXPECT_THROW(LoadUrdf(dir / "toy.urdf", order), core::FormatError);
+  order.actuated_joints = {"nope"};
+  EXPECT_THROW(LoadUrdf(dir / "toy.urdf", order), core::FormatError);
+}
+
+TEST(UrdfLoader, BadFilesGiveTheirExitCodes) {
+  csi::testing::TempDir dir;
+  EXPECT_THROW(LoadUrdf(dir / "missing.urdf", {}), core::InputError);
+  std::ofstream(dir / "broken.urdf") << "<robot name='x'><link name='a'></robot>";
+  EXPECT_THROW(LoadUrdf(dir / "broken.urdf", {}), core::FormatError);
+  std::ofstream(dir / "cycle.urdf") << R"(<robot name="x"><link name="a"/><link name="b"/>
+    <joint name="j" type="fixed"><parent link="a"/><child link="zzz"/></joint></robot>)";
+  EXPECT_THROW(LoadUrdf(dir / "cycle.urdf", {}), core::FormatError);
+  std::ofstream(dir / "mesh.urdf") << R"(<robot name="x"><link name="a"><visual><geometry>
+    <mesh filename="package://nowhere/m.stl"/></geometry></visual></link></robot>)";
+  EXPECT_THROW(LoadUrdf(dir / "mesh.urdf", {}), core::InputError);
+  std::ofstream(dir / "local.urdf") << R"(<robot name="x"><link name="a"><visual><geometry>
+    <mesh filename="m.stl"/></geometry></visual></link></robot>)";
+  std::ofstream(dir / "m.stl") << "this is not an stl file";
+  EXPECT_THROW(LoadUrdf(dir / "local.urdf", {}), core::FormatError);
+}
+
+TEST(ResolveUri, PackagePathsAndRelativeUris) {
+  csi::testing::TempDir dir;
+  std::filesystem::create_directories(dir / "pkgs/my_robot/meshes");
+  EXPECT_EQ(ResolveUri("package://my_robot/meshes/a.stl", "/x", {dir / "pkgs"}), dir / "pkgs/my_robot/meshes/a.stl");
+  EXPECT_EQ(ResolveUri("package://my_robot/meshes/a.stl", "/x", {dir / "pkgs/my_robot"}),
+            dir / "pkgs/my_robot/meshes/a.stl");
+  EXPECT_EQ(ResolveUri("file:///abs/a.stl", "/x", {}), "/abs/a.stl");
+  EXPECT_EQ(ResolveUri("meshes/a.stl", "/x", {}), "/x/meshes/a.stl");
+  EXPECT_THROW(ResolveUri("package://other/a.stl", "/x", {dir / "pkgs"}), core::InputError);
+  setenv("ROS_PACKAGE_PATH", (dir / "pkgs").c_str(), 1);
+  EXPECT_EQ(ResolveUri("package://my_robot/a.stl", "/x", {}), dir / "pkgs/my_robot/a.stl");
+  unsetenv("ROS_PACKAGE_PATH");
+}
+
+}  // namespace
+}  // namespace csi::robot
