@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake pkg-config git
+  build-essential make cmake pkg-config git
   # lib/core, lib/formats
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev libssl-dev
   # lib/math
