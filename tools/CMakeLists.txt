@@ -7,3 +7,4 @@ function(csi_tool name module)
 endfunction()
 
 csi_tool(csi-inspect csi_inspect)
+csi_tool(csi-retarget csi_retarget)

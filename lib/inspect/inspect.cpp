@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "formats/artifact.h"
 #include "formats/schema.h"
+#include "mocap/mocap_io.h"
 #include "robot/kinematics.h"
 #include "robot/robot_config.h"
 
@@ -127,6 +128,34 @@ void InspectNpz(const Options& options) {
   std::printf("\nvalid\n");
 }
 
+void InspectMocap(const Options& options) {
+  mocap::ImportOptions import;
+  import.units_m = options.units_m;
+  import.up_axis = options.up_axis;
+  import.forward_axis = options.forward_axis;
+  import.asf_path = options.asf;
+  mocap::Clip clip = mocap::LoadMocap(options.path, import);
+  std::printf("%s: %d joints, %d frames at %.3f fps (%.2f s)\n", options.path.c_str(), clip.skeleton.size(),
+              clip.num_frames, clip.fps, clip.duration_s());
+  std::vector<Eigen::Isometry3d> rest, first;
+  mocap::RestPose(clip.skeleton, &rest);
+  mocap::GlobalPose(clip, 0, &first);
+  std::printf("\n%-28s %-20s %26s %26s\n", "joint", "parent", "rest position (m)", "frame 0 position (m)");
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(INFINITY), upper = -lower;
+  for (int j = 0; j < clip.skeleton.size(); ++j) {
+    const auto& joint = clip.skeleton.joints[j];
+    Eigen::Vector3d r = rest[j].translation(), p = first[j].translation();
+    lower = lower.cwiseMin(p);
+    upper = upper.cwiseMax(p);
+    std::printf("%-28s %-20s (%7.3f, %7.3f, %7.3f)  (%7.3f, %7.3f, %7.3f)\n", joint.name.c_str(),
+                joint.parent >= 0 ? clip.skeleton.joints[joint.parent].name.c_str() : "-", r.x(), r.y(), r.z(), p.x(),
+                p.y(), p.z());
+  }
+  std::printf("\nframe 0 extent  x %.3f  y %.3f  z %.3f m (Z up after --up_axis %s, --units_m %g)\n",
+              upper.x() - lower.x(), upper.y() - lower.y(), upper.z() - lower.z(), options.up_axis.c_str(),
+              options.units_m);
+}
+
 }  // namespace
 
 void Options::Register(CLI::App& app) {
@@ -134,6 +163,10 @@ void Options::Register(CLI::App& app) {
   app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
   app.add_flag("--validate", validate, "exit 4 when the file has any problem");
   app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
+  app.add_option("--units_m", units_m, "mocap: metres per file unit (0: the format's default)");
+  app.add_option("--up_axis", up_axis, "mocap: the file's up axis (+x -x +y -y +z -z)");
+  app.add_option("--forward_axis", forward_axis, "mocap: the subject's facing axis in the file's rest pose");
+  app.add_option("--asf", asf, "mocap: the ASF skeleton of an AMC file (default SUBJECT.asf beside it)");
 }
 
 void Options::Check() const {
@@ -147,9 +180,11 @@ void Run(const Options& options) {
     InspectNpz(options);
   } else if (ext == ".urdf" || ext == ".yaml" || ext == ".yml") {
     InspectRobot(options);
+  } else if (ext == ".bvh" || ext == ".fbx" || ext == ".amc") {
+    InspectMocap(options);
   } else {
     throw core::UsageError("cannot inspect '" + options.path + "': unknown extension '" + ext + "'",
-                           "csi-inspect reads .npz artifacts, .urdf robots and robot .yaml files");
+                           "csi-inspect reads .npz artifacts, .urdf robots, robot .yaml files and .bvh/.fbx/.amc mocap");
   }
 }
 

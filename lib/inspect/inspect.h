@@ -9,10 +9,15 @@
 namespace csi::inspect {
 
 struct Options {
-  std::string path;                        // ROBOT.urdf, ROBOT.yaml or FILE.npz
+  std::string path;                        // ROBOT.urdf, ROBOT.yaml, FILE.npz or a mocap file
   std::vector<std::string> package_paths;  // for package:// URIs of a URDF
   bool validate = false;                   // exit 4 when the file has any problem
   bool skip_meshes = false;                // do not load mesh files (faster; no geometry bounds)
+  // Mocap files: the file's units and axes (a skeleton map gives them for retargeting).
+  double units_m = 0.0;
+  std::string up_axis = "+y";
+  std::string forward_axis = "+z";
+  std::string asf;
 
   void Register(CLI::App& app);
   void Check() const;

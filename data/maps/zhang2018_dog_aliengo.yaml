@@ -1,0 +1,23 @@
+# Dog mocap of Zhang et al. 2018 (MANN; BVH in centimetres) -> Unitree AlienGo, after Peng et al.
+# 2020: root from the hips and shoulders, each toe at the robot's hip plus the dog's hip-to-toe vector.
+name: zhang2018_dog_aliengo
+robot: aliengo
+method: quadruped
+source:
+  units_m: 0.01
+  up_axis: '+y'
+  forward_axis: '+x'
+root:
+  position: [LeftUpLeg, RightUpLeg, LeftArm, RightArm]
+  left: [[LeftUpLeg, RightUpLeg], [LeftArm, RightArm]]
+  forward: [Hips, Neck]
+  offset: [0, 0, 0]
+scale:
+  source: [LeftUpLeg, LeftArm]
+  robot: [RL_hip, FL_hip]
+legs:
+  - {toe_link: FR_foot, hip_link: FR_thigh, source_toe: EndSite_RightHand, source_hip: RightArm}
+  - {toe_link: FL_foot, hip_link: FL_thigh, source_toe: EndSite_LeftHand, source_hip: LeftArm}
+  - {toe_link: RR_foot, hip_link: RR_thigh, source_toe: EndSite_RightFoot, source_hip: RightUpLeg}
+  - {toe_link: RL_foot, hip_link: RL_thigh, source_toe: EndSite_LeftFoot, source_hip: LeftUpLeg}
+floor_joints: [EndSite_RightHand, EndSite_LeftHand, EndSite_RightFoot, EndSite_LeftFoot]

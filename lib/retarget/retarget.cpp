@@ -1,0 +1,97 @@
+#include "retarget/retarget.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "formats/artifact.h"
+#include "mocap/mocap_io.h"
+#include "retarget/quadruped_ik.h"
+#include "retarget/skeleton_map.h"
+#include "retarget/targets.h"
+
+namespace csi::retarget {
+
+void Options::Register(CLI::App& app) {
+  app.add_option("input", input, "mocap clip: .bvh, .fbx or .amc")->required();
+  app.add_option("--robot", robot, "robot .yaml (or .urdf with its .yaml beside it)")->required();
+  app.add_option("--map", map, "skeleton map .yaml (data/maps/)")->required();
+  app.add_option("-o,--output", output, "motion .npz to write")->required();
+  app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
+  app.add_option("--asf", asf, "ASF skeleton of an AMC clip (default SUBJECT.asf beside it)");
+  app.add_option("--fps", fps, "output frame rate");
+  app.add_option("--start", start_s, "crop start, seconds");
+  app.add_option("--end", end_s, "crop end, seconds (negative: the clip's end)");
+  app.add_option("--iterations", iterations, "spacetime Levenberg-Marquardt iterations per pass");
+}
+
+void Options::Check() const {
+  if (!(fps > 0 && fps <= 1000)) throw core::UsageError("--fps " + std::to_string(fps) + " is out of range", "use 1..1000");
+  if (start_s < 0) throw core::UsageError("--start " + std::to_string(start_s) + " is negative");
+  if (end_s >= 0 && end_s <= start_s) {
+    throw core::UsageError("--end " + std::to_string(end_s) + " is not after --start " + std::to_string(start_s));
+  }
+  if (iterations < 1) throw core::UsageError("--iterations must be at least 1, got " + std::to_string(iterations));
+  if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") {
+    throw core::UsageError("output '" + output + "' must end in .npz");
+  }
+}
+
+void Run(const Options& options) {
+  options.Check();
+  core::LogHeading("loading");
+  robot::Robot robot = robot::LoadRobot(options.robot, options.package_paths, false);
+  SkeletonMap map = LoadSkeletonMap(options.map);
+  mocap::ImportOptions import = map.import;
+  import.asf_path = options.asf;
+  mocap::Clip clip = mocap::LoadMocap(options.input, import);
+  core::LogInfo("'", options.input, "': ", clip.skeleton.size(), " joints, ", clip.num_frames, " frames at ", clip.fps,
+                " fps");
+  int first = static_cast<int>(std::lround(options.start_s * clip.fps));
+  int last = options.end_s < 0 ? clip.num_frames - 1 : static_cast<int>(std::lround(options.end_s * clip.fps));
+  if (first >= clip.num_frames || last >= clip.num_frames) {
+    throw core::UsageError("crop " + std::to_string(options.start_s) + " s to " + std::to_string(options.end_s) +
+                               " s is outside the clip (" + std::to_string(clip.duration_s()) + " s)",
+                           "pass --start/--end within the clip");
+  }
+  clip = mocap::Resample(mocap::Crop(clip, first, last), options.fps);
+  Targets targets = ComputeTargets(clip, robot, map);
+  core::LogInfo("scale ", targets.scale, ", source floor at ", targets.source_floor_m, " m, ", targets.num_frames(),
+                " frames at ", options.fps, " fps");
+
+  core::LogHeading(map.method == "humanoid" ? "spacetime inverse kinematics" : "quadruped inverse kinematics");
+  auto start = std::chrono::steady_clock::now();
+  Quality quality;
+  RobotMotion motion;
+  if (map.method == "humanoid") {
+    SpacetimeOptions ik;
+    ik.iterations = options.iterations;
+    motion = SolveSpacetimeIk(robot, map, targets, options.fps, ik, &quality);
+  } else {
+    motion = SolveQuadrupedIk(robot, map, targets, options.fps, QuadrupedOptions(), &quality);
+  }
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  core::LogInfo("solved ", motion.num_frames(), " frames in ", seconds, " s (", motion.num_frames() / seconds,
+                " frames/s)");
+  core::LogHeading("quality");
+  core::LogInfo("keypoint error mean ", quality.keypoint_error_mean_m * 100, " cm, max ",
+                quality.keypoint_error_max_m * 100, " cm");
+  core::LogInfo("joint-limit violations ", quality.joint_limit_violations, ", foot penetration max ",
+                quality.foot_penetration_max_m * 100, " cm, foot sliding ", quality.foot_sliding_mean_m_s,
+                " m/s, contact ", quality.contact_fraction * 100, " %, jerk ", quality.jerk_mean_rad_s3, " rad/s^3");
+
+  formats::Artifact artifact = MotionArtifact(robot, motion, quality);
+  artifact.meta()["source"] = options.input;
+  artifact.meta()["map"] = map.name;
+  artifact.meta()["scale"] = targets.scale;
+  artifact.AddInput(options.input);
+  if (!options.asf.empty()) artifact.AddInput(options.asf);
+  artifact.AddInput(options.map);
+  artifact.AddInput(robot.config.yaml_path.empty() ? robot.config.urdf : robot.config.yaml_path);
+  artifact.AddInput(robot.config.urdf);
+  formats::WriteArtifact(options.output, artifact);
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace csi::retarget

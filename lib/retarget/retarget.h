@@ -1,0 +1,31 @@
+// csi-retarget: a mocap clip -> a robot `motion` artifact through a skeleton map.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "retarget/spacetime_ik.h"
+
+namespace csi::retarget {
+
+struct Options {
+  std::string input;                       // .bvh, .fbx or .amc
+  std::string robot;                       // robot .yaml (or .urdf with its .yaml beside it)
+  std::string map;                         // skeleton map .yaml
+  std::string output;                      // motion .npz
+  std::vector<std::string> package_paths;  // for the robot's package:// URIs
+  std::string asf;                         // ASF of an AMC input (default SUBJECT.asf beside it)
+  double fps = 50.0;                       // output rate; 50 Hz is the policy rate
+  double start_s = 0.0;                    // crop start, s
+  double end_s = -1.0;                     // crop end, s (negative: to the end)
+  int iterations = 12;                     // spacetime LM iterations per pass
+
+  void Register(CLI::App& app);
+  void Check() const;
+};
+
+void Run(const Options& options);
+
+}  // namespace csi::retarget

@@ -1,0 +1,157 @@
+#include "retarget/skeleton_map.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace csi::retarget {
+namespace {
+
+[[noreturn]] void Bad(const std::string& path, const std::string& what) {
+  throw core::FormatError(path + ": " + what, "see data/maps/cmu_cgspeed_bvh_h1.yaml for a complete map");
+}
+
+void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
+               const std::string& path) {
+  if (!node.IsMap()) Bad(path, where + " must be a map");
+  for (const auto& entry : node) {
+    std::string key = entry.first.as<std::string>();
+    if (!allowed.count(key)) Bad(path, "unknown key '" + key + "' in " + where);
+  }
+}
+
+template <typename T>
+T Get(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    Bad(path, "key '" + key + "' has a value of the wrong type: " + YAML::Dump(node[key]));
+  }
+}
+
+std::pair<std::string, std::string> Pair(const YAML::Node& node, const std::string& key, const std::string& path) {
+  auto list = Get<std::vector<std::string>>(node, key, {}, path);
+  if (list.empty()) return {};
+  if (list.size() != 2) Bad(path, "'" + key + "' must list two joints [from, to]");
+  return {list[0], list[1]};
+}
+
+Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& key, const std::string& path) {
+  auto v = Get<std::vector<double>>(node, key, {0, 0, 0}, path);
+  if (v.size() != 3) Bad(path, "'" + key + "' must have 3 values");
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+}  // namespace
+
+SkeletonMap LoadSkeletonMap(const std::string& path) {
+  std::string text = core::ReadFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Bad(path, std::string("not valid YAML: ") + e.what());
+  }
+  CheckKeys(root, {"name", "robot", "method", "source", "root", "scale", "keypoints", "legs", "floor_joints"},
+            "the map", path);
+  SkeletonMap map;
+  map.path = path;
+  map.name = Get<std::string>(root, "name", std::filesystem::path(path).stem().string(), path);
+  map.robot = Get<std::string>(root, "robot", "", path);
+  if (map.robot.empty()) Bad(path, "missing key 'robot'");
+  map.method = Get<std::string>(root, "method", "humanoid", path);
+  if (map.method != "humanoid" && map.method != "quadruped") {
+    Bad(path, "method '" + map.method + "' is neither humanoid nor quadruped");
+  }
+  if (!root["source"]) Bad(path, "missing key 'source' (units_m, up_axis, forward_axis of the mocap)");
+  const YAML::Node source = root["source"];
+  CheckKeys(source, {"skeleton", "units_m", "up_axis", "forward_axis", "amc_fps"}, "source", path);
+  map.import.units_m = Get<double>(source, "units_m", 0.0, path);
+  map.import.up_axis = Get<std::string>(source, "up_axis", "+y", path);
+  map.import.forward_axis = Get<std::string>(source, "forward_axis", "+z", path);
+  map.import.amc_fps = Get<double>(source, "amc_fps", 120.0, path);
+  if (map.import.units_m < 0) Bad(path, "source units_m must be positive");
+
+  if (!root["root"]) Bad(path, "missing key 'root'");
+  const YAML::Node r = root["root"];
+  CheckKeys(r, {"position", "left", "up", "forward", "offset"}, "root", path);
+  map.root_position = Get<std::vector<std::string>>(r, "position", {}, path);
+  if (map.root_position.empty()) Bad(path, "root.position must name at least one source joint");
+  if (r["left"]) {
+    if (!r["left"].IsSequence()) Bad(path, "root.left must be a list of [left, right] pairs");
+    for (const auto& pair : r["left"]) {
+      auto two = pair.as<std::vector<std::string>>();
+      if (two.size() != 2) Bad(path, "root.left entries are [left_joint, right_joint] pairs");
+      map.root_left.emplace_back(two[0], two[1]);
+    }
+  }
+  if (map.root_left.empty()) Bad(path, "root.left must give at least one [left, right] pair");
+  map.root_up = Pair(r, "up", path);
+  map.root_forward = Pair(r, "forward", path);
+  map.root_offset = Vec3(r, "offset", path);
+  if (map.method == "humanoid" && map.root_up.first.empty()) Bad(path, "a humanoid map needs root.up [from, to]");
+  if (map.method == "quadruped" && map.root_forward.first.empty()) {
+    Bad(path, "a quadruped map needs root.forward [rear, front]");
+  }
+
+  if (root["scale"]) {
+    const YAML::Node s = root["scale"];
+    if (s.IsScalar()) {
+      map.scale = Get<double>(root, "scale", 0.0, path);
+      if (!(map.scale > 0)) Bad(path, "scale must be positive");
+    } else {
+      CheckKeys(s, {"source", "robot"}, "scale", path);
+      map.scale_source = Get<std::vector<std::string>>(s, "source", {}, path);
+      map.scale_robot = Get<std::vector<std::string>>(s, "robot", {}, path);
+      if (map.scale_source.size() < 2 || map.scale_robot.size() < 2) {
+        Bad(path, "scale.source and scale.robot must each list a chain of at least two joints / links");
+      }
+    }
+  } else {
+    Bad(path, "missing key 'scale' (a factor, or source and robot chains to measure it)");
+  }
+  if (root["keypoints"]) {
+    for (const auto& node : root["keypoints"]) {
+      CheckKeys(node, {"link", "offset", "source", "parent", "weight"}, "a keypoint", path);
+      Keypoint k;
+      k.link = Get<std::string>(node, "link", "", path);
+      k.source = Get<std::string>(node, "source", "", path);
+      k.offset_in_link = Vec3(node, "offset", path);
+      k.weight = Get<double>(node, "weight", 1.0, path);
+      k.parent = Get<std::string>(node, "parent", "", path);
+      if (!k.parent.empty()) {
+        bool earlier = false;
+        for (const auto& other : map.keypoints) earlier = earlier || other.source == k.parent;
+        if (!earlier) Bad(path, "keypoint " + k.link + " <- " + k.source + ": parent '" + k.parent + "' is not the source of an earlier keypoint");
+      }
+      if (k.link.empty() || k.source.empty()) Bad(path, "a keypoint needs 'link' and 'source'");
+      if (!(k.weight > 0)) Bad(path, "keypoint " + k.link + " <- " + k.source + " has a non-positive weight");
+      map.keypoints.push_back(k);
+    }
+  }
+  if (root["legs"]) {
+    for (const auto& node : root["legs"]) {
+      CheckKeys(node, {"toe_link", "hip_link", "source_toe", "source_hip"}, "a leg", path);
+      Leg leg{Get<std::string>(node, "toe_link", "", path), Get<std::string>(node, "hip_link", "", path),
+              Get<std::string>(node, "source_toe", "", path), Get<std::string>(node, "source_hip", "", path)};
+      if (leg.toe_link.empty() || leg.hip_link.empty() || leg.source_toe.empty() || leg.source_hip.empty()) {
+        Bad(path, "a leg needs toe_link, hip_link, source_toe and source_hip");
+      }
+      map.legs.push_back(leg);
+    }
+  }
+  if (map.method == "humanoid" && map.keypoints.empty()) Bad(path, "a humanoid map needs keypoints");
+  if (map.method == "quadruped" && map.legs.size() != 4) {
+    Bad(path, "a quadruped map needs 4 legs, got " + std::to_string(map.legs.size()));
+  }
+  map.floor_joints = Get<std::vector<std::string>>(root, "floor_joints", {}, path);
+  if (map.floor_joints.empty()) Bad(path, "floor_joints must name each foot's lowest source joint");
+  return map;
+}
+
+}  // namespace csi::retarget

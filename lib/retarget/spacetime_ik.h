@@ -1,0 +1,29 @@
+// Humanoid retargeting as one spacetime inverse-kinematics problem per clip: root pose and
+// joint angles of every frame at once, Levenberg-Marquardt over a sparse (block-banded)
+// Jacobian, normal equations factorised with CHOLMOD.
+#pragma once
+
+#include "retarget/robot_motion.h"
+#include "retarget/skeleton_map.h"
+#include "retarget/targets.h"
+
+namespace csi::retarget {
+
+struct SpacetimeOptions {
+  int iterations = 12;          // LM iterations per pass (two passes: free, then with contacts)
+  double keypoint = 1.0;        // weight per metre of keypoint error (times the map's weight)
+  double root_rotation = 0.5;   // per radian of root orientation error
+  double root_position = 0.2;   // per metre of root position error
+  double posture = 0.02;        // per radian away from the default pose (resolves redundancy)
+  double joint_limit = 20.0;    // per radian beyond a limit
+  double acceleration = 1.0;    // per unit of second difference, referenced to 30 fps
+  double ground = 20.0;         // per metre of sole penetration
+  double contact = 3.0;         // per metre of contact-foot height and per-frame slide
+};
+
+// Solves the problem and returns the motion; `quality` gets the keypoint errors and the rest.
+// Throws NumericalError when the factorisation fails or the result is not finite.
+RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, Targets targets, double fps,
+                             const SpacetimeOptions& options, Quality* quality);
+
+}  // namespace csi::retarget

@@ -1,0 +1,27 @@
+// What the robot should follow, frame by frame: the source skeleton's joints after floor
+// alignment and scaling, and the root pose they imply.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "mocap/clip.h"
+#include "retarget/skeleton_map.h"
+#include "robot/robot_config.h"
+
+namespace csi::retarget {
+
+struct Targets {
+  double scale = 1.0;           // robot size / source size
+  double source_floor_m = 0.0;  // source height of the floor, subtracted before scaling
+  std::vector<Eigen::Isometry3d> root;                    // [frame] root pose target
+  std::vector<std::vector<Eigen::Vector3d>> keypoints;    // [frame][map keypoint]
+  std::vector<std::vector<Eigen::Vector3d>> toes, hips;   // [frame][map leg] (quadrupeds)
+  int num_frames() const { return static_cast<int>(root.size()); }
+};
+
+// Checks that every joint the map names is in the clip's skeleton and every link in the robot
+// (FormatError naming the first that is not), then computes the targets.
+Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const SkeletonMap& map);
+
+}  // namespace csi::retarget
