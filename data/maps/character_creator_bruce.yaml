@@ -7,10 +7,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [CC_Base_Pelvis]
+  position: [CC_Base_L_Thigh, CC_Base_R_Thigh]   # the hip centre
   left: [[CC_Base_L_Thigh, CC_Base_R_Thigh]]
   up: [CC_Base_Pelvis, CC_Base_Spine02]
-  offset: [0, 0, 0]
+  offset: [-0.029, 0, 0.040]   # BRUCE's base origin from its hip centre (root frame)
 scale:
   source: [CC_Base_L_Thigh, CC_Base_L_Calf, CC_Base_L_Foot]
   robot: [hip_pitch_link_l, knee_pitch_link_l, ankle_pitch_link_l]

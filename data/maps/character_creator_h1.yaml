@@ -8,10 +8,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [CC_Base_Pelvis]
+  position: [CC_Base_L_Thigh, CC_Base_R_Thigh]   # the hip centre
   left: [[CC_Base_L_Thigh, CC_Base_R_Thigh]]
   up: [CC_Base_Pelvis, CC_Base_Spine02]
-  offset: [0, 0, 0.08]   # H1's pelvis origin sits above the hip joints
+  offset: [-0.039, 0, 0.174]   # H1's pelvis origin from its hip centre (root frame)
 scale:
   source: [CC_Base_L_Thigh, CC_Base_L_Calf, CC_Base_L_Foot]
   robot: [left_hip_pitch_link, left_knee_link, left_ankle_link]

@@ -7,10 +7,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [root]
+  position: [lfemur, rfemur]   # the hip centre
   left: [[lfemur, rfemur]]
   up: [root, thorax]
-  offset: [0, 0, 0]
+  offset: [-0.029, 0, 0.040]   # BRUCE's base origin from its hip centre (root frame)
 scale:
   source: [lfemur, ltibia, lfoot]
   robot: [hip_pitch_link_l, knee_pitch_link_l, ankle_pitch_link_l]

@@ -8,10 +8,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [root]
+  position: [lfemur, rfemur]   # the hip centre
   left: [[lfemur, rfemur]]
   up: [root, thorax]
-  offset: [0, 0, 0.08]   # H1's pelvis origin sits above the hip joints
+  offset: [-0.039, 0, 0.174]   # H1's pelvis origin from its hip centre (root frame)
 scale:
   source: [lfemur, ltibia, lfoot]
   robot: [left_hip_pitch_link, left_knee_link, left_ankle_link]

@@ -7,10 +7,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [Hips]
+  position: [LeftHip, RightHip]   # the hip centre
   left: [[LeftHip, RightHip]]
   up: [Hips, Chest2]
-  offset: [0, 0, 0]
+  offset: [-0.029, 0, 0.040]   # BRUCE's base origin from its hip centre (root frame)
 scale:
   source: [LeftHip, LeftKnee, LeftAnkle]
   robot: [hip_pitch_link_l, knee_pitch_link_l, ankle_pitch_link_l]

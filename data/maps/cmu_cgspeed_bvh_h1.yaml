@@ -8,10 +8,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [Hips]
+  position: [LeftHip, RightHip]   # the hip centre
   left: [[LeftHip, RightHip]]
   up: [Hips, Chest2]
-  offset: [0, 0, 0.08]   # H1's pelvis origin sits above the hip joints
+  offset: [-0.039, 0, 0.174]   # H1's pelvis origin from its hip centre (root frame)
 scale:
   source: [LeftHip, LeftKnee, LeftAnkle]
   robot: [left_hip_pitch_link, left_knee_link, left_ankle_link]

@@ -8,10 +8,10 @@ source:
   up_axis: '+y'
   forward_axis: '+z'
 root:
-  position: [Hips]
+  position: [LeftUpLeg, RightUpLeg]   # the hip centre
   left: [[LeftUpLeg, RightUpLeg]]
   up: [Hips, Spine1]
-  offset: [0, 0, 0.08]   # H1's pelvis origin sits above the hip joints
+  offset: [-0.039, 0, 0.174]   # H1's pelvis origin from its hip centre (root frame)
 scale:
   source: [LeftUpLeg, LeftLeg, LeftFoot]
   robot: [left_hip_pitch_link, left_knee_link, left_ankle_link]

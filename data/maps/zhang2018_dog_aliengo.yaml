@@ -12,9 +12,9 @@ root:
   left: [[LeftUpLeg, RightUpLeg], [LeftArm, RightArm]]
   forward: [Hips, Neck]
   offset: [0, 0, 0]
-scale:
-  source: [LeftUpLeg, LeftArm]
-  robot: [RL_hip, FL_hip]
+# Peng et al. use 0.825 for Laikago, whose legs (0.25 m + 0.25 m) match AlienGo's; the body-length
+# ratio (1.07) would leave the legs straight and the trunk 12 cm too high.
+scale: 0.825
 legs:
   - {toe_link: FR_foot, hip_link: FR_thigh, source_toe: EndSite_RightHand, source_hip: RightArm}
   - {toe_link: FL_foot, hip_link: FL_thigh, source_toe: EndSite_LeftHand, source_hip: LeftArm}

@@ -180,7 +180,7 @@ void Run(const Options& options) {
     InspectNpz(options);
   } else if (ext == ".urdf" || ext == ".yaml" || ext == ".yml") {
     InspectRobot(options);
-  } else if (ext == ".bvh" || ext == ".fbx" || ext == ".amc") {
+  } else if (ext == ".bvh" || ext == ".fbx" || ext == ".amc" || ext == ".txt") {
     InspectMocap(options);
   } else {
     throw core::UsageError("cannot inspect '" + options.path + "': unknown extension '" + ext + "'",

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "mocap/asf_amc.h"
 #include "mocap/assimp_import.h"
+#include "mocap/keypoint_text.h"
 
 namespace csi::mocap {
 namespace fs = std::filesystem;
@@ -56,8 +57,11 @@ Clip LoadMocap(const std::string& path, const ImportOptions& options) {
                              "pass the skeleton with --asf SUBJECT.asf");
     }
     clip = ImportAsfAmc(asf, path, options.amc_fps);
+  } else if (ext == ".txt") {
+    clip = ImportKeypointText(path, options.amc_fps);
   } else {
-    throw core::UsageError("unsupported mocap file '" + path + "'", "csi reads .bvh, .fbx and .asf/.amc");
+    throw core::UsageError("unsupported mocap file '" + path + "'",
+                           "csi reads .bvh, .fbx, .asf/.amc and motion_imitation keypoint .txt files");
   }
   double units = options.units_m > 0 ? options.units_m : default_units;
   Eigen::Matrix3d world_from_file = FileToWorld(options.up_axis, options.forward_axis);

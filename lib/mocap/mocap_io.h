@@ -15,10 +15,10 @@ struct ImportOptions {
   std::string up_axis = "+y";
   std::string forward_axis = "+z";
   std::string asf_path;  // ASF of an AMC file; empty: SUBJECT.asf beside SUBJECT_TRIAL.amc
-  double amc_fps = 120.0;
+  double amc_fps = 120.0;  // rate of files that carry none (AMC, keypoint .txt)
 };
 
-// .bvh and .fbx through assimp, .amc with its .asf. Throws InputError (missing), FormatError
+// .bvh and .fbx through assimp, .amc with its .asf, motion_imitation keypoint .txt. Throws InputError (missing), FormatError
 // (malformed), UsageError (bad axes). Every joint position is finite or FormatError.
 Clip LoadMocap(const std::string& path, const ImportOptions& options);
 

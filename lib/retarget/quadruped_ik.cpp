@@ -80,12 +80,7 @@ RobotMotion SolveQuadrupedIk(const robot::Robot& robot, const SkeletonMap& map, 
     shift = std::min(shift, foot[foot.size() / 10]);
   }
   for (auto& root : motion.world_from_root) root.translation().z() -= shift;
-  // A toe still below the ground lifts the whole body for that frame (no penetration).
-  heights = SoleHeights(robot, motion, soles);
-  for (int t = 0; t < motion.num_frames(); ++t) {
-    double lowest = *std::min_element(heights[t].begin(), heights[t].end());
-    if (lowest < 0) motion.world_from_root[t].translation().z() -= lowest;
-  }
+  LiftAboveGround(robot, soles, &motion);
   double sum = 0.0;
   for (double e : errors) sum += e;
   quality->keypoint_error_mean_m = errors.empty() ? 0.0 : sum / errors.size();

@@ -1,5 +1,6 @@
 #include "retarget/robot_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -112,6 +113,14 @@ std::vector<std::vector<bool>> FootContacts(const robot::Robot& robot, const Rob
     }
   }
   return contacts;
+}
+
+void LiftAboveGround(const robot::Robot& robot, const std::vector<SolePoint>& soles, RobotMotion* motion) {
+  auto heights = SoleHeights(robot, *motion, soles);
+  for (int t = 0; t < motion->num_frames(); ++t) {
+    double lowest = *std::min_element(heights[t].begin(), heights[t].end());
+    if (lowest < 0) motion->world_from_root[t].translation().z() -= lowest;
+  }
 }
 
 nlohmann::json Quality::ToJson() const {

@@ -35,6 +35,10 @@ std::vector<SolePoint> FootSolePoints(const robot::Robot& robot);
 std::vector<std::vector<double>> SoleHeights(const robot::Robot& robot, const RobotMotion& motion,
                                              const std::vector<SolePoint>& soles);
 
+// Raises the root of every frame whose lowest sole point is below z = 0 by that depth, so no
+// frame penetrates the ground (the last step of both retargeting methods).
+void LiftAboveGround(const robot::Robot& robot, const std::vector<SolePoint>& soles, RobotMotion* motion);
+
 struct Quality {
   double keypoint_error_mean_m = 0.0;
   double keypoint_error_max_m = 0.0;

@@ -30,23 +30,29 @@ class SpacetimeIk {
       : robot_(robot), model_(robot.model), keypoints_(keypoints), targets_(targets), soles_(soles), options_(options),
         frames_(targets.num_frames()), nq_(model_.nq()), nv_(6 + nq_), fps_(fps), default_q_(robot.DefaultPose()) {
     const int n = frames_ * nv_;
-    // Lower-triangular CSC pattern: column c of frame t holds rows c .. end of frame t + 2.
+    // Upper-triangular CSC pattern (what CHOLMOD factorises without a transpose): column c of
+    // frame t holds the rows from the start of frame t - 2 down to the diagonal.
     hessian_.resize(n, n);
     std::vector<int> outer(n + 1, 0);
-    for (int c = 0; c < n; ++c) outer[c + 1] = outer[c] + (std::min(n, (c / nv_ + 3) * nv_) - c);
+    for (int c = 0; c < n; ++c) outer[c + 1] = outer[c] + (c - FirstRow(c) + 1);
     hessian_.resizeNonZeros(outer[n]);
     std::copy(outer.begin(), outer.end(), hessian_.outerIndexPtr());
     for (int c = 0; c < n; ++c)
-      for (int k = outer[c]; k < outer[c + 1]; ++k) hessian_.innerIndexPtr()[k] = c + (k - outer[c]);
+      for (int k = outer[c]; k < outer[c + 1]; ++k) hessian_.innerIndexPtr()[k] = FirstRow(c) + (k - outer[c]);
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + outer[n], 1.0);
     // Simplicial: the supernodal factorisation's OpenMP/BLAS threading costs more than it
     // saves on a band this narrow (measured: 139 vs 278 frames/s for H1 on this machine).
+    // The matrix is already banded in frame order: any fill-reducing permutation only adds work.
+    solver_.cholmod().nmethods = 1;
+    solver_.cholmod().method[0].ordering = CHOLMOD_NATURAL;
+    solver_.cholmod().postorder = 0;
     solver_.analyzePattern(hessian_);
     blocks_.assign(static_cast<size_t>(frames_) * 3, Eigen::MatrixXd::Zero(nv_, nv_));
     gradient_.resize(n);
   }
 
   void set_contacts(const std::vector<std::vector<bool>>* contacts) { contacts_ = contacts; }
+  void Initialize(RobotMotion& motion, int iterations) const { InitializePerFrame(motion, iterations); }
 
   void Solve(RobotMotion& motion, int iterations) {
     double lambda = 1e-3;
@@ -72,7 +78,7 @@ class SpacetimeIk {
           cost = trial_cost;
           lambda = std::max(lambda / 3, 1e-7);
           accepted = true;
-          if (relative < 1e-5) return;
+          if (relative < 1e-4) return;
         } else {
           std::swap(blocks_, spare_blocks_);
           std::swap(gradient_, spare_gradient_);
@@ -85,11 +91,83 @@ class SpacetimeIk {
 
  private:
   Eigen::MatrixXd& Block(int t, int k) { return blocks_[static_cast<size_t>(t) * 3 + k]; }
+  int FirstRow(int column) const { return std::max(0, (column / nv_ - 2) * nv_); }
 
-  // Adds J^T J and J^T r of a residual touching frame t only.
-  void AddLocal(int t, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& residual) {
-    Block(t, 0).noalias() += jacobian.transpose() * jacobian;
-    gradient_.segment(t * nv_, nv_).noalias() += jacobian.transpose() * residual;
+  // Residuals that touch frame t alone (keypoints, root, posture, limits, ground, contact
+  // height): adds J^T J to h and J^T r to g, returns their cost. `data` holds the frame's FK.
+  double LocalTerms(int t, const Eigen::Isometry3d& root, const Eigen::VectorXd& q, const robot::RobotData& data,
+                    Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> g) const {
+    double cost = 0.0;
+    for (size_t k = 0; k < keypoints_.size(); ++k) {
+      const KeypointRef& kp = keypoints_[k];
+      double w = options_.keypoint * kp.weight;
+      Eigen::Vector3d p = data.world_from_link[kp.link] * kp.offset;
+      Eigen::VectorXd r = w * (p - targets_.keypoints[t][k]);
+      Eigen::MatrixXd j = w * robot::FrameJacobian(model_, data, kp.link, kp.offset).topRows(3);
+      h.noalias() += j.transpose() * j;
+      g.noalias() += j.transpose() * r;
+      cost += r.squaredNorm();
+    }
+    {
+      double w = options_.root_rotation;
+      Eigen::Vector3d r = w * LogRotation(root.linear() * targets_.root[t].linear().transpose());
+      h.block<3, 3>(3, 3).diagonal().array() += w * w;
+      g.segment<3>(3) += w * r;
+      cost += r.squaredNorm();
+      w = options_.root_position;
+      Eigen::Vector3d rp = w * (root.translation() - targets_.root[t].translation());
+      h.block<3, 3>(0, 0).diagonal().array() += w * w;
+      g.segment<3>(0) += w * rp;
+      cost += rp.squaredNorm();
+    }
+    for (int i = 0; i < nq_; ++i) {
+      double w = options_.posture;
+      double r = w * (q[i] - default_q_[i]);
+      const auto& limits = model_.actuated_joint(i).limits;
+      double wl = options_.joint_limit, rl = 0.0;
+      if (limits.has_position_limits && q[i] > limits.upper) rl = wl * (q[i] - limits.upper);
+      if (limits.has_position_limits && q[i] < limits.lower) rl = wl * (q[i] - limits.lower);
+      int c = 6 + i;
+      h(c, c) += w * w + (rl != 0.0 ? wl * wl : 0.0);
+      g[c] += w * r + wl * rl;
+      cost += r * r + rl * rl;
+    }
+    for (const SolePoint& sole : soles_) {
+      Eigen::Vector3d p = data.world_from_link[sole.link] * sole.point_in_link;
+      double height = p.z() - sole.radius;
+      bool in_contact = contacts_ && (*contacts_)[t][sole.foot];
+      double w = in_contact ? options_.contact : (height < 0 ? options_.ground : 0.0);
+      if (w == 0.0) continue;
+      if (height < 0 && in_contact) w = std::max(w, options_.ground);
+      Eigen::MatrixXd j = w * robot::FrameJacobian(model_, data, sole.link, sole.point_in_link).row(2);
+      Eigen::VectorXd r(1);
+      r[0] = w * height;
+      h.noalias() += j.transpose() * j;
+      g.noalias() += j.transpose() * r;
+      cost += r.squaredNorm();
+    }
+    return cost;
+  }
+
+  // A start for the spacetime problem: each frame solved alone by damped Gauss-Newton, warm
+  // started from the previous frame (a few dense nv x nv solves per frame).
+  void InitializePerFrame(RobotMotion& motion, int iterations) const {
+    robot::RobotData data(model_);
+    Eigen::MatrixXd h(nv_, nv_);
+    Eigen::VectorXd g(nv_);
+    for (int t = 0; t < frames_; ++t) {
+      if (t > 0) motion.q[t] = motion.q[t - 1];
+      for (int it = 0; it < iterations; ++it) {
+        robot::ForwardKinematics(model_, data, motion.world_from_root[t], motion.q[t]);
+        h.setZero();
+        g.setZero();
+        LocalTerms(t, motion.world_from_root[t], motion.q[t], data, h, g);
+        h.diagonal().array() += 1e-3 * h.diagonal().array() + 1e-6;
+        Eigen::VectorXd d = -h.ldlt().solve(g);
+        if (!d.allFinite()) break;
+        ApplyFrame(motion, t, d);
+      }
+    }
   }
 
   // Residuals of the whole clip at `motion`: fills blocks_ and gradient_, returns the cost.
@@ -107,52 +185,7 @@ class SpacetimeIk {
       const Eigen::Isometry3d& root = motion.world_from_root[t];
       const Eigen::VectorXd& q = motion.q[t];
       robot::ForwardKinematics(model_, data, root, q);
-      for (size_t k = 0; k < keypoints_.size(); ++k) {
-        const KeypointRef& kp = keypoints_[k];
-        double w = options_.keypoint * kp.weight;
-        Eigen::Vector3d p = data.world_from_link[kp.link] * kp.offset;
-        Eigen::VectorXd r = w * (p - targets_.keypoints[t][k]);
-        Eigen::MatrixXd j = w * robot::FrameJacobian(model_, data, kp.link, kp.offset).topRows(3);
-        AddLocal(t, j, r);
-        cost += r.squaredNorm();
-      }
-      {
-        double w = options_.root_rotation;
-        Eigen::Vector3d r = w * LogRotation(root.linear() * targets_.root[t].linear().transpose());
-        Block(t, 0).block<3, 3>(3, 3).diagonal().array() += w * w;
-        gradient_.segment<3>(t * nv_ + 3) += w * r;
-        cost += r.squaredNorm();
-        w = options_.root_position;
-        Eigen::Vector3d rp = w * (root.translation() - targets_.root[t].translation());
-        Block(t, 0).block<3, 3>(0, 0).diagonal().array() += w * w;
-        gradient_.segment<3>(t * nv_) += w * rp;
-        cost += rp.squaredNorm();
-      }
-      for (int i = 0; i < nq_; ++i) {
-        double w = options_.posture;
-        double r = w * (q[i] - default_q_[i]);
-        const auto& limits = model_.actuated_joint(i).limits;
-        double wl = options_.joint_limit, rl = 0.0;
-        if (limits.has_position_limits && q[i] > limits.upper) rl = wl * (q[i] - limits.upper);
-        if (limits.has_position_limits && q[i] < limits.lower) rl = wl * (q[i] - limits.lower);
-        int c = 6 + i;
-        Block(t, 0)(c, c) += w * w + (rl != 0.0 ? wl * wl : 0.0);
-        gradient_[t * nv_ + c] += w * r + wl * rl;
-        cost += r * r + rl * rl;
-      }
-      for (const SolePoint& sole : soles_) {
-        Eigen::Vector3d p = data.world_from_link[sole.link] * sole.point_in_link;
-        double h = p.z() - sole.radius;
-        bool in_contact = contacts_ && (*contacts_)[t][sole.foot];
-        double w = in_contact ? options_.contact : (h < 0 ? options_.ground : 0.0);
-        if (w == 0.0) continue;
-        if (h < 0 && in_contact) w = std::max(w, options_.ground);
-        Eigen::MatrixXd j = w * robot::FrameJacobian(model_, data, sole.link, sole.point_in_link).row(2);
-        Eigen::VectorXd r(1);
-        r[0] = w * h;
-        AddLocal(t, j, r);
-        cost += r.squaredNorm();
-      }
+      cost += LocalTerms(t, root, q, data, Block(t, 0), gradient_.segment(static_cast<Eigen::Index>(t) * nv_, nv_));
       if (contacts_) {
         for (size_t f = 0; f < robot_.config.feet.size(); ++f) {
           const auto& ee = robot_.config.end_effectors[robot_.EndEffectorIndex(robot_.config.feet[f])];
@@ -201,13 +234,14 @@ class SpacetimeIk {
     const int n = frames_ * nv_;
     for (int c = 0; c < n; ++c) {
       int t = c / nv_, i = c % nv_;
+      const int first = FirstRow(c);
       for (int k = outer[c]; k < outer[c + 1]; ++k) {
-        int row = c + (k - outer[c]);
+        int row = first + (k - outer[c]);
         int s = row / nv_, j = row % nv_;
-        // Lower entry (row, col) = H(frame s coord j, frame t coord i) = upper block (t, s - t)(i, j).
-        values[k] = blocks_[static_cast<size_t>(t) * 3 + (s - t)](i, j);
+        // Upper entry (row, col), s <= t: H(frame s coord j, frame t coord i) = block (s, t - s)(j, i).
+        values[k] = blocks_[static_cast<size_t>(s) * 3 + (t - s)](j, i);
       }
-      values[outer[c]] += lambda * values[outer[c]] + 1e-9;  // LM damping on the diagonal
+      values[outer[c + 1] - 1] += lambda * values[outer[c + 1] - 1] + 1e-9;  // LM damping on the diagonal
     }
     solver_.factorize(hessian_);
     if (solver_.info() != Eigen::Success) {
@@ -219,18 +253,21 @@ class SpacetimeIk {
     return step;
   }
 
+  // x <- x (+) d for one frame: root translation added, root rotation turned by exp(w) in the
+  // world frame (the Jacobian's convention), joints added.
+  void ApplyFrame(RobotMotion& motion, int t, const Eigen::Ref<const Eigen::VectorXd>& d) const {
+    motion.world_from_root[t].translation() += d.head<3>();
+    Eigen::Vector3d w = d.segment<3>(3);
+    if (w.norm() > 1e-12) {
+      motion.world_from_root[t].linear() =
+          Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * motion.world_from_root[t].linear();
+    }
+    motion.q[t] += d.tail(nq_);
+  }
+
   RobotMotion Apply(const RobotMotion& motion, const Eigen::VectorXd& step) const {
     RobotMotion out = motion;
-    for (int t = 0; t < frames_; ++t) {
-      const auto d = step.segment(static_cast<Eigen::Index>(t) * nv_, nv_);
-      out.world_from_root[t].translation() += d.head<3>();
-      Eigen::Vector3d w = d.segment<3>(3);
-      if (w.norm() > 1e-12) {
-        out.world_from_root[t].linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() *
-                                          out.world_from_root[t].linear();
-      }
-      out.q[t] += d.tail(nq_);
-    }
+    for (int t = 0; t < frames_; ++t) ApplyFrame(out, t, step.segment(static_cast<Eigen::Index>(t) * nv_, nv_));
     return out;
   }
 
@@ -249,7 +286,7 @@ class SpacetimeIk {
   std::vector<Eigen::MatrixXd> spare_blocks_;
   Eigen::VectorXd spare_gradient_;
   Eigen::SparseMatrix<double> hessian_;
-  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Upper> solver_;
 };
 
 double Percentile(std::vector<double> values, double fraction) {
@@ -273,8 +310,10 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
     motion.world_from_root.push_back(targets.root[t]);
     motion.q.push_back(robot.DefaultPose());
   }
+  // The free pass only has to find the ground and the contacts: half the iterations do.
   SpacetimeIk ik(robot, keypoints, targets, soles, fps, options);
-  ik.Solve(motion, options.iterations);
+  ik.Initialize(motion, 6);
+  ik.Solve(motion, std::max(1, options.iterations / 2));
 
   // The robot's feet define the ground: shift everything so the lower part of each foot's
   // trajectory (its stance) sits at z = 0, then solve again holding contacts.
@@ -303,8 +342,10 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
       if (limits.has_position_limits) q[i] = std::clamp(q[i], limits.lower, limits.upper);
     }
   }
+  LiftAboveGround(robot, soles, &motion);  // removes the last millimetres the penalty left
   robot::RobotData data(robot.model);
   double error_sum = 0.0, error_max = 0.0;
+  int worst_frame = 0, worst_keypoint = 0;
   std::vector<double> per_keypoint(keypoints.size(), 0.0);
   for (int t = 0; t < motion.num_frames(); ++t) {
     if (!motion.q[t].allFinite() || !motion.world_from_root[t].matrix().allFinite()) {
@@ -315,8 +356,16 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
       double e = (data.world_from_link[keypoints[k].link] * keypoints[k].offset - targets.keypoints[t][k]).norm();
       error_sum += e;
       per_keypoint[k] += e / motion.num_frames();
-      error_max = std::max(error_max, e);
+      if (e > error_max) {
+        error_max = e;
+        worst_frame = t;
+        worst_keypoint = static_cast<int>(k);
+      }
     }
+  }
+  if (!keypoints.empty()) {
+    core::LogDebug("largest keypoint error ", error_max * 100, " cm at frame ", worst_frame, ": ",
+                   map.keypoints[worst_keypoint].link, " <- ", map.keypoints[worst_keypoint].source);
   }
   for (size_t k = 0; k < keypoints.size(); ++k) {
     core::LogDebug("keypoint ", map.keypoints[k].link, " <- ", map.keypoints[k].source, ": mean error ",

@@ -10,7 +10,7 @@
 namespace csi::retarget {
 
 struct SpacetimeOptions {
-  int iterations = 12;          // LM iterations per pass (two passes: free, then with contacts)
+  int iterations = 12;          // LM iterations with contacts; the free pass before it gets half
   double keypoint = 1.0;        // weight per metre of keypoint error (times the map's weight)
   double root_rotation = 0.5;   // per radian of root orientation error
   double root_position = 0.2;   // per metre of root position error

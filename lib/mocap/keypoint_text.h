@@ -1,0 +1,15 @@
+// Keypoint position files of motion_imitation (Peng et al. 2020): one frame per line, x y z of
+// every keypoint, comma separated. Read as a clip of point joints `kp0`, `kp1`, ... under a
+// fixed `origin`, so the same targets and maps apply as for skeletal mocap.
+#pragma once
+
+#include <string>
+
+#include "mocap/clip.h"
+
+namespace csi::mocap {
+
+// Throws InputError (missing) or FormatError (ragged or non-numeric lines, with the line).
+Clip ImportKeypointText(const std::string& path, double fps);
+
+}  // namespace csi::mocap
