@@ -34,3 +34,9 @@ csi_test(robot vendor SOURCES robot/vendor_urdf_test.cpp LIBS csi_robot tinyxml 
 # Shell tests of each tool: success and every documented failure exit code.
 add_test(NAME tools/csi-inspect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_inspect_test.sh
   $<TARGET_FILE:csi-inspect> ${PROJECT_SOURCE_DIR})
+
+csi_test(mocap mocap SOURCES mocap/mocap_test.cpp LIBS csi_mocap)
+csi_test(retarget retarget SOURCES retarget/retarget_test.cpp LIBS csi_retarget)
+csi_test(retarget shared SOURCES retarget/shared_data_test.cpp LIBS csi_retarget LABELS shared-data)
+add_test(NAME tools/csi-retarget COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_retarget_test.sh
+  $<TARGET_FILE:csi-retarget> ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "core/log.h"
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
+#include "retarget/interop.h"
 #include "retarget/quadruped_ik.h"
 #include "retarget/skeleton_map.h"
 #include "retarget/targets.h"
@@ -24,6 +25,8 @@ void Options::Register(CLI::App& app) {
   app.add_option("--start", start_s, "crop start, seconds");
   app.add_option("--end", end_s, "crop end, seconds (negative: the clip's end)");
   app.add_option("--iterations", iterations, "spacetime Levenberg-Marquardt iterations per pass");
+  app.add_option("--amp_json", amp_json, "also write the motion as AMP_for_hardware JSON");
+  app.add_option("--motion_imitation_json", motion_imitation_json, "also write the motion as motion_imitation JSON");
 }
 
 void Options::Check() const {
@@ -92,6 +95,14 @@ void Run(const Options& options) {
   artifact.AddInput(robot.config.urdf);
   formats::WriteArtifact(options.output, artifact);
   std::printf("%s\n", options.output.c_str());
+  if (!options.amp_json.empty()) {
+    WriteFramesJson(options.amp_json, robot, artifact, FramesLayout::kAmpForHardware);
+    std::printf("%s\n", options.amp_json.c_str());
+  }
+  if (!options.motion_imitation_json.empty()) {
+    WriteFramesJson(options.motion_imitation_json, robot, artifact, FramesLayout::kMotionImitation);
+    std::printf("%s\n", options.motion_imitation_json.c_str());
+  }
 }
 
 }  // namespace csi::retarget

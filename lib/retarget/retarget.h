@@ -21,6 +21,8 @@ struct Options {
   double start_s = 0.0;                    // crop start, s
   double end_s = -1.0;                     // crop end, s (negative: to the end)
   int iterations = 12;                     // spacetime LM iterations per pass
+  std::string amp_json;                    // also write AMP_for_hardware's JSON (61 values a frame)
+  std::string motion_imitation_json;       // also write motion_imitation's JSON (19 values a frame)
 
   void Register(CLI::App& app);
   void Check() const;
