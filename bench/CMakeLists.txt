@@ -1,1 +1,8 @@
+# Benchmark programs: they print figures and ratios; speed targets live here, not in tests.
+function(csi_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()
 
+csi_bench(retarget_bench csi_retarget)

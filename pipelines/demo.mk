@@ -1,16 +1,21 @@
-# The demo pipeline on shipped data. It grows with each stage; today: validate and describe
-# every shipped robot (csi-inspect). Outputs go to $(OUT)/demo/.
+# The demo pipeline on shipped data. It grows with each stage; today:
+#   1. validate and describe every shipped robot          -> $(OUT)/demo/robots/<robot>.txt
+#   2. retarget the demo clips onto the humanoids          -> $(OUT)/demo/motions/<robot>/<clip>.npz
+# Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
+# leaves no output and Make stops with that stage's exit code.
 DEMO_ROBOTS := h1 bruce aliengo
+DEMO_HUMANOIDS := h1 bruce
+DEMO_CLIPS := walk march wave stand turn
 DEMO_DIR := $(OUT)/demo
+DEMO_MOTIONS := $(foreach r,$(DEMO_HUMANOIDS),$(foreach c,$(DEMO_CLIPS),$(DEMO_DIR)/motions/$(r)/$(c).npz))
 
 demo: build
 	$(MAKE) --no-print-directory demo-artifacts
-	@echo "demo: robot summaries in $(DEMO_DIR)/robots/"
+	@echo "demo: robot summaries in $(DEMO_DIR)/robots/, retargeted motions in $(DEMO_DIR)/motions/"
 
 .PHONY: demo-artifacts
-demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt)
+demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS)
 
-# Written to a temporary file and renamed, so a failed stage leaves no output behind.
 define demo_robot_rule
 $(DEMO_DIR)/robots/$(1).txt: data/robots/$(1)/$(1).urdf data/robots/$(1)/$(1).yaml $(BIN)/csi-inspect
 	@mkdir -p $$(@D)
@@ -18,3 +23,10 @@ $(DEMO_DIR)/robots/$(1).txt: data/robots/$(1)/$(1).urdf data/robots/$(1)/$(1).ya
 	mv $$@.tmp $$@
 endef
 $(foreach robot,$(DEMO_ROBOTS),$(eval $(call demo_robot_rule,$(robot))))
+
+define demo_motion_rule
+$(DEMO_DIR)/motions/$(1)/$(2).npz: data/mocap/demo/$(2).bvh data/maps/cmu_cgspeed_bvh_$(1).yaml data/robots/$(1)/$(1).yaml $(BIN)/csi-retarget
+	@mkdir -p $$(@D)
+	$(BIN)/csi-retarget data/mocap/demo/$(2).bvh --robot data/robots/$(1)/$(1).yaml --map data/maps/cmu_cgspeed_bvh_$(1).yaml -o $$@ --log_level warning
+endef
+$(foreach robot,$(DEMO_HUMANOIDS),$(foreach clip,$(DEMO_CLIPS),$(eval $(call demo_motion_rule,$(robot),$(clip)))))

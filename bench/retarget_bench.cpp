@@ -1,0 +1,46 @@
+// Retargeting throughput per core: frames/s of the spacetime IK (H1, BRUCE) and of the
+// quadruped IK (AlienGo) on the shipped demo clips, one thread. Goal: >= 1000 frames/s for H1.
+#include <chrono>
+#include <cstdio>
+
+#include "mocap/mocap_io.h"
+#include "retarget/quadruped_ik.h"
+#include "retarget/spacetime_ik.h"
+#include "retarget/targets.h"
+
+using namespace csi;
+
+namespace {
+
+double Seconds(const std::function<void()>& f) {
+  auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string root = argc > 1 ? argv[1] : ".";
+  std::printf("%-8s %-6s %8s %10s %12s %10s\n", "robot", "clip", "frames", "seconds", "frames/s", "goal");
+  for (const char* robot_name : {"h1", "bruce"}) {
+    robot::Robot robot = robot::LoadRobot(root + "/data/robots/" + robot_name + "/" + robot_name + ".yaml", {}, false);
+    retarget::SkeletonMap map =
+        retarget::LoadSkeletonMap(root + "/data/maps/cmu_cgspeed_bvh_" + robot_name + ".yaml");
+    int total_frames = 0;
+    double total_seconds = 0;
+    for (const char* clip_name : {"walk", "march", "wave", "stand", "turn"}) {
+      mocap::Clip clip = mocap::Resample(mocap::LoadMocap(root + "/data/mocap/demo/" + clip_name + ".bvh", map.import), 50);
+      retarget::Targets targets = retarget::ComputeTargets(clip, robot, map);
+      retarget::Quality quality;
+      double s = Seconds([&] { retarget::SolveSpacetimeIk(robot, map, targets, 50, retarget::SpacetimeOptions(), &quality); });
+      std::printf("%-8s %-6s %8d %10.3f %12.0f\n", robot_name, clip_name, targets.num_frames(), s, targets.num_frames() / s);
+      total_frames += targets.num_frames();
+      total_seconds += s;
+    }
+    double rate = total_frames / total_seconds;
+    std::printf("%-8s %-6s %8d %10.3f %12.0f %10s\n", robot_name, "all", total_frames, total_seconds, rate,
+                std::string(robot_name) == "h1" ? (rate >= 1000 ? ">=1000 met" : ">=1000 NOT met") : "-");
+  }
+  return 0;
+}
