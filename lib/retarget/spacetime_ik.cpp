@@ -98,16 +98,21 @@ class SpacetimeIk {
   double LocalTerms(int t, const Eigen::Isometry3d& root, const Eigen::VectorXd& q, const robot::RobotData& data,
                     Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> g) const {
     double cost = 0.0;
+    // All keypoint rows stacked, so J^T J is one product instead of one per keypoint.
+    const int rows = 3 * static_cast<int>(keypoints_.size());
+    Eigen::MatrixXd j(rows, nv_);
+    Eigen::VectorXd r(rows);
     for (size_t k = 0; k < keypoints_.size(); ++k) {
       const KeypointRef& kp = keypoints_[k];
       double w = options_.keypoint * kp.weight;
       Eigen::Vector3d p = data.world_from_link[kp.link] * kp.offset;
-      Eigen::VectorXd r = w * (p - targets_.keypoints[t][k]);
-      Eigen::MatrixXd j = w * robot::FrameJacobian(model_, data, kp.link, kp.offset).topRows(3);
-      h.noalias() += j.transpose() * j;
-      g.noalias() += j.transpose() * r;
-      cost += r.squaredNorm();
+      r.segment<3>(3 * k) = w * (p - targets_.keypoints[t][k]);
+      j.middleRows<3>(3 * k) = w * robot::FrameJacobian(model_, data, kp.link, kp.offset).topRows(3);
     }
+    h.selfadjointView<Eigen::Upper>().rankUpdate(j.transpose());
+    h.triangularView<Eigen::StrictlyLower>() = h.transpose();
+    g.noalias() += j.transpose() * r;
+    cost += r.squaredNorm();
     {
       double w = options_.root_rotation;
       Eigen::Vector3d r = w * LogRotation(root.linear() * targets_.root[t].linear().transpose());
