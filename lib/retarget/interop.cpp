@@ -38,6 +38,28 @@ FramesJson ReadFramesJson(const std::string& path) {
   return out;
 }
 
+RobotMotion MotionFromFramesJson(const robot::Robot& robot, const FramesJson& frames, const std::string& path) {
+  const int nq = robot.model.nq();
+  if (frames.frames.cols() < 7 + nq) {
+    throw core::FormatError(path + ": " + std::to_string(frames.frames.cols()) + " values a frame, robot '" +
+                                robot.config.name + "' needs at least " + std::to_string(7 + nq),
+                            "root position 3, root quaternion x y z w 4, then one angle per actuated joint");
+  }
+  RobotMotion motion;
+  motion.fps = 1.0 / frames.frame_duration_s;
+  for (Eigen::Index t = 0; t < frames.frames.rows(); ++t) {
+    const auto row = frames.frames.row(t);
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translation() = row.segment<3>(0).transpose();
+    Eigen::Quaterniond quat(row[6], row[3], row[4], row[5]);
+    if (quat.norm() < 1e-6) throw core::FormatError(path + ": frame " + std::to_string(t) + " has a zero quaternion");
+    root.linear() = quat.normalized().toRotationMatrix();
+    motion.world_from_root.push_back(root);
+    motion.q.push_back(row.segment(7, nq).transpose());
+  }
+  return motion;
+}
+
 void WriteFramesJson(const std::string& path, const robot::Robot& robot, const formats::Artifact& motion,
                      FramesLayout layout) {
   const auto root_pos = motion.Get("root_pos").Values<double>();

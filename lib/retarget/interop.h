@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/artifact.h"
+#include "retarget/robot_motion.h"
 #include "robot/robot_config.h"
 
 namespace csi::retarget {
@@ -25,6 +26,10 @@ FramesJson ReadFramesJson(const std::string& path);
 //  AMP_for_hardware: those, then foot positions in the root frame 3 nf, root linear and angular
 //  velocity in the root frame 3 + 3, joint velocities nq, foot velocities in the root frame 3 nf.
 enum class FramesLayout { kMotionImitation, kAmpForHardware };
+
+// A motion from either layout (the first 7 + nq values of each frame), in the robot yaml's
+// joint order, at the file's rate. FormatError when frames are too short for the robot.
+RobotMotion MotionFromFramesJson(const robot::Robot& robot, const FramesJson& frames, const std::string& path);
 
 // Writes a motion artifact in one of the layouts (atomically).
 void WriteFramesJson(const std::string& path, const robot::Robot& robot, const formats::Artifact& motion,

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -15,9 +16,12 @@
 namespace csi::retarget {
 
 void Options::Register(CLI::App& app) {
-  app.add_option("input", input, "mocap clip: .bvh, .fbx or .amc")->required();
+  app.add_option("input", input,
+                 "mocap clip (.bvh, .fbx, .amc, keypoint .txt), or a robot motion to import "
+                 "(AMP_for_hardware / motion_imitation .json)")
+      ->required();
   app.add_option("--robot", robot, "robot .yaml (or .urdf with its .yaml beside it)")->required();
-  app.add_option("--map", map, "skeleton map .yaml (data/maps/)")->required();
+  app.add_option("--map", map, "skeleton map .yaml (data/maps/); not needed to import a .json motion");
   app.add_option("-o,--output", output, "motion .npz to write")->required();
   app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
   app.add_option("--asf", asf, "ASF skeleton of an AMC clip (default SUBJECT.asf beside it)");
@@ -41,10 +45,48 @@ void Options::Check() const {
   }
 }
 
+namespace {
+
+// AMP_for_hardware and motion_imitation motions are JSON whatever their extension (.txt).
+bool IsJsonMotion(const std::string& path) {
+  std::ifstream in(path);
+  char c = 0;
+  while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
+  }
+  return c == '{';
+}
+
+// Another framework's robot motion (same robot, yaml joint order) as a motion artifact.
+void ImportMotion(const Options& options, const robot::Robot& robot) {
+  FramesJson frames = ReadFramesJson(options.input);
+  RobotMotion motion = ResampleMotion(MotionFromFramesJson(robot, frames, options.input), options.fps);
+  Quality quality;
+  MeasureQuality(robot, motion, FootSolePoints(robot), &quality);
+  core::LogInfo("imported ", frames.frames.rows(), " frames at ", 1.0 / frames.frame_duration_s, " fps -> ",
+                motion.num_frames(), " at ", options.fps, " fps; foot penetration max ",
+                quality.foot_penetration_max_m * 100, " cm, joint-limit violations ", quality.joint_limit_violations);
+  formats::Artifact artifact = MotionArtifact(robot, motion, quality);
+  artifact.meta()["source"] = options.input;
+  artifact.meta()["map"] = "imported";
+  artifact.AddInput(options.input);
+  artifact.AddInput(robot.config.yaml_path.empty() ? robot.config.urdf : robot.config.yaml_path);
+  formats::WriteArtifact(options.output, artifact);
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace
+
 void Run(const Options& options) {
   options.Check();
   core::LogHeading("loading");
   robot::Robot robot = robot::LoadRobot(options.robot, options.package_paths, false);
+  if (IsJsonMotion(options.input)) {
+    ImportMotion(options, robot);
+    return;
+  }
+  if (options.map.empty()) {
+    throw core::UsageError("--map is required to retarget mocap", "pass a skeleton map from data/maps/");
+  }
   SkeletonMap map = LoadSkeletonMap(options.map);
   mocap::ImportOptions import = map.import;
   import.asf_path = options.asf;

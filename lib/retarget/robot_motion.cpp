@@ -30,6 +30,28 @@ Eigen::Vector3d AngularVelocity(const RobotMotion& m, int t) {
 
 }  // namespace
 
+RobotMotion ResampleMotion(const RobotMotion& motion, double fps) {
+  RobotMotion out;
+  out.fps = fps;
+  if (motion.num_frames() == 0) return out;
+  const double duration = (motion.num_frames() - 1) / motion.fps;
+  const int frames = static_cast<int>(std::floor(duration * fps + 1e-9)) + 1;
+  for (int f = 0; f < frames; ++f) {
+    double source = f * motion.fps / fps;
+    int a = std::min(static_cast<int>(std::floor(source)), motion.num_frames() - 1);
+    int b = std::min(a + 1, motion.num_frames() - 1);
+    double w = source - a;
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translation() = (1 - w) * motion.world_from_root[a].translation() + w * motion.world_from_root[b].translation();
+    root.linear() = Eigen::Quaterniond(motion.world_from_root[a].linear())
+                        .slerp(w, Eigen::Quaterniond(motion.world_from_root[b].linear()))
+                        .toRotationMatrix();
+    out.world_from_root.push_back(root);
+    out.q.push_back((1 - w) * motion.q[a] + w * motion.q[b]);
+  }
+  return out;
+}
+
 std::vector<SolePoint> FootSolePoints(const robot::Robot& robot) {
   const robot::RobotModel& model = robot.model;
   robot::RobotData data(model);

@@ -19,6 +19,9 @@ struct RobotMotion {
   int num_frames() const { return static_cast<int>(q.size()); }
 };
 
+// Resamples to `fps`: joints and root position linearly, root rotation by slerp.
+RobotMotion ResampleMotion(const RobotMotion& motion, double fps);
+
 // A point on a foot that must stay above the ground: the point's height minus `radius`.
 struct SolePoint {
   int link = -1;

@@ -162,6 +162,17 @@ TEST(Interop, AmpForHardwareLayoutRoundTrips) {
     // Feet in the root frame lie below the trunk.
     for (int f = 0; f < 4; ++f) EXPECT_LT(amp.frames(t, 19 + 3 * f + 2), -0.25);
   }
+  // Theirs feed ours: both layouts read back into the same motion.
+  for (const FramesJson* frames : {&amp, &mi}) {
+    RobotMotion imported = MotionFromFramesJson(aliengo, *frames, "x");
+    ASSERT_EQ(imported.num_frames(), motion.num_frames());
+    EXPECT_NEAR(imported.fps, 60, 1e-9);
+    for (int t = 0; t < motion.num_frames(); t += 7) {
+      EXPECT_TRUE(imported.q[t].isApprox(motion.q[t], 1e-12));
+      EXPECT_TRUE(imported.world_from_root[t].isApprox(motion.world_from_root[t], 1e-9));
+    }
+  }
+  EXPECT_THROW(MotionFromFramesJson(Robot("h1"), mi, "x"), core::FormatError);  // 19 values, H1 needs 26
   core::WriteFileAtomically(dir / "bad.txt", "{\"FrameDuration\": 0.02, \"Frames\": [[1, 2], [3]]}");
   EXPECT_THROW(ReadFramesJson(dir / "bad.txt"), core::FormatError);
   core::WriteFileAtomically(dir / "bad2.txt", "not json");

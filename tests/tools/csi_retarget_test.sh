@@ -59,6 +59,14 @@ sed 's/robot: h1/robot: bruce/' "$map" > "$tmp/h1_links_on_bruce.yaml"
 run 4 "map links missing from the robot" "$tmp/a.npz" -- "$tool" "$walk" --robot "$src/data/robots/bruce/bruce.yaml" --map "$tmp/h1_links_on_bruce.yaml" -o "$tmp/a.npz"
 grep -q "lacks" "$tmp/stderr" || fail "the error does not say which link the robot lacks"
 
+# Importing another framework's motion (JSON, any extension) needs no map.
+"$tool" "$walk" --robot "$src/data/robots/bruce/bruce.yaml" --map "$src/data/maps/cmu_cgspeed_bvh_bruce.yaml" \
+  -o "$tmp/bruce.npz" --end 1 --motion_imitation_json "$tmp/bruce_mi.txt" >/dev/null 2>&1 || fail "bruce export"
+run 0 "import a motion_imitation motion" "$tmp/imported.npz" -- "$tool" "$tmp/bruce_mi.txt" --robot "$src/data/robots/bruce/bruce.yaml" -o "$tmp/imported.npz"
+[ -s "$tmp/imported.npz" ] || fail "no imported motion written"
+run 4 "import onto a robot with more joints" "$tmp/a.npz" -- "$tool" "$tmp/bruce_mi.txt" --robot "$robot" -o "$tmp/a.npz"
+run 2 "mocap without a map" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" -o "$tmp/a.npz"
+
 echo "existing" > "$tmp/keep.npz"
 "$tool" "$tmp/truncated.bvh" --robot "$robot" --map "$map" -o "$tmp/keep.npz" 2>/dev/null
 [ "$(cat "$tmp/keep.npz")" = "existing" ] || fail "a failed run overwrote an existing output"
