@@ -5,4 +5,4 @@ function(csi_bench name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
 
-csi_bench(retarget_bench csi_retarget)
+csi_bench(retarget_bench csi_motion)

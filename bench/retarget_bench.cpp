@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "mocap/mocap_io.h"
-#include "retarget/quadruped_ik.h"
-#include "retarget/spacetime_ik.h"
-#include "retarget/targets.h"
+#include "motion/quadruped_ik.h"
+#include "motion/spacetime_ik.h"
+#include "motion/targets.h"
 
 using namespace csi;
 
@@ -25,15 +25,15 @@ int main(int argc, char** argv) {
   std::printf("%-8s %-6s %8s %10s %12s %10s\n", "robot", "clip", "frames", "seconds", "frames/s", "goal");
   for (const char* robot_name : {"h1", "bruce"}) {
     robot::Robot robot = robot::LoadRobot(root + "/data/robots/" + robot_name + "/" + robot_name + ".yaml", {}, false);
-    retarget::SkeletonMap map =
-        retarget::LoadSkeletonMap(root + "/data/maps/cmu_cgspeed_bvh_" + robot_name + ".yaml");
+    motion::SkeletonMap map =
+        motion::LoadSkeletonMap(root + "/data/maps/cmu_cgspeed_bvh_" + robot_name + ".yaml");
     int total_frames = 0;
     double total_seconds = 0;
     for (const char* clip_name : {"walk", "march", "wave", "stand", "turn"}) {
       mocap::Clip clip = mocap::Resample(mocap::LoadMocap(root + "/data/mocap/demo/" + clip_name + ".bvh", map.import), 50);
-      retarget::Targets targets = retarget::ComputeTargets(clip, robot, map);
-      retarget::Quality quality;
-      double s = Seconds([&] { retarget::SolveSpacetimeIk(robot, map, targets, 50, retarget::SpacetimeOptions(), &quality); });
+      motion::Targets targets = motion::ComputeTargets(clip, robot, map);
+      motion::Quality quality;
+      double s = Seconds([&] { motion::SolveSpacetimeIk(robot, map, targets, 50, motion::SpacetimeOptions(), &quality); });
       std::printf("%-8s %-6s %8d %10.3f %12.0f\n", robot_name, clip_name, targets.num_frames(), s, targets.num_frames() / s);
       total_frames += targets.num_frames();
       total_seconds += s;

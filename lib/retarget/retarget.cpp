@@ -8,12 +8,14 @@
 #include "core/log.h"
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
-#include "retarget/interop.h"
-#include "retarget/quadruped_ik.h"
-#include "retarget/skeleton_map.h"
-#include "retarget/targets.h"
+#include "motion/interop.h"
+#include "motion/quadruped_ik.h"
+#include "motion/spacetime_ik.h"
+#include "motion/skeleton_map.h"
+#include "motion/targets.h"
 
 namespace csi::retarget {
+using namespace motion;  // the retargeting algorithms live one layer down
 
 void Options::Register(CLI::App& app) {
   app.add_option("input", input,

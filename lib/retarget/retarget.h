@@ -6,7 +6,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "retarget/spacetime_ik.h"
 
 namespace csi::retarget {
 

@@ -1,11 +1,11 @@
-#include "retarget/robot_motion.h"
+#include "motion/robot_motion.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 Eigen::Vector3d EndEffector(const robot::Robot& robot, const robot::RobotData& data, int ee) {
@@ -256,4 +256,4 @@ formats::Artifact MotionArtifact(const robot::Robot& robot, const RobotMotion& m
   return artifact;
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

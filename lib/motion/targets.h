@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "mocap/clip.h"
-#include "retarget/skeleton_map.h"
+#include "motion/skeleton_map.h"
 #include "robot/robot_config.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 struct Targets {
   double scale = 1.0;           // robot size / source size
@@ -24,4 +24,4 @@ struct Targets {
 // (FormatError naming the first that is not), then computes the targets.
 Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const SkeletonMap& map);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

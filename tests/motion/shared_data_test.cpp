@@ -13,13 +13,13 @@
 #include <cstdio>
 
 #include "mocap/mocap_io.h"
-#include "retarget/interop.h"
-#include "retarget/quadruped_ik.h"
-#include "retarget/spacetime_ik.h"
-#include "retarget/targets.h"
+#include "motion/interop.h"
+#include "motion/quadruped_ik.h"
+#include "motion/spacetime_ik.h"
+#include "motion/targets.h"
 #include "test_util.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 struct Case {
@@ -221,4 +221,4 @@ TEST(RetargetSharedData, DogPaceMatchesAmpForHardware) {
 }
 
 }  // namespace
-}  // namespace csi::retarget
+}  // namespace csi::motion

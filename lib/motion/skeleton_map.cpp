@@ -1,4 +1,4 @@
-#include "retarget/skeleton_map.h"
+#include "motion/skeleton_map.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 [[noreturn]] void Bad(const std::string& path, const std::string& what) {
@@ -154,4 +154,4 @@ SkeletonMap LoadSkeletonMap(const std::string& path) {
   return map;
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

@@ -1,4 +1,4 @@
-#include "retarget/spacetime_ik.h"
+#include "motion/spacetime_ik.h"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
@@ -9,7 +9,7 @@
 #include "core/interrupt.h"
 #include "core/log.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 Eigen::Vector3d LogRotation(const Eigen::Matrix3d& r) {
@@ -382,4 +382,4 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
   return motion;
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

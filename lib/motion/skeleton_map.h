@@ -7,7 +7,7 @@
 
 #include "mocap/mocap_io.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 // A robot point (link + offset) that follows a source joint. Without a parent the point rides
 // on the root target where it sits in the robot's default pose (hips, shoulders); with one
@@ -55,4 +55,4 @@ struct SkeletonMap {
 // Parses a map; FormatError (exit 4) naming the key on anything malformed.
 SkeletonMap LoadSkeletonMap(const std::string& path);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

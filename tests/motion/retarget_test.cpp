@@ -8,13 +8,13 @@
 #include "core/error.h"
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
-#include "retarget/interop.h"
-#include "retarget/quadruped_ik.h"
-#include "retarget/spacetime_ik.h"
-#include "retarget/targets.h"
+#include "motion/interop.h"
+#include "motion/quadruped_ik.h"
+#include "motion/spacetime_ik.h"
+#include "motion/targets.h"
 #include "test_util.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 robot::Robot Robot(const std::string& name) {
@@ -180,4 +180,4 @@ TEST(Interop, AmpForHardwareLayoutRoundTrips) {
 }
 
 }  // namespace
-}  // namespace csi::retarget
+}  // namespace csi::motion

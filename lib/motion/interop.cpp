@@ -1,4 +1,4 @@
-#include "retarget/interop.h"
+#include "motion/interop.h"
 
 #include <nlohmann/json.hpp>
 
@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "robot/kinematics.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 FramesJson ReadFramesJson(const std::string& path) {
   nlohmann::json json;
@@ -122,4 +122,4 @@ void WriteFramesJson(const std::string& path, const robot::Robot& robot, const f
   core::WriteFileAtomically(path, out.dump(1));
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

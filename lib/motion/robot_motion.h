@@ -10,7 +10,7 @@
 #include "robot/kinematics.h"
 #include "robot/robot_config.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 struct RobotMotion {
   double fps = 0.0;
@@ -67,4 +67,4 @@ void MeasureQuality(const robot::Robot& robot, const RobotMotion& motion, const 
 // positions and contacts; meta gets robot, joint/ee/foot names, fps and the quality report.
 formats::Artifact MotionArtifact(const robot::Robot& robot, const RobotMotion& motion, const Quality& quality);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

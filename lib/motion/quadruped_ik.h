@@ -3,11 +3,11 @@
 // small inverse-kinematics problem per leg and frame, then a height offset to the ground.
 #pragma once
 
-#include "retarget/robot_motion.h"
-#include "retarget/skeleton_map.h"
-#include "retarget/targets.h"
+#include "motion/robot_motion.h"
+#include "motion/skeleton_map.h"
+#include "motion/targets.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 struct QuadrupedOptions {
   int iterations = 30;     // damped least-squares iterations per leg and frame
@@ -17,4 +17,4 @@ struct QuadrupedOptions {
 RobotMotion SolveQuadrupedIk(const robot::Robot& robot, const SkeletonMap& map, const Targets& targets, double fps,
                              const QuadrupedOptions& options, Quality* quality);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

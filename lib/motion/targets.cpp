@@ -1,11 +1,11 @@
-#include "retarget/targets.h"
+#include "motion/targets.h"
 
 #include <algorithm>
 
 #include "core/error.h"
 #include "robot/kinematics.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 namespace {
 
 int SourceJoint(const mocap::Clip& clip, const std::string& name, const SkeletonMap& map) {
@@ -166,4 +166,4 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
   return targets;
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

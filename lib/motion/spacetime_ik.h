@@ -3,11 +3,11 @@
 // Jacobian, normal equations factorised with CHOLMOD.
 #pragma once
 
-#include "retarget/robot_motion.h"
-#include "retarget/skeleton_map.h"
-#include "retarget/targets.h"
+#include "motion/robot_motion.h"
+#include "motion/skeleton_map.h"
+#include "motion/targets.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 struct SpacetimeOptions {
   int iterations = 12;          // LM iterations with contacts; the free pass before it gets half
@@ -26,4 +26,4 @@ struct SpacetimeOptions {
 RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, Targets targets, double fps,
                              const SpacetimeOptions& options, Quality* quality);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

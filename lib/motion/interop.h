@@ -6,10 +6,10 @@
 #include <string>
 
 #include "formats/artifact.h"
-#include "retarget/robot_motion.h"
+#include "motion/robot_motion.h"
 #include "robot/robot_config.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 // The common container: {"LoopMode", "FrameDuration", ..., "Frames": [[...], ...]}.
 struct FramesJson {
@@ -35,4 +35,4 @@ RobotMotion MotionFromFramesJson(const robot::Robot& robot, const FramesJson& fr
 void WriteFramesJson(const std::string& path, const robot::Robot& robot, const formats::Artifact& motion,
                      FramesLayout layout);
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

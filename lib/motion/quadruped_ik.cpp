@@ -1,4 +1,4 @@
-#include "retarget/quadruped_ik.h"
+#include "motion/quadruped_ik.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 
-namespace csi::retarget {
+namespace csi::motion {
 
 RobotMotion SolveQuadrupedIk(const robot::Robot& robot, const SkeletonMap& map, const Targets& targets, double fps,
                              const QuadrupedOptions& options, Quality* quality) {
@@ -89,4 +89,4 @@ RobotMotion SolveQuadrupedIk(const robot::Robot& robot, const SkeletonMap& map, 
   return motion;
 }
 
-}  // namespace csi::retarget
+}  // namespace csi::motion

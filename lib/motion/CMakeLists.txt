@@ -1,0 +1,7 @@
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+add_library(csi_motion STATIC interop.cpp quadruped_ik.cpp robot_motion.cpp skeleton_map.cpp spacetime_ik.cpp targets.cpp)
+target_include_directories(csi_motion PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(csi_motion
+  PUBLIC csi_core csi_formats csi_mocap csi_robot
+  PRIVATE yaml-cpp ${CHOLMOD_LIBRARY})
