@@ -8,3 +8,4 @@ endfunction()
 
 csi_tool(csi-inspect csi_inspect)
 csi_tool(csi-retarget csi_retarget)
+csi_tool(csi-label csi_skills)

@@ -30,6 +30,48 @@ Eigen::Vector3d AngularVelocity(const RobotMotion& m, int t) {
 
 }  // namespace
 
+RobotMotion MirrorMotion(const robot::Robot& robot, const RobotMotion& motion) {
+  const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  std::vector<int> source(robot.model.nq());
+  std::vector<double> sign(robot.model.nq());
+  for (int i = 0; i < robot.model.nq(); ++i) {
+    const auto& joint = robot.config.joints[i];
+    source[i] = robot.model.joints()[robot.model.FindJoint(joint.mirror)].q_idx;
+    sign[i] = joint.mirror_sign;
+  }
+  RobotMotion out = motion;
+  for (int t = 0; t < motion.num_frames(); ++t) {
+    out.world_from_root[t].translation() = m * motion.world_from_root[t].translation();
+    out.world_from_root[t].linear() = m * motion.world_from_root[t].linear() * m;  // a proper rotation again
+    for (int i = 0; i < robot.model.nq(); ++i) out.q[t][i] = sign[i] * motion.q[t][source[i]];
+  }
+  return out;
+}
+
+RobotMotion MotionFromArtifact(const robot::Robot& robot, const formats::Artifact& artifact) {
+  std::vector<std::string> names = artifact.meta().value("joint_names", std::vector<std::string>());
+  if (names != robot.model.ActuatedJointNames()) {
+    throw core::FormatError(artifact.source() + ": its joints (" + std::to_string(names.size()) +
+                                ") are not those of robot '" + robot.config.name + "' (" +
+                                std::to_string(robot.model.nq()) + ")",
+                            "retarget the clip for this robot");
+  }
+  const auto pos = artifact.Get("root_pos").Values<double>();
+  const auto quat = artifact.Get("root_quat").Values<double>();
+  const auto q = artifact.Get("joint_pos").Values<double>();
+  const int nq = robot.model.nq();
+  RobotMotion motion;
+  motion.fps = artifact.meta()["fps"].get<double>();
+  for (size_t t = 0; t < pos.size() / 3; ++t) {
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translation() = Eigen::Vector3d(pos[3 * t], pos[3 * t + 1], pos[3 * t + 2]);
+    root.linear() = Eigen::Quaterniond(quat[4 * t + 3], quat[4 * t], quat[4 * t + 1], quat[4 * t + 2]).normalized().toRotationMatrix();
+    motion.world_from_root.push_back(root);
+    motion.q.push_back(Eigen::Map<const Eigen::VectorXd>(&q[t * nq], nq));
+  }
+  return motion;
+}
+
 RobotMotion ResampleMotion(const RobotMotion& motion, double fps) {
   RobotMotion out;
   out.fps = fps;

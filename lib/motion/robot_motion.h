@@ -19,6 +19,14 @@ struct RobotMotion {
   int num_frames() const { return static_cast<int>(q.size()); }
 };
 
+// The left/right mirror image under the robot's mirror map: the world is reflected across its
+// x-z plane (y -> -y), each joint takes its mirror joint's value times the mirror sign.
+RobotMotion MirrorMotion(const robot::Robot& robot, const RobotMotion& motion);
+
+// The root poses and joint positions of a `motion` artifact (derived fields are recomputed by
+// MotionArtifact). FormatError when its joints are not the robot's.
+RobotMotion MotionFromArtifact(const robot::Robot& robot, const formats::Artifact& artifact);
+
 // Resamples to `fps`: joints and root position linearly, root rotation by slerp.
 RobotMotion ResampleMotion(const RobotMotion& motion, double fps);
 

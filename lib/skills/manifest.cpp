@@ -1,0 +1,110 @@
+#include "skills/manifest.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace csi::skills {
+namespace fs = std::filesystem;
+namespace {
+
+[[noreturn]] void Bad(const std::string& path, int line, const std::string& what) {
+  throw core::FormatError(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what,
+                          "see data/skills/demo_h1.yaml for a complete manifest");
+}
+
+template <typename T>
+T Get(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    Bad(path, node[key].Mark().line + 1, "key '" + key + "' has a value of the wrong type");
+  }
+}
+
+std::vector<std::string> Captions(const YAML::Node& node, const std::string& key, const std::string& path) {
+  if (!node[key]) return {};
+  if (node[key].IsScalar()) return {node[key].as<std::string>()};
+  return Get<std::vector<std::string>>(node, key, {}, path);
+}
+
+}  // namespace
+
+Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
+  std::string text = core::ReadFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Bad(path, 0, std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap()) Bad(path, 0, "a manifest is a map with robot, fps and clips");
+  for (const auto& entry : root) {
+    std::string key = entry.first.as<std::string>();
+    if (key != "robot" && key != "fps" && key != "clips") Bad(path, entry.first.Mark().line + 1, "unknown key '" + key + "'");
+  }
+  fs::path dir = fs::path(path).parent_path();
+  auto resolve = [&](std::string p) {
+    for (size_t at; (at = p.find("{data_dir}")) != std::string::npos;) p.replace(at, 10, data_dir);
+    return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
+  };
+  Manifest manifest;
+  manifest.path = path;
+  std::string robot = Get<std::string>(root, "robot", "", path);
+  if (robot.empty()) Bad(path, 0, "missing key 'robot' (the robot yaml the dataset is for)");
+  manifest.robot = resolve(robot);
+  manifest.fps = Get<double>(root, "fps", 50.0, path);
+  if (!(manifest.fps > 0 && manifest.fps <= 1000)) Bad(path, 0, "fps " + std::to_string(manifest.fps) + " is out of range");
+  if (!root["clips"] || !root["clips"].IsSequence() || root["clips"].size() == 0) {
+    Bad(path, 0, "the manifest lists no clips");
+  }
+  const std::set<std::string> keys = {"name", "source", "map", "asf", "start", "end", "start_frame", "end_frame", "reverse",
+                                      "label", "captions", "loop", "mirror"};
+  for (const auto& node : root["clips"]) {
+    ManifestEntry e;
+    e.line = node.Mark().line + 1;
+    if (!node.IsMap()) Bad(path, e.line, "a clip entry must be a map");
+    for (const auto& kv : node) {
+      if (!keys.count(kv.first.as<std::string>())) Bad(path, e.line, "unknown key '" + kv.first.as<std::string>() + "'");
+    }
+    std::string source = Get<std::string>(node, "source", "", path);
+    if (source.empty()) Bad(path, e.line, "a clip needs 'source'");
+    e.source = resolve(source);
+    e.name = Get<std::string>(node, "name", fs::path(source).stem().string(), path);
+    std::string map = Get<std::string>(node, "map", "", path);
+    if (!map.empty()) e.map = resolve(map);
+    std::string asf = Get<std::string>(node, "asf", "", path);
+    if (!asf.empty()) e.asf = resolve(asf);
+    e.start_s = Get<double>(node, "start", 0.0, path);
+    e.end_s = Get<double>(node, "end", -1.0, path);
+    e.start_frame = Get<int>(node, "start_frame", -1, path);
+    e.end_frame = Get<int>(node, "end_frame", -1, path);
+    if ((node["start"] || node["end"]) && (node["start_frame"] || node["end_frame"])) {
+      Bad(path, e.line, "give the crop in seconds (start/end) or frames (start_frame/end_frame), not both");
+    }
+    if (e.start_s < 0 || (e.end_s >= 0 && e.end_s <= e.start_s)) {
+      Bad(path, e.line, "crop [" + std::to_string(e.start_s) + ", " + std::to_string(e.end_s) + "] s is empty or negative");
+    }
+    e.reverse = Get<bool>(node, "reverse", false, path);
+    e.label = Get<std::string>(node, "label", "", path);
+    if (e.label.empty()) Bad(path, e.line, "clip '" + e.name + "' has no label");
+    e.captions = Captions(node, "captions", path);
+    e.loop = Get<bool>(node, "loop", false, path);
+    if (node["mirror"]) {
+      const YAML::Node mirror = node["mirror"];
+      if (!mirror.IsMap() || !mirror["label"]) Bad(path, e.line, "mirror needs a 'label' (and captions)");
+      e.mirror_label = mirror["label"].as<std::string>();
+      e.mirror_captions = Captions(mirror, "captions", path);
+      if (e.mirror_label == e.label) Bad(path, e.line, "the mirrored copy needs another label than '" + e.label + "'");
+    }
+    manifest.clips.push_back(e);
+  }
+  return manifest;
+}
+
+}  // namespace csi::skills
