@@ -100,7 +100,20 @@ void InspectNpz(const Options& options) {
                 artifact.format_version());
     nlohmann::json header = meta;
     header.erase("fields");
+    if (artifact.format() == "dataset") {
+      header.erase("labels");
+      header.erase("clips");
+    }
     std::printf("%s\n", header.dump(2).c_str());
+  }
+  if (artifact.format() == "dataset" && meta.contains("labels") && meta["labels"].is_array()) {
+    std::printf("\n%-3s %-24s %5s %10s  %s\n", "#", "skill", "clips", "duration", "caption");
+    int index = 0;
+    for (const auto& label : meta["labels"]) {
+      std::string caption = label.contains("captions") && !label["captions"].empty() ? label["captions"][0].get<std::string>() : "";
+      std::printf("%-3d %-24s %5d %9.2fs  %s\n", index++, label.value("name", std::string("?")).c_str(),
+                  label.value("clips", 0), label.value("duration_s", 0.0), caption.c_str());
+    }
   }
   std::printf("\n%-16s %-8s %-16s %12s %12s %12s\n", "array", "dtype", "shape", "min", "max", "mean");
   for (const auto& [name, array] : artifact.arrays()) {

@@ -1,5 +1,6 @@
 #include "skills/label.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -145,15 +146,16 @@ formats::Artifact BuildDataset(const Options& options) {
 
   core::LogHeading("clips");
   for (const ManifestEntry& e : manifest.clips) {
+    // A suggested caption never conflicts: it starts a new label's list or joins an existing one.
+    std::string suggestion = e.captions.empty() && index.size() > 0 ? index.DescriptionForFile(e.source) : "";
+    if (!suggestion.empty()) core::LogInfo("suggested caption for '", e.name, "' from the CMU index: \"", suggestion, "\"");
+    bool known = std::any_of(labels.begin(), labels.end(), [&](const Label& l) { return l.name == e.label; });
     std::vector<std::string> captions = e.captions;
-    if (captions.empty() && index.size() > 0) {
-      std::string description = index.DescriptionForFile(e.source);
-      if (!description.empty()) {
-        core::LogInfo("suggested caption for '", e.name, "' from the CMU index: \"", description, "\"");
-        captions = {description};
-      }
-    }
+    if (captions.empty() && !suggestion.empty() && !known) captions = {suggestion};
     Label& label = label_of(e.label, captions, Where(manifest, e));
+    if (!suggestion.empty() && std::find(label.captions.begin(), label.captions.end(), suggestion) == label.captions.end()) {
+      label.captions.push_back(suggestion);
+    }
     motion::RobotMotion m = LoadEntry(manifest, e, robot);
     if (e.reverse) {
       std::reverse(m.world_from_root.begin(), m.world_from_root.end());
