@@ -1,6 +1,7 @@
 # The demo pipeline on shipped data. It grows with each stage; today:
 #   1. validate and describe every shipped robot          -> $(OUT)/demo/robots/<robot>.txt
 #   2. retarget the demo clips onto the humanoids          -> $(OUT)/demo/motions/<robot>/<clip>.npz
+#   3. label them into the demo datasets                   -> $(OUT)/demo/datasets/demo_<robot>.npz
 # Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's exit code.
 DEMO_ROBOTS := h1 bruce aliengo
@@ -9,12 +10,20 @@ DEMO_CLIPS := walk march wave stand turn
 DEMO_DIR := $(OUT)/demo
 DEMO_MOTIONS := $(foreach r,$(DEMO_HUMANOIDS),$(foreach c,$(DEMO_CLIPS),$(DEMO_DIR)/motions/$(r)/$(c).npz))
 
+DEMO_DATASETS := $(DEMO_HUMANOIDS:%=$(DEMO_DIR)/datasets/demo_%.npz)
+
 demo: build
 	$(MAKE) --no-print-directory demo-artifacts
-	@echo "demo: robot summaries in $(DEMO_DIR)/robots/, retargeted motions in $(DEMO_DIR)/motions/"
+	@echo "demo: robot summaries in $(DEMO_DIR)/robots/, retargeted motions in $(DEMO_DIR)/motions/,"
+	@echo "      labelled datasets in $(DEMO_DIR)/datasets/ (csi-inspect prints their skill tables)"
 
 .PHONY: demo-artifacts
-demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS)
+demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS)
+
+# The dataset manifests retarget on the fly (csi-label through lib/motion).
+$(DEMO_DIR)/datasets/demo_%.npz: data/skills/demo_%.yaml $(wildcard data/mocap/demo/*.bvh) $(wildcard data/maps/*.yaml) $(BIN)/csi-label
+	@mkdir -p $(@D)
+	$(BIN)/csi-label $< -o $@ --log_level warning
 
 define demo_robot_rule
 $(DEMO_DIR)/robots/$(1).txt: data/robots/$(1)/$(1).urdf data/robots/$(1)/$(1).yaml $(BIN)/csi-inspect

@@ -40,5 +40,5 @@ csi_test(motion retarget SOURCES motion/retarget_test.cpp LIBS csi_motion)
 csi_test(motion shared SOURCES motion/shared_data_test.cpp LIBS csi_motion LABELS shared-data)
 add_test(NAME tools/csi-retarget COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_retarget_test.sh
   $<TARGET_FILE:csi-retarget> ${PROJECT_SOURCE_DIR})
-csi_test(skills label SOURCES skills/label_test.cpp LIBS csi_skills csi_robot)
+csi_test(skills label SOURCES skills/label_test.cpp LIBS csi_skills csi_robot csi_motion)
 csi_test(skills shared SOURCES skills/shared_data_test.cpp LIBS csi_skills LABELS shared-data)

@@ -73,6 +73,7 @@ motion::RobotMotion LoadEntry(const Manifest& manifest, const ManifestEntry& e, 
   motion::SkeletonMap map = motion::LoadSkeletonMap(e.map);
   mocap::ImportOptions import = map.import;
   import.asf_path = e.asf;
+  if (e.amc_fps > 0) import.amc_fps = e.amc_fps;
   mocap::Clip clip = mocap::LoadMocap(e.source, import);
   auto [first, last] = CropRange(e, clip.fps, clip.num_frames);
   if (first < 0 || last >= clip.num_frames || first > last) {

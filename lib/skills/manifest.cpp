@@ -63,7 +63,7 @@ Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
   if (!root["clips"] || !root["clips"].IsSequence() || root["clips"].size() == 0) {
     Bad(path, 0, "the manifest lists no clips");
   }
-  const std::set<std::string> keys = {"name", "source", "map", "asf", "start", "end", "start_frame", "end_frame", "reverse",
+  const std::set<std::string> keys = {"name", "source", "map", "asf", "start", "end", "start_frame", "end_frame", "reverse", "amc_fps",
                                       "label", "captions", "loop", "mirror"};
   for (const auto& node : root["clips"]) {
     ManifestEntry e;
@@ -80,6 +80,8 @@ Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
     if (!map.empty()) e.map = resolve(map);
     std::string asf = Get<std::string>(node, "asf", "", path);
     if (!asf.empty()) e.asf = resolve(asf);
+    e.amc_fps = Get<double>(node, "amc_fps", 0.0, path);
+    if (e.amc_fps < 0) Bad(path, e.line, "amc_fps must be positive");
     e.start_s = Get<double>(node, "start", 0.0, path);
     e.end_s = Get<double>(node, "end", -1.0, path);
     e.start_frame = Get<int>(node, "start_frame", -1, path);

@@ -11,6 +11,7 @@ struct ManifestEntry {
   std::string source;                 // resolved path: a motion .npz, or a mocap file (+ map)
   std::string map;                    // resolved skeleton map for mocap sources
   std::string asf;                    // ASF skeleton of an AMC source (optional)
+  double amc_fps = 0.0;               // rate of an AMC source; 0 takes the map's (CMU: 120, some 60)
   // Crop, inclusive; seconds or frames (of the source). Negative end: to the clip's end.
   double start_s = 0.0, end_s = -1.0;
   int start_frame = -1, end_frame = -1;

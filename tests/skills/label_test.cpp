@@ -10,6 +10,8 @@
 #include "robot/robot_config.h"
 #include "skills/cmu_index.h"
 #include "skills/label.h"
+#include "skills/manifest.h"
+#include "motion/skeleton_map.h"
 #include "test_util.h"
 
 namespace csi::skills {
@@ -141,6 +143,28 @@ TEST_F(ManifestErrors, MotionOfAnotherRobotIsRejected) {
   auto backwards = reversed.Get("root_pos").Values<double>();
   EXPECT_NEAR(backwards[0], original[29 * 3], 1e-9);   // first frame is the crop's last
   EXPECT_NEAR(backwards[19 * 3], original[10 * 3], 1e-9);
+}
+
+// Every shipped manifest parses, names existing maps and robots, and its maps are for its robot.
+TEST(Manifests, ShippedManifestsAreConsistent) {
+  int manifests = 0;
+  for (const auto& file : std::filesystem::directory_iterator(Repo("data/skills"))) {
+    if (file.path().extension() != ".yaml") continue;
+    ++manifests;
+    Manifest m = LoadManifest(file.path().string(), "/data");
+    robot::RobotConfig robot = robot::LoadRobotConfig(m.robot);
+    EXPECT_FALSE(m.clips.empty()) << file.path();
+    for (const ManifestEntry& e : m.clips) {
+      ASSERT_FALSE(e.map.empty()) << file.path() << " " << e.name;
+      EXPECT_EQ(motion::LoadSkeletonMap(e.map).robot, robot.name) << file.path() << " " << e.name;
+      EXPECT_FALSE(e.captions.empty()) << file.path() << " " << e.name << " has no caption";
+    }
+  }
+  EXPECT_EQ(manifests, 7);
+  Manifest scalability = LoadManifest(Repo("data/skills/scalability_h1.yaml"), "/data");
+  int mirrored = 0;
+  for (const auto& e : scalability.clips) mirrored += !e.mirror_label.empty();
+  EXPECT_EQ(mirrored, 3);
 }
 
 TEST(CmuIndex, ParsesQuotedCsvAndFindsTrials) {
