@@ -1,5 +1,7 @@
-// Retargeting throughput per core: frames/s of the spacetime IK (H1, BRUCE) and of the
-// quadruped IK (AlienGo) on the shipped demo clips, one thread. Goal: >= 1000 frames/s for H1.
+// Retargeting throughput per core: frames/s of the spacetime IK (H1, BRUCE) on the shipped
+// demo clips, one thread, the median of 5 runs per clip (the machine's timing noise is ~10 %).
+// Goal: >= 1000 frames/s for H1.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -33,7 +35,12 @@ int main(int argc, char** argv) {
       mocap::Clip clip = mocap::Resample(mocap::LoadMocap(root + "/data/mocap/demo/" + clip_name + ".bvh", map.import), 50);
       motion::Targets targets = motion::ComputeTargets(clip, robot, map);
       motion::Quality quality;
-      double s = Seconds([&] { motion::SolveSpacetimeIk(robot, map, targets, 50, motion::SpacetimeOptions(), &quality); });
+      std::vector<double> runs;
+      for (int r = 0; r < 5; ++r) {
+        runs.push_back(Seconds([&] { motion::SolveSpacetimeIk(robot, map, targets, 50, motion::SpacetimeOptions(), &quality); }));
+      }
+      std::sort(runs.begin(), runs.end());
+      double s = runs[2];
       std::printf("%-8s %-6s %8d %10.3f %12.0f\n", robot_name, clip_name, targets.num_frames(), s, targets.num_frames() / s);
       total_frames += targets.num_frames();
       total_seconds += s;

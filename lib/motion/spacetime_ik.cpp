@@ -78,7 +78,7 @@ class SpacetimeIk {
           cost = trial_cost;
           lambda = std::max(lambda / 3, 1e-7);
           accepted = true;
-          if (relative < 1e-4) return;
+          if (relative < 1e-3) return;
         } else {
           std::swap(blocks_, spare_blocks_);
           std::swap(gradient_, spare_gradient_);
@@ -238,13 +238,15 @@ class SpacetimeIk {
     const int* outer = hessian_.outerIndexPtr();
     const int n = frames_ * nv_;
     for (int c = 0; c < n; ++c) {
-      int t = c / nv_, i = c % nv_;
-      const int first = FirstRow(c);
-      for (int k = outer[c]; k < outer[c + 1]; ++k) {
-        int row = first + (k - outer[c]);
-        int s = row / nv_, j = row % nv_;
-        // Upper entry (row, col), s <= t: H(frame s coord j, frame t coord i) = block (s, t - s)(j, i).
-        values[k] = blocks_[static_cast<size_t>(s) * 3 + (t - s)](j, i);
+      const int t = c / nv_, i = c % nv_;
+      // Upper entries of column c, frame by frame: H(frame s, frame t) = block (s, t - s), whose
+      // column i (contiguous, column-major) holds the rows of frame s.
+      double* out = values + outer[c];
+      for (int s = FirstRow(c) / nv_; s <= t; ++s) {
+        const Eigen::MatrixXd& block = blocks_[static_cast<size_t>(s) * 3 + (t - s)];
+        const int count = s == t ? i + 1 : nv_;
+        std::copy(block.col(i).data(), block.col(i).data() + count, out);
+        out += count;
       }
       values[outer[c + 1] - 1] += lambda * values[outer[c + 1] - 1] + 1e-9;  // LM damping on the diagonal
     }
@@ -316,9 +318,11 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
     motion.q.push_back(robot.DefaultPose());
   }
   // The free pass only has to find the ground and the contacts: half the iterations do.
+  // Frames solved alone are close enough to find the ground and the contacts; the spacetime
+  // problem then runs once, with them (a free spacetime pass first changed little and cost a
+  // third of the time).
   SpacetimeIk ik(robot, keypoints, targets, soles, fps, options);
-  ik.Initialize(motion, 6);
-  ik.Solve(motion, std::max(1, options.iterations / 2));
+  ik.Initialize(motion, 8);
 
   // The robot's feet define the ground: shift everything so the lower part of each foot's
   // trajectory (its stance) sits at z = 0, then solve again holding contacts.

@@ -10,13 +10,13 @@
 namespace csi::motion {
 
 struct SpacetimeOptions {
-  int iterations = 12;          // LM iterations with contacts; the free pass before it gets half
+  int iterations = 12;          // LM iterations (after a per-frame start that finds the contacts)
   double keypoint = 1.0;        // weight per metre of keypoint error (times the map's weight)
   double root_rotation = 0.5;   // per radian of root orientation error
   double root_position = 0.2;   // per metre of root position error
   double posture = 0.02;        // per radian away from the default pose (resolves redundancy)
   double joint_limit = 20.0;    // per radian beyond a limit
-  double acceleration = 1.0;    // per unit of second difference, referenced to 30 fps
+  double acceleration = 2.0;    // per unit of second difference, referenced to 30 fps
   double ground = 20.0;         // per metre of sole penetration
   double contact = 3.0;         // per metre of contact-foot height and per-frame slide
 };
