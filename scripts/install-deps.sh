@@ -16,6 +16,8 @@ packages=(
   libopenblas0-openmp
   # tests: GoogleTest; numpy interop tests read and write our .npz files from Python
   libgtest-dev python3-numpy
+  # lib/render: images and videos (FFmpeg backend)
+  libopencv-dev
 )
 
 missing=()
