@@ -6,3 +6,4 @@ function(csi_bench name)
 endfunction()
 
 csi_bench(retarget_bench csi_motion)
+csi_bench(render_bench csi_render)

@@ -45,3 +45,5 @@ csi_test(skills shared SOURCES skills/shared_data_test.cpp LIBS csi_skills LABEL
 add_test(NAME tools/csi-label COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_label_test.sh
   $<TARGET_FILE:csi-label> ${PROJECT_SOURCE_DIR})
 csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot)
+add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
+  $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
