@@ -12,6 +12,8 @@ packages=(
   libeigen3-dev libsuitesparse-dev
   # lib/robot, lib/mocap
   liburdfdom-dev libtinyxml-dev libassimp-dev
+  # lib/sim
+  libbullet-dev
   # libtorch falls back to netlib reference BLAS (6x slower) unless OpenBLAS is installed.
   libopenblas0-openmp
   # tests: GoogleTest; numpy interop tests read and write our .npz files from Python

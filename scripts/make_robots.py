@@ -119,7 +119,9 @@ def h1():
         links.append(link_xml(side + "_hip_roll_link", 2.715, [(("cylinder", (0.05, 0.08)), (0, s * 0.04, 0), ALONG_Y)]))
         links.append(link_xml(side + "_hip_pitch_link", 4.953, [(("capsule", (0.055, 0.28)), (0, 0, -0.2), Z)]))
         links.append(link_xml(side + "_knee_link", 2.824, [(("capsule", (0.045, 0.30)), (0, 0, -0.2), Z)]))
-        links.append(link_xml(side + "_ankle_link", 0.725, [(("box", (0.24, 0.08, 0.05)), (0.05, 0, -0.045), Z)]))
+        # The ankle sits over the rear third of the foot, as on the real robot, so that the
+        # COM stands well inside the support polygon.
+        links.append(link_xml(side + "_ankle_link", 0.725, [(("box", (0.24, 0.08, 0.05)), (0.03, 0, -0.045), Z)]))
         joints.append(joint_xml(side + "_hip_yaw_joint", "revolute", "pelvis", side + "_hip_yaw_link",
                                 (0, s * 0.0875, -0.1742), (0, 0, 1), limit=(-0.43, 0.43, 200, 23)))
         joints.append(joint_xml(side + "_hip_roll_joint", "revolute", side + "_hip_yaw_link", side + "_hip_roll_link",

@@ -47,3 +47,4 @@ add_test(NAME tools/csi-label COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi
 csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot)
 add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
   $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
+csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)

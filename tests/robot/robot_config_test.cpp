@@ -59,7 +59,7 @@ TEST(RobotConfig, BadYamlIsAFormatErrorNamingTheProblem) {
   std::vector<Case> cases = {
       {"floating_base: true", "floating_base: true\ncolour: red", "unknown key 'colour'"},
       {"mirror: right_hip_yaw_joint", "mirror: right_knee_joint", "not symmetric"},
-      {"default: 0.8", "default: 3.5", "outside its limits"},
+      {"default: 0.3", "default: 3.5", "outside its limits"},
       {"link: left_elbow_link", "link: left_hand_link", "not in the URDF"},
       {"name: torso_joint", "name: waist_joint", "not in"},
       {"kp: 300", "kp: -1", "negative gain"},

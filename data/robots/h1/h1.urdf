@@ -110,16 +110,16 @@
   </link>
   <link name="left_ankle_link">
     <inertial>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <mass value="0.725"/>
       <inertia ixx="0.000537708" ixy="0" ixz="0" iyy="0.00363104" iyz="0" izz="0.00386667"/>
     </inertial>
     <visual>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <geometry><box size="0.24 0.08 0.05"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <geometry><box size="0.24 0.08 0.05"/></geometry>
     </collision>
   </link>
@@ -253,16 +253,16 @@
   </link>
   <link name="right_ankle_link">
     <inertial>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <mass value="0.725"/>
       <inertia ixx="0.000537708" ixy="0" ixz="0" iyy="0.00363104" iyz="0" izz="0.00386667"/>
     </inertial>
     <visual>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <geometry><box size="0.24 0.08 0.05"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.05 0 -0.045" rpy="0 0 0"/>
+      <origin xyz="0.03 0 -0.045" rpy="0 0 0"/>
       <geometry><box size="0.24 0.08 0.05"/></geometry>
     </collision>
   </link>

@@ -1,0 +1,64 @@
+// A robot in Bullet: a btMultiBody built from a RobotModel (fixed joints merged, principal
+// inertias, primitive and convex-hull collision shapes) on a ground plane, driven by PD torques
+// tau = kp (a - q) - kd qd at the physics rate. Bullet stays inside lib/sim (pimpl).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "robot/robot_config.h"
+
+namespace csi::sim {
+
+struct SimOptions {
+  double physics_dt = 0.005;     // 200 Hz physics and PD
+  int physics_steps_per_control = 4;  // policy at 50 Hz
+  double friction = 1.0;         // ground and feet
+  bool self_collision = false;
+  double armature = 0.01;        // rotor inertia added at each actuated joint, kg m^2 (damps jitter)
+  double gain_scale = 1.0;       // multiplies every kp and kd (0: limp, for tests)
+  double max_joint_speed = 100;  // rad/s; above it (or any NaN) a state counts as blown up
+};
+
+// The state that episodes start from and that observations and features are computed from.
+struct RobotState {
+  Eigen::Isometry3d world_from_root = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d root_lin_vel = Eigen::Vector3d::Zero();  // world frame, m/s
+  Eigen::Vector3d root_ang_vel = Eigen::Vector3d::Zero();  // world frame, rad/s
+  Eigen::VectorXd q, qd;
+};
+
+class Simulation {
+ public:
+  Simulation(const robot::Robot& robot, const SimOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Sets every coordinate exactly (episode starts from reference states).
+  void SetState(const RobotState& state);
+  RobotState GetState() const;
+
+  // One control step: physics_steps_per_control PD + physics steps towards `targets` (size nq).
+  // Returns false when the state blew up (NaN, absurd speeds); the caller resets.
+  bool Step(const Eigen::VectorXd& targets);
+  // Whether link `link_idx` (RobotModel index) touches the ground plane.
+  bool TouchesGround(int link_idx) const;
+  // World pose of each model link as Bullet has it (for checks against ForwardKinematics).
+  std::vector<Eigen::Isometry3d> LinkPoses() const;
+  // The torques applied in the last physics step (size nq).
+  const Eigen::VectorXd& last_torques() const { return torques_; }
+
+  const robot::Robot& robot() const { return robot_; }
+  const SimOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  const robot::Robot& robot_;
+  SimOptions options_;
+  std::unique_ptr<Impl> impl_;
+  Eigen::VectorXd torques_;
+};
+
+}  // namespace csi::sim
