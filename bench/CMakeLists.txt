@@ -7,3 +7,4 @@ endfunction()
 
 csi_bench(retarget_bench csi_motion)
 csi_bench(render_bench csi_render)
+csi_bench(sim_bench csi_sim)
