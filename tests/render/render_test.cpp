@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include "core/error.h"
+#include "formats/artifact.h"
 #include "robot/kinematics.h"
 #include "render/render.h"
 #include "test_util.h"
@@ -143,6 +145,48 @@ TEST(Render, ToolWritesVideoAndSheetOfAMocapClip) {
   EXPECT_EQ(sheet.cols, 320);  // 2 columns of half-size (160 px) frames
   EXPECT_EQ(sheet.rows, 240);  // 2 rows of 120 px
   EXPECT_FALSE(std::filesystem::exists(dir / "w.mp4.tmp.mp4"));
+}
+
+// A trajectories artifact (the csi-rollout layout of lib/formats/README.md) renders as the robot
+// walking: the root path is integrated from the heading-frame velocity, labels overlay.
+TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
+  csi::testing::TempDir dir;
+  auto robot = H1();
+  const int nq = robot->model.nq(), steps = 50;
+  // s = {h 1, R_r 6, v_r 3, w_r 3, q nq, qd nq}: walking +X at 1 m/s, yaw 0.
+  const int ds = 1 + 6 + 3 + 3 + 2 * nq;
+  std::vector<float> states(2 * steps * ds, 0.0f);
+  for (int n = 0; n < 2; ++n) {
+    for (int t = 0; t < steps; ++t) {
+      float* s = &states[(n * steps + t) * ds];
+      s[0] = static_cast<float>(robot->config.base_height);
+      s[1] = 1; s[5] = 1;  // R_r columns x and y of the identity
+      s[7] = 1.0f;         // v_r x
+      for (int i = 0; i < nq; ++i) s[13 + i] = static_cast<float>(robot->DefaultPose()[i]);
+    }
+  }
+  formats::Artifact a("trajectories");
+  a.meta()["robot"] = "h1";
+  a.meta()["fps"] = 50;
+  a.meta()["label_names"] = {"Walk Forward", "Stand Still"};
+  a.meta()["state_layout"] = {{{"name", "h"}, {"offset", 0}, {"size", 1}},     {{"name", "R_r"}, {"offset", 1}, {"size", 6}},
+                              {{"name", "v_r"}, {"offset", 7}, {"size", 3}},   {{"name", "w_r"}, {"offset", 10}, {"size", 3}},
+                              {{"name", "q"}, {"offset", 13}, {"size", nq}},   {{"name", "qd"}, {"offset", 13 + nq}, {"size", nq}}};
+  a.Set("states", formats::Array::From<float>({2, steps, ds}, states));
+  a.Set("labels", formats::Array::From<int32_t>({2, steps}, std::vector<int32_t>(2 * steps, 0)));
+  a.Set("terminated", formats::Array::From<bool>({2, steps}, std::vector<bool>(2 * steps, false)));
+  a.Set("seeds", formats::Array::From<uint64_t>({2}, {1, 2}));
+  formats::WriteArtifact(dir / "t.npz", a);
+  InputOptions inputs;
+  inputs.robot = csi::testing::SourcePath("data/robots/h1/h1.yaml");
+  inputs.trajectory = 1;
+  Track track = LoadTrack(dir / "t.npz", inputs);
+  ASSERT_EQ(track.num_frames(), steps);
+  EXPECT_NEAR(track.frame(steps - 1).root.translation().x(), (steps - 1) / 50.0, 1e-4);  // 1 m/s for 0.98 s
+  EXPECT_NEAR(track.frame(10).root.translation().z(), robot->config.base_height, 1e-6);
+  EXPECT_EQ(track.frame(0).label, "Walk Forward");
+  inputs.trajectory = 2;
+  EXPECT_THROW(LoadTrack(dir / "t.npz", inputs), core::UsageError);
 }
 
 }  // namespace
