@@ -48,3 +48,4 @@ csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot 
 add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
   $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)
+csi_test(rl env SOURCES rl/env_test.cpp LIBS csi_rl_env csi_skills csi_motion)

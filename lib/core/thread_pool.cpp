@@ -1,0 +1,62 @@
+#include "core/thread_pool.h"
+
+#include <algorithm>
+
+namespace csi::core {
+
+ThreadPool::ThreadPool(int threads) {
+  for (int w = 1; w < std::max(1, threads); ++w) workers_.emplace_back([this, w] { Work(w); });
+}
+
+ThreadPool::~ThreadPool() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  start_.notify_all();
+  for (auto& t : workers_) t.join();
+}
+
+void ThreadPool::ParallelFor(int n, const std::function<void(int, int)>& fn) {
+  const int slices = size();
+  if (slices == 1) {
+    fn(0, n);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = &fn;
+    n_ = n;
+    pending_ = slices - 1;
+    ++generation_;
+  }
+  start_.notify_all();
+  fn(0, n / slices);  // the caller's own slice
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [this] { return pending_ == 0; });
+  job_ = nullptr;
+}
+
+void ThreadPool::Work(int worker) {
+  long seen = 0;
+  for (;;) {
+    const std::function<void(int, int)>* job;
+    int n;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      job = job_;
+      n = n_;
+    }
+    const int slices = size();
+    (*job)(static_cast<int>(static_cast<long>(n) * worker / slices), static_cast<int>(static_cast<long>(n) * (worker + 1) / slices));
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+}
+
+}  // namespace csi::core

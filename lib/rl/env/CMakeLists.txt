@@ -1,0 +1,3 @@
+# The only code that touches lib/sim: environments for csi-train and csi-rollout.
+add_library(csi_rl_env STATIC env.cpp features.cpp reference.cpp vec_env.cpp)
+target_link_libraries(csi_rl_env PUBLIC csi_core csi_robot csi_sim csi_formats)

@@ -1,0 +1,74 @@
+#include "rl/env/env.h"
+
+namespace csi::rl {
+
+Env::Env(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, const EnvOptions& options,
+         uint64_t seed)
+    : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
+      sim_(std::make_unique<sim::Simulation>(robot, options.sim)) {
+  previous_action_ = Eigen::VectorXd::Zero(robot.model.nq());
+  Reset();
+}
+
+void Env::ReadState() {
+  sim::RobotState s = sim_->GetState();
+  state_.world_from_root = s.world_from_root;
+  state_.root_lin_vel = s.root_lin_vel;
+  state_.root_ang_vel = s.root_ang_vel;
+  state_.q = s.q;
+  state_.qd = s.qd;
+  state_.ee_pos = EndEffectorPositions(robot_, s.world_from_root, s.q);
+}
+
+void Env::Reset() {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  sim::RobotState start;
+  bool from_reference = references_ && !references_->clips().empty() && unit(rng_) < options_.reference_start_probability;
+  if (from_reference) {
+    const auto& clips = references_->clips();
+    const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
+    const KinematicState& ref =
+        references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+    start.world_from_root = ref.world_from_root;
+    // Episodes start over the origin whatever the clip's position: only its height matters.
+    start.world_from_root.translation().head<2>().setZero();
+    start.root_lin_vel = ref.root_lin_vel;
+    start.root_ang_vel = ref.root_ang_vel;
+    start.q = ref.q;
+    start.qd = ref.qd;
+  } else {
+    start.world_from_root.translation().z() = robot_.config.base_height + 0.005;
+    start.q = robot_.DefaultPose();
+    start.qd = Eigen::VectorXd::Zero(robot_.model.nq());
+  }
+  sim_->SetState(start);
+  // The label is drawn independently of the start state: this is what teaches switching.
+  label_ = std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_);
+  previous_action_.setZero();
+  steps_ = 0;
+  ReadState();
+}
+
+StepResult Env::Step(const Eigen::VectorXd& action) {
+  StepResult result;
+  Eigen::VectorXd targets = robot_.DefaultPose() + options_.action_scale * action;
+  result.blew_up = !sim_->Step(targets);
+  previous_action_ = action;
+  ++steps_;
+  ReadState();
+  if (result.blew_up) {
+    result.terminated = true;
+    return result;
+  }
+  if (state_.world_from_root.translation().z() < options_.min_height_fraction * robot_.config.base_height) {
+    result.terminated = true;
+  }
+  for (const auto& link : robot_.config.termination_contacts) {
+    if (result.terminated) break;
+    result.terminated = sim_->TouchesGround(robot_.model.FindLink(link));
+  }
+  result.timed_out = !result.terminated && steps_ >= options_.max_episode_steps;
+  return result;
+}
+
+}  // namespace csi::rl

@@ -1,0 +1,58 @@
+// One training environment: a simulated robot, episode starts (reference states or the default
+// pose), an independently drawn skill label, termination and time-outs.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "rl/env/reference.h"
+#include "sim/simulation.h"
+
+namespace csi::rl {
+
+struct EnvOptions {
+  sim::SimOptions sim;
+  double reference_start_probability = 0.7;  // else the default pose
+  int max_episode_steps = 300;               // time-out (6 s at 50 Hz)
+  double min_height_fraction = 0.4;          // terminate when the root drops below this x base_height
+  double action_scale = 1.0;                 // PD target = default pose + action_scale * action
+};
+
+struct StepResult {
+  bool terminated = false;  // fell: no bootstrapping
+  bool timed_out = false;   // time limit: PPO bootstraps
+  bool blew_up = false;     // numerical failure (counted, reset like a termination)
+};
+
+class Env {
+ public:
+  // `references` may be null (default-pose starts only); `num_labels` >= 1.
+  Env(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, const EnvOptions& options,
+      uint64_t seed);
+
+  void Reset();
+  StepResult Step(const Eigen::VectorXd& action);
+
+  int label() const { return label_; }
+  int steps() const { return steps_; }
+  const KinematicState& state() const { return state_; }
+  void Observation(float* out) const { PolicyObservation(robot_, state_, previous_action_, out); }
+  void DiscState(float* out) const { DiscriminatorState(robot_, state_, out); }
+  sim::Simulation& simulation() { return *sim_; }
+
+ private:
+  void ReadState();
+
+  const robot::Robot& robot_;
+  const ReferenceMotions* references_;
+  int num_labels_;
+  EnvOptions options_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<sim::Simulation> sim_;
+  KinematicState state_;
+  Eigen::VectorXd previous_action_;
+  int label_ = 0, steps_ = 0;
+};
+
+}  // namespace csi::rl

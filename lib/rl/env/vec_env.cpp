@@ -1,0 +1,60 @@
+#include "rl/env/vec_env.h"
+
+namespace csi::rl {
+
+VecEnv::VecEnv(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, int num_envs, int threads,
+               const EnvOptions& options, uint64_t seed)
+    : pool_(threads), nq_(robot.model.nq()), no_(ObservationSize(robot)), ds_(DiscriminatorStateSize(robot)) {
+  std::seed_seq sequence{seed};
+  std::vector<uint64_t> seeds(num_envs);
+  std::vector<uint32_t> words(2 * num_envs);
+  sequence.generate(words.begin(), words.end());
+  for (int i = 0; i < num_envs; ++i) seeds[i] = (uint64_t(words[2 * i]) << 32) | words[2 * i + 1];
+  envs_.resize(num_envs);
+  // Build the worlds on the pool too: each env owns its Bullet world.
+  pool_.ParallelFor(num_envs, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) envs_[i] = std::make_unique<Env>(robot, references, num_labels, options, seeds[i]);
+  });
+  observations_.resize(static_cast<size_t>(num_envs) * no_);
+  states_.resize(static_cast<size_t>(num_envs) * ds_);
+  next_states_.resize(static_cast<size_t>(num_envs) * ds_);
+  labels_.resize(num_envs);
+  terminated_.assign(num_envs, 0);
+  timed_out_.assign(num_envs, 0);
+  blown_.assign(num_envs, 0);
+  for (int i = 0; i < num_envs; ++i) Write(i);
+}
+
+void VecEnv::Write(int i) {
+  envs_[i]->Observation(&observations_[static_cast<size_t>(i) * no_]);
+  envs_[i]->DiscState(&states_[static_cast<size_t>(i) * ds_]);
+  labels_[i] = envs_[i]->label();
+}
+
+void VecEnv::ResetAll() {
+  pool_.ParallelFor(num_envs(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      envs_[i]->Reset();
+      Write(i);
+    }
+  });
+}
+
+void VecEnv::Step(const float* actions) {
+  pool_.ParallelFor(num_envs(), [&](int begin, int end) {
+    Eigen::VectorXd action(nq_);
+    for (int i = begin; i < end; ++i) {
+      for (int k = 0; k < nq_; ++k) action[k] = actions[static_cast<size_t>(i) * nq_ + k];
+      StepResult r = envs_[i]->Step(action);
+      envs_[i]->DiscState(&next_states_[static_cast<size_t>(i) * ds_]);
+      terminated_[i] = r.terminated;
+      timed_out_[i] = r.timed_out;
+      blown_[i] = r.blew_up;
+      if (r.terminated || r.timed_out) envs_[i]->Reset();
+      Write(i);
+    }
+  });
+  for (uint8_t b : blown_) blow_ups_ += b;
+}
+
+}  // namespace csi::rl

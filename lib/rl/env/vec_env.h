@@ -1,0 +1,49 @@
+// N environments stepped on a thread pool with contiguous float buffers in and out and one RNG
+// stream per environment (the same seed gives the same trajectories, whatever the threads).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/thread_pool.h"
+#include "rl/env/env.h"
+
+namespace csi::rl {
+
+class VecEnv {
+ public:
+  VecEnv(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, int num_envs, int threads,
+         const EnvOptions& options, uint64_t seed);
+
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  int action_size() const { return nq_; }
+  int observation_size() const { return no_; }
+  int state_size() const { return ds_; }
+
+  // actions: num_envs x nq. Afterwards: next_states holds s_(t+1) of every env before any reset
+  // (the transition's second state), the flags say which ended, and observations / states /
+  // labels describe the envs after auto-reset (what the next action is chosen from).
+  void Step(const float* actions);
+  void ResetAll();
+
+  const std::vector<float>& observations() const { return observations_; }  // num_envs x no
+  const std::vector<float>& states() const { return states_; }              // num_envs x ds
+  const std::vector<float>& next_states() const { return next_states_; }    // num_envs x ds
+  const std::vector<int>& labels() const { return labels_; }
+  const std::vector<uint8_t>& terminated() const { return terminated_; }
+  const std::vector<uint8_t>& timed_out() const { return timed_out_; }
+  long blow_ups() const { return blow_ups_; }
+  Env& env(int i) { return *envs_[i]; }
+
+ private:
+  void Write(int i);
+  std::vector<std::unique_ptr<Env>> envs_;
+  core::ThreadPool pool_;
+  int nq_, no_, ds_;
+  std::vector<float> observations_, states_, next_states_;
+  std::vector<int> labels_;
+  std::vector<uint8_t> terminated_, timed_out_, blown_;
+  long blow_ups_ = 0;
+};
+
+}  // namespace csi::rl

@@ -1,0 +1,198 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "motion/robot_motion.h"
+#include "rl/env/vec_env.h"
+#include "skills/label.h"
+#include "test_util.h"
+
+namespace csi::rl {
+namespace {
+
+robot::Robot Load(const std::string& name) {
+  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
+}
+
+formats::Artifact DemoDataset(const std::string& robot) {
+  skills::Options options;
+  options.manifest = csi::testing::SourcePath("data/skills/demo_" + robot + ".yaml");
+  options.output = "unused.npz";
+  return skills::BuildDataset(options);
+}
+
+// AlienGo has no demo mocap: a trot-like stepping motion made directly in joint space.
+formats::Artifact AlienGoMotion(const robot::Robot& robot) {
+  motion::RobotMotion m;
+  m.fps = 50;
+  for (int t = 0; t < 100; ++t) {
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translation() = Eigen::Vector3d(0.01 * t, 0, robot.config.base_height);
+    root.linear() = Eigen::AngleAxisd(0.003 * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    Eigen::VectorXd q = robot.DefaultPose();
+    for (int leg = 0; leg < 4; ++leg) {
+      double phase = (leg == 0 || leg == 3 ? 0 : M_PI) + 2 * M_PI * t / 25.0;
+      q[3 * leg + 1] += 0.2 * std::sin(phase);
+      q[3 * leg + 2] -= 0.3 * std::max(0.0, std::sin(phase));
+    }
+    m.world_from_root.push_back(root);
+    m.q.push_back(q);
+  }
+  formats::Artifact a = motion::MotionArtifact(robot, m, motion::Quality());
+  a.meta()["source"] = "synthetic";
+  a.meta()["map"] = "none";
+  return a;
+}
+
+KinematicState FromSimulation(const robot::Robot& robot, const sim::Simulation& sim) {
+  sim::RobotState s = sim.GetState();
+  KinematicState k;
+  k.world_from_root = s.world_from_root;
+  k.root_lin_vel = s.root_lin_vel;
+  k.root_ang_vel = s.root_ang_vel;
+  k.q = s.q;
+  k.qd = s.qd;
+  k.ee_pos = EndEffectorPositions(robot, s.world_from_root, s.q);
+  return k;
+}
+
+// Reference motions played kinematically in the simulator give the same discriminator states as
+// the dataset's own arrays: one feature function for both.
+void CheckFeatureEquality(const robot::Robot& robot, const formats::Artifact& artifact) {
+  ReferenceMotions refs(robot, artifact);
+  sim::Simulation sim(robot, sim::SimOptions());
+  const int ds = DiscriminatorStateSize(robot);
+  int sum = 0;
+  for (const auto& segment : StateLayout(robot)) sum += segment["size"].get<int>();
+  EXPECT_EQ(sum, ds);
+  std::vector<float> from_sim(ds), from_ref(ds);
+  for (size_t t = 0; t < refs.frames().size(); t += 7) {
+    const KinematicState& ref = refs.frames()[t];
+    sim::RobotState s;
+    s.world_from_root = ref.world_from_root;
+    s.root_lin_vel = ref.root_lin_vel;
+    s.root_ang_vel = ref.root_ang_vel;
+    s.q = ref.q;
+    s.qd = ref.qd;
+    sim.SetState(s);
+    DiscriminatorState(robot, FromSimulation(robot, sim), from_sim.data());
+    DiscriminatorState(robot, ref, from_ref.data());
+    for (int k = 0; k < ds; ++k) {
+      ASSERT_NEAR(from_sim[k], from_ref[k], 1e-4 * (1 + std::abs(from_ref[k]))) << robot.config.name << " frame " << t << " feature " << k;
+    }
+  }
+}
+
+TEST(Features, SimulatorAndReferenceAgreeH1) {
+  robot::Robot robot = Load("h1");
+  CheckFeatureEquality(robot, DemoDataset("h1"));
+}
+TEST(Features, SimulatorAndReferenceAgreeBruce) {
+  robot::Robot robot = Load("bruce");
+  CheckFeatureEquality(robot, DemoDataset("bruce"));
+}
+TEST(Features, SimulatorAndReferenceAgreeAlienGo) {
+  robot::Robot robot = Load("aliengo");
+  CheckFeatureEquality(robot, AlienGoMotion(robot));
+}
+
+TEST(Features, HeadingIsRemovedAndGravityIsInTheRootFrame) {
+  robot::Robot robot = Load("h1");
+  KinematicState a;
+  a.world_from_root.translation() = Eigen::Vector3d(3, 4, 1.0);
+  a.q = robot.DefaultPose();
+  a.qd = Eigen::VectorXd::Zero(robot.model.nq());
+  a.root_lin_vel = Eigen::Vector3d(1, 0, 0);
+  a.ee_pos = EndEffectorPositions(robot, a.world_from_root, a.q);
+  KinematicState b = a;  // the same motion turned 90 degrees about Z and moved elsewhere
+  b.world_from_root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  b.world_from_root.translation() = Eigen::Vector3d(-2, 0, 1.0);
+  b.root_lin_vel = Eigen::Vector3d(0, 1, 0);
+  b.ee_pos = EndEffectorPositions(robot, b.world_from_root, b.q);
+  std::vector<float> sa(DiscriminatorStateSize(robot)), sb(sa.size());
+  DiscriminatorState(robot, a, sa.data());
+  DiscriminatorState(robot, b, sb.data());
+  for (size_t k = 0; k < sa.size(); ++k) EXPECT_NEAR(sa[k], sb[k], 1e-5) << "feature " << k;
+  std::vector<float> o(ObservationSize(robot));
+  PolicyObservation(robot, a, Eigen::VectorXd::Zero(robot.model.nq()), o.data());
+  const int nq = robot.model.nq();
+  EXPECT_NEAR(o[nq], 1.0f, 1e-6);       // v_r forward
+  EXPECT_NEAR(o[nq + 5], -1.0f, 1e-6);  // gravity straight down in the root frame
+}
+
+TEST(Env, StartsFromReferencesSeventyPercentWithIndependentLabels) {
+  robot::Robot robot = Load("bruce");
+  formats::Artifact dataset = DemoDataset("bruce");
+  ReferenceMotions refs(robot, dataset);
+  const int labels = static_cast<int>(refs.label_names().size());
+  EnvOptions options;
+  Env env(robot, &refs, labels, options, 42);
+  int reference_starts = 0, n = 2000;
+  std::vector<int> counts_ref(labels, 0), counts_default(labels, 0);
+  for (int i = 0; i < n; ++i) {
+    env.Reset();
+    bool from_default = env.state().q.isApprox(robot.DefaultPose(), 1e-5) &&
+                        std::abs(env.state().world_from_root.translation().z() - robot.config.base_height - 0.005) < 1e-5;
+    reference_starts += !from_default;
+    (from_default ? counts_default : counts_ref)[env.label()]++;
+  }
+  EXPECT_NEAR(reference_starts / double(n), 0.7, 0.04);
+  for (int l = 0; l < labels; ++l) {
+    EXPECT_NEAR(counts_ref[l] / double(reference_starts), 1.0 / labels, 0.05) << "label " << l;
+    EXPECT_NEAR(counts_default[l] / double(n - reference_starts), 1.0 / labels, 0.07) << "label " << l;
+  }
+}
+
+TEST(Env, FallingTerminatesAndStandingTimesOut) {
+  robot::Robot robot = Load("bruce");
+  EnvOptions options;
+  options.max_episode_steps = 100;
+  Env standing(robot, nullptr, 1, options, 1);
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.model.nq());
+  StepResult r;
+  for (int k = 0; k < 100; ++k) {
+    r = standing.Step(zero);
+    ASSERT_FALSE(r.terminated) << "step " << k;
+  }
+  EXPECT_TRUE(r.timed_out);
+  options.sim.gain_scale = 0.0;
+  Env limp(robot, nullptr, 1, options, 1);
+  bool terminated = false;
+  for (int k = 0; k < 100 && !terminated; ++k) {
+    r = limp.Step(zero);
+    terminated = r.terminated;
+    EXPECT_FALSE(r.timed_out && r.terminated);
+  }
+  EXPECT_TRUE(terminated);
+}
+
+TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {
+  robot::Robot robot = Load("bruce");
+  formats::Artifact dataset = DemoDataset("bruce");
+  ReferenceMotions refs(robot, dataset);
+  auto run = [&](int threads) {
+    EnvOptions options;
+    options.max_episode_steps = 15;  // some resets inside the window
+    VecEnv vec(robot, &refs, 4, 6, threads, options, 7);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> noise(0.0f, 0.2f);
+    std::vector<float> actions(vec.num_envs() * vec.action_size());
+    std::vector<float> trace;
+    for (int k = 0; k < 40; ++k) {
+      for (float& a : actions) a = noise(rng);
+      vec.Step(actions.data());
+      trace.insert(trace.end(), vec.next_states().begin(), vec.next_states().end());
+      trace.insert(trace.end(), vec.observations().begin(), vec.observations().end());
+      for (int l : vec.labels()) trace.push_back(static_cast<float>(l));
+      for (uint8_t d : vec.timed_out()) trace.push_back(d);
+    }
+    return trace;
+  };
+  std::vector<float> one = run(1), two = run(2), again = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(two, again);
+}
+
+}  // namespace
+}  // namespace csi::rl
