@@ -300,6 +300,10 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
   return true;
 }
 
+void Simulation::StepPhysicsOnly(int physics_steps) {
+  for (int k = 0; k < physics_steps; ++k) impl_->world->stepSimulation(options_.physics_dt, 0);
+}
+
 std::vector<Eigen::Isometry3d> Simulation::LinkPoses() const {
   const Impl& s = *impl_;
   const robot::RobotModel& model = robot_.model;

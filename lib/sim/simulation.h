@@ -43,6 +43,8 @@ class Simulation {
   // One control step: physics_steps_per_control PD + physics steps towards `targets` (size nq).
   // Returns false when the state blew up (NaN, absurd speeds); the caller resets.
   bool Step(const Eigen::VectorXd& targets);
+  // Advances the physics alone, no control (benchmarks compare against it).
+  void StepPhysicsOnly(int physics_steps);
   // Whether link `link_idx` (RobotModel index) touches the ground plane.
   bool TouchesGround(int link_idx) const;
   // World pose of each model link as Bullet has it (for checks against ForwardKinematics).

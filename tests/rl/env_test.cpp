@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "motion/robot_motion.h"
@@ -164,6 +165,21 @@ TEST(Env, FallingTerminatesAndStandingTimesOut) {
     EXPECT_FALSE(r.timed_out && r.terminated);
   }
   EXPECT_TRUE(terminated);
+}
+
+TEST(VecEnv, ABlownUpEnvIsResetAndCountedNotACrash) {
+  robot::Robot robot = Load("bruce");
+  VecEnv vec(robot, nullptr, 1, 3, 1, EnvOptions(), 5);
+  sim::RobotState wild = vec.env(1).simulation().GetState();
+  wild.qd.setConstant(5000.0);  // far beyond any joint speed
+  vec.env(1).simulation().SetState(wild);
+  std::vector<float> actions(3 * vec.action_size(), 0.0f);
+  vec.Step(actions.data());
+  EXPECT_EQ(vec.blow_ups(), 1);
+  EXPECT_TRUE(vec.terminated()[1]);
+  EXPECT_FALSE(vec.terminated()[0]);
+  EXPECT_EQ(vec.env(1).steps(), 0) << "the blown-up env was reset";
+  for (float x : vec.observations()) ASSERT_TRUE(std::isfinite(x));
 }
 
 TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {

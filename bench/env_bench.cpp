@@ -1,0 +1,72 @@
+// Environment throughput: env steps/s of the VecEnv (random actions, auto-reset) for H1, BRUCE
+// and AlienGo at 1 and 2 threads (random actions of 0.05 rad around the default pose, so no
+// robot falls and both sides simulate the same contacts), beside the raw rate of the same worlds: Simulation::Step alone
+// (4 PD + physics steps, the robots standing, so the contacts match), without observations,
+// features, contact queries or resets. Goals: env >= 85 % of raw physics; 2 threads >= 1.8x one
+// thread. Run it on an otherwise idle machine.
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "core/thread_pool.h"
+#include "rl/env/vec_env.h"
+
+using namespace csi;
+
+namespace {
+
+double Seconds(const std::function<void()>& f) {
+  auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string root = argc > 1 ? argv[1] : ".";
+  const int envs = 16, steps = 300;
+  std::printf("%-8s %7s %12s %12s %8s %10s\n", "robot", "threads", "env steps/s", "raw steps/s", "env/raw", "scaling");
+  for (const char* name : {"h1", "bruce", "aliengo"}) {
+    robot::Robot robot = robot::LoadRobot(root + "/data/robots/" + name + "/" + name + ".yaml", {}, false);
+    double one_thread = 0;
+    for (int threads : {1, 2}) {
+      rl::EnvOptions options;
+      options.max_episode_steps = 100000;  // no time-outs: both sides simulate the same states
+      // Two identical sets of worlds (same seed): one stepped raw, one through the VecEnv, with
+      // the same random action sequence.
+      rl::VecEnv raw(robot, nullptr, 1, envs, threads, options, 1), vec(robot, nullptr, 1, envs, threads, options, 1);
+      std::vector<std::vector<float>> sequence(steps, std::vector<float>(envs * vec.action_size()));
+      std::mt19937 rng(1);
+      std::normal_distribution<float> noise(0.0f, 0.05f);  // small enough that nobody falls
+      for (auto& actions : sequence)
+        for (float& a : actions) a = noise(rng);
+      core::ThreadPool pool(threads);
+      const int nq = vec.action_size();
+      double raw_s = Seconds([&] {
+        pool.ParallelFor(envs, [&](int begin, int end) {
+          Eigen::VectorXd target(nq);
+          for (int k = 0; k < steps; ++k) {
+            for (int i = begin; i < end; ++i) {
+              for (int j = 0; j < nq; ++j) target[j] = robot.DefaultPose()[j] + sequence[k][i * nq + j];
+              raw.env(i).simulation().Step(target);
+            }
+          }
+        });
+      });
+      double env_s = Seconds([&] {
+        for (int k = 0; k < steps; ++k) vec.Step(sequence[k].data());
+      });
+      double env_rate = envs * steps / env_s, raw_rate = envs * steps / raw_s;
+      if (threads == 1) one_thread = env_rate;
+      char scaling[32] = "-";
+      if (threads == 2) std::snprintf(scaling, sizeof scaling, "%.2fx", env_rate / one_thread);
+      long resets = 0;
+      for (int i = 0; i < envs; ++i) resets += vec.env(i).steps() < steps;
+      std::printf("%-8s %7d %12.0f %12.0f %7.0f%% %10s  (%ld envs reset)\n", name, threads, env_rate, raw_rate,
+                  100 * env_rate / raw_rate, scaling, resets);
+    }
+  }
+  std::printf("goals: env/raw >= 85%%, 2-thread scaling >= 1.8x\n");
+  return 0;
+}
