@@ -43,7 +43,6 @@ Clip LoadMocap(const std::string& path, const ImportOptions& options) {
     throw core::InputError("no such file: '" + path + "'", "check the mocap path");
   }
   Clip clip;
-  double default_units = 1.0;
   if (ext == ".bvh" || ext == ".fbx") {
     clip = ImportWithAssimp(path);
   } else if (ext == ".amc") {
@@ -63,7 +62,7 @@ Clip LoadMocap(const std::string& path, const ImportOptions& options) {
     throw core::UsageError("unsupported mocap file '" + path + "'",
                            "csi reads .bvh, .fbx, .asf/.amc and motion_imitation keypoint .txt files");
   }
-  double units = options.units_m > 0 ? options.units_m : default_units;
+  double units = options.units_m > 0 ? options.units_m : 1.0;  // ASF/AMC and keypoint files are metres
   Eigen::Matrix3d world_from_file = FileToWorld(options.up_axis, options.forward_axis);
   Eigen::Quaterniond rotation(world_from_file);
   const int n = clip.skeleton.size();

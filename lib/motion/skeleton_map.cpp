@@ -1,37 +1,28 @@
 #include "motion/skeleton_map.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <set>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/yaml_util.h"
 
 namespace csi::motion {
 namespace {
 
-[[noreturn]] void Bad(const std::string& path, const std::string& what) {
-  throw core::FormatError(path + ": " + what, "see data/maps/cmu_cgspeed_bvh_h1.yaml for a complete map");
-}
+constexpr const char* kHint = "see data/maps/cmu_cgspeed_bvh_h1.yaml for a complete map";
+
+[[noreturn]] void Bad(const std::string& path, const std::string& what) { core::YamlError(path, 0, what, kHint); }
 
 void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
                const std::string& path) {
-  if (!node.IsMap()) Bad(path, where + " must be a map");
-  for (const auto& entry : node) {
-    std::string key = entry.first.as<std::string>();
-    if (!allowed.count(key)) Bad(path, "unknown key '" + key + "' in " + where);
-  }
+  core::YamlCheckKeys(node, allowed, where, path, kHint);
 }
 
 template <typename T>
 T Get(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path) {
-  if (!node[key]) return fallback;
-  try {
-    return node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    Bad(path, "key '" + key + "' has a value of the wrong type: " + YAML::Dump(node[key]));
-  }
+  return core::YamlGet<T>(node, key, fallback, path, kHint);
 }
 
 std::pair<std::string, std::string> Pair(const YAML::Node& node, const std::string& key, const std::string& path) {
@@ -50,13 +41,7 @@ Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& key, const std::
 }  // namespace
 
 SkeletonMap LoadSkeletonMap(const std::string& path) {
-  std::string text = core::ReadFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    Bad(path, std::string("not valid YAML: ") + e.what());
-  }
+  YAML::Node root = core::LoadYamlFile(path, kHint);
   CheckKeys(root, {"name", "robot", "method", "source", "root", "scale", "keypoints", "legs", "floor_joints"},
             "the map", path);
   SkeletonMap map;

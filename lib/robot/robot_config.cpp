@@ -1,6 +1,5 @@
 #include "robot/robot_config.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -9,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/yaml_util.h"
 #include "robot/kinematics.h"
 #include "robot/urdf_loader.h"
 
@@ -16,38 +16,24 @@ namespace csi::robot {
 namespace fs = std::filesystem;
 namespace {
 
-[[noreturn]] void Bad(const std::string& path, const std::string& what, const std::string& hint = "") {
-  throw core::FormatError(path + ": " + what, hint.empty() ? "see data/robots/h1/h1.yaml for a complete example" : hint);
-}
+constexpr const char* kHint = "see data/robots/h1/h1.yaml for a complete example";
+
+[[noreturn]] void Bad(const std::string& path, const std::string& what) { core::YamlError(path, 0, what, kHint); }
 
 template <typename T>
 T Get(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path) {
-  if (!node[key]) return fallback;
-  try {
-    return node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    Bad(path, "key '" + key + "' has a value of the wrong type: " + YAML::Dump(node[key]));
-  }
+  return core::YamlGet<T>(node, key, fallback, path, kHint);
 }
 
 void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
                const std::string& path) {
-  for (const auto& entry : node) {
-    std::string key = entry.first.as<std::string>();
-    if (!allowed.count(key)) Bad(path, "unknown key '" + key + "' in " + where);
-  }
+  core::YamlCheckKeys(node, allowed, where, path, kHint);
 }
 
 }  // namespace
 
 RobotConfig LoadRobotConfig(const std::string& path) {
-  std::string text = core::ReadFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    Bad(path, std::string("not valid YAML: ") + e.what(), "check indentation and quoting");
-  }
+  YAML::Node root = core::LoadYamlFile(path, "check indentation and quoting");
   if (!root.IsMap()) Bad(path, "a robot yaml must be a map");
   CheckKeys(root, {"name", "urdf", "package_paths", "floating_base", "base_height", "joints", "end_effectors", "feet",
                    "termination_contacts"},

@@ -290,7 +290,7 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
   }
   // Blow-up: anything non-finite, or speeds no robot reaches.
   if (!std::isfinite(s.body->getBasePos().length()) || s.body->getBaseVel().length() > 50 ||
-      s.body->getBaseOmega().length() > 10 * options_.max_joint_speed / 10) {
+      s.body->getBaseOmega().length() > options_.max_joint_speed) {
     return false;
   }
   for (int q = 0; q < nq; ++q) {

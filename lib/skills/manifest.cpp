@@ -1,30 +1,26 @@
 #include "skills/manifest.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <set>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/yaml_util.h"
 
 namespace csi::skills {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr const char* kHint = "see data/skills/demo_h1.yaml for a complete manifest";
+
 [[noreturn]] void Bad(const std::string& path, int line, const std::string& what) {
-  throw core::FormatError(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what,
-                          "see data/skills/demo_h1.yaml for a complete manifest");
+  core::YamlError(path, line, what, kHint);
 }
 
 template <typename T>
 T Get(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path) {
-  if (!node[key]) return fallback;
-  try {
-    return node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    Bad(path, node[key].Mark().line + 1, "key '" + key + "' has a value of the wrong type");
-  }
+  return core::YamlGet<T>(node, key, fallback, path, kHint);
 }
 
 std::vector<std::string> Captions(const YAML::Node& node, const std::string& key, const std::string& path) {
@@ -36,13 +32,7 @@ std::vector<std::string> Captions(const YAML::Node& node, const std::string& key
 }  // namespace
 
 Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
-  std::string text = core::ReadFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    Bad(path, 0, std::string("not valid YAML: ") + e.what());
-  }
+  YAML::Node root = core::LoadYamlFile(path, kHint);
   if (!root.IsMap()) Bad(path, 0, "a manifest is a map with robot, fps and clips");
   for (const auto& entry : root) {
     std::string key = entry.first.as<std::string>();

@@ -4,34 +4,19 @@ set -u
 tool=$1
 src=$2
 retarget=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-run() {  # run CODE DESCRIPTION -- command...
-  local want=$1 what=$2
-  shift 3
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  local got=$?
-  if [ "$got" -ne "$want" ]; then fail "$what: exit $got, expected $want"; cat "$tmp/stderr"; else echo "ok: $what (exit $got)"; fi
-  if [ "$want" -ne 0 ]; then
-    ls "$tmp"/out* >/dev/null 2>&1 && fail "$what: left an output file"
-    grep -q "^csi-render: error: " "$tmp/stderr" || fail "$what: no one-line error"
-  fi
-}
+source "$(dirname "$0")/common.sh" csi-render
 "$retarget" "$src/data/mocap/demo/wave.bvh" --robot "$src/data/robots/h1/h1.yaml" \
   --map "$src/data/maps/cmu_cgspeed_bvh_h1.yaml" -o "$tmp/wave.npz" --end 1 --log_level quiet >/dev/null || fail "retarget"
-run 0 "motion to video and sheet" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/wave.mp4" --sheet "$tmp/wave.png" --size 320x240
+run 0 "motion to video and sheet" - -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/wave.mp4" --sheet "$tmp/wave.png" --size 320x240
 [ -s "$tmp/wave.mp4" ] && [ -s "$tmp/wave.png" ] || fail "no video or sheet"
-run 0 "mocap next to the robot" -- "$tool" "$src/data/mocap/demo/wave.bvh" --map "$src/data/maps/cmu_cgspeed_bvh_h1.yaml" \
+run 0 "mocap next to the robot" - -- "$tool" "$src/data/mocap/demo/wave.bvh" --map "$src/data/maps/cmu_cgspeed_bvh_h1.yaml" \
   --compare "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" --sheet "$tmp/side.png" --size 160x120 --end 1
-run 2 "nothing to write" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml"
-run 2 "bad size" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.mp4" --size 12
-run 2 "wrong video extension" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.avi"
-run 3 "missing input" -- "$tool" "$tmp/none.npz" -o "$tmp/out.mp4"
+run 2 "nothing to write" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml"
+run 2 "bad size" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.mp4" --size 12
+run 2 "wrong video extension" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.avi"
+run 3 "missing input" "$tmp/out.mp4" -- "$tool" "$tmp/none.npz" -o "$tmp/out.mp4"
 echo "garbage" > "$tmp/bad.npz"
-run 4 "corrupt input" -- "$tool" "$tmp/bad.npz" -o "$tmp/out.mp4"
+run 4 "corrupt input" "$tmp/out.mp4" -- "$tool" "$tmp/bad.npz" -o "$tmp/out.mp4"
 rm -f "$tmp/bad.npz"
-run 4 "motion of another robot" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/bruce/bruce.yaml" -o "$tmp/out.mp4"
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+run 4 "motion of another robot" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/bruce/bruce.yaml" -o "$tmp/out.mp4"
+finish

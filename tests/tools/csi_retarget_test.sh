@@ -4,23 +4,7 @@
 set -u
 tool=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-run() {  # run CODE DESCRIPTION OUTPUT -- command...
-  local want=$1 what=$2 out=$3
-  shift 4
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  local got=$?
-  if [ "$got" -ne "$want" ]; then fail "$what: exit $got, expected $want"; cat "$tmp/stderr"; else echo "ok: $what (exit $got)"; fi
-  if [ "$want" -ne 0 ]; then
-    [ -e "$out" ] && fail "$what: left an output file"
-    [ -e "$out.tmp" ] && fail "$what: left a temporary file"
-    grep -q "^csi-retarget: error: " "$tmp/stderr" || fail "$what: no one-line error"
-  fi
-}
+source "$(dirname "$0")/common.sh" csi-retarget
 
 robot="$src/data/robots/h1/h1.yaml"
 map="$src/data/maps/cmu_cgspeed_bvh_h1.yaml"
@@ -71,5 +55,4 @@ echo "existing" > "$tmp/keep.npz"
 "$tool" "$tmp/truncated.bvh" --robot "$robot" --map "$map" -o "$tmp/keep.npz" 2>/dev/null
 [ "$(cat "$tmp/keep.npz")" = "existing" ] || fail "a failed run overwrote an existing output"
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

@@ -1,0 +1,29 @@
+#include "core/yaml_util.h"
+
+#include "core/atomic_file.h"
+
+namespace csi::core {
+
+YAML::Node LoadYamlFile(const std::string& path, const std::string& hint) {
+  std::string text = ReadFile(path);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    YamlError(path, e.mark.is_null() ? 0 : e.mark.line + 1, std::string("not valid YAML: ") + e.msg, hint);
+  }
+}
+
+void YamlError(const std::string& path, int line, const std::string& what, const std::string& hint) {
+  throw FormatError(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what, hint);
+}
+
+void YamlCheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
+                   const std::string& path, const std::string& hint) {
+  if (!node.IsMap()) YamlError(path, YamlLine(node), where + " must be a map", hint);
+  for (const auto& entry : node) {
+    std::string key = entry.first.as<std::string>();
+    if (!allowed.count(key)) YamlError(path, YamlLine(entry.first), "unknown key '" + key + "' in " + where, hint);
+  }
+}
+
+}  // namespace csi::core

@@ -1,0 +1,39 @@
+// Typed reads of YAML maps (robot yamls, skeleton maps, manifests) whose errors name the file,
+// the line, the key and a hint: one FormatError (exit 4) shape for every configuration file.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+
+#include "core/error.h"
+
+namespace csi::core {
+
+// Reads and parses a YAML file: InputError when unreadable, FormatError when not YAML.
+YAML::Node LoadYamlFile(const std::string& path, const std::string& hint);
+
+// `path:line: what` as a FormatError with `hint`; line 0 leaves it out.
+[[noreturn]] void YamlError(const std::string& path, int line, const std::string& what, const std::string& hint);
+
+// The 1-based line of a node (0 when unknown).
+inline int YamlLine(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
+
+// node[key] as T, `fallback` when absent; a value of the wrong type is a FormatError.
+template <typename T>
+T YamlGet(const YAML::Node& node, const std::string& key, const T& fallback, const std::string& path,
+          const std::string& hint) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    YamlError(path, YamlLine(node[key]), "key '" + key + "' has a value of the wrong type: " + YAML::Dump(node[key]), hint);
+  }
+}
+
+// Every key of the map `node` is in `allowed`; `where` names the map in the message.
+void YamlCheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
+                   const std::string& path, const std::string& hint);
+
+}  // namespace csi::core
