@@ -45,18 +45,6 @@ formats::Artifact AlienGoMotion(const robot::Robot& robot) {
   return a;
 }
 
-KinematicState FromSimulation(const robot::Robot& robot, const sim::Simulation& sim) {
-  sim::RobotState s = sim.GetState();
-  KinematicState k;
-  k.world_from_root = s.world_from_root;
-  k.root_lin_vel = s.root_lin_vel;
-  k.root_ang_vel = s.root_ang_vel;
-  k.q = s.q;
-  k.qd = s.qd;
-  k.ee_pos = EndEffectorPositions(robot, s.world_from_root, s.q);
-  return k;
-}
-
 // Reference motions played kinematically in the simulator give the same discriminator states as
 // the dataset's own arrays: one feature function for both.
 void CheckFeatureEquality(const robot::Robot& robot, const formats::Artifact& artifact) {
@@ -76,7 +64,7 @@ void CheckFeatureEquality(const robot::Robot& robot, const formats::Artifact& ar
     s.q = ref.q;
     s.qd = ref.qd;
     sim.SetState(s);
-    DiscriminatorState(robot, FromSimulation(robot, sim), from_sim.data());
+    DiscriminatorState(robot, ReadKinematicState(robot, sim), from_sim.data());
     DiscriminatorState(robot, ref, from_ref.data());
     for (int k = 0; k < ds; ++k) {
       ASSERT_NEAR(from_sim[k], from_ref[k], 1e-4 * (1 + std::abs(from_ref[k]))) << robot.config.name << " frame " << t << " feature " << k;

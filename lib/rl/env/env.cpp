@@ -10,14 +10,16 @@ Env::Env(const robot::Robot& robot, const ReferenceMotions* references, int num_
   Reset();
 }
 
-void Env::ReadState() {
-  sim::RobotState s = sim_->GetState();
-  state_.world_from_root = s.world_from_root;
-  state_.root_lin_vel = s.root_lin_vel;
-  state_.root_ang_vel = s.root_ang_vel;
-  state_.q = s.q;
-  state_.qd = s.qd;
-  state_.ee_pos = EndEffectorPositions(robot_, s.world_from_root, s.q);
+KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
+  sim::RobotState s = simulation.GetState();
+  KinematicState state;
+  state.world_from_root = s.world_from_root;
+  state.root_lin_vel = s.root_lin_vel;
+  state.root_ang_vel = s.root_ang_vel;
+  state.q = s.q;
+  state.qd = s.qd;
+  state.ee_pos = EndEffectorPositions(robot, s.world_from_root, s.q);
+  return state;
 }
 
 void Env::Reset() {
@@ -46,7 +48,7 @@ void Env::Reset() {
   label_ = std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_);
   previous_action_.setZero();
   steps_ = 0;
-  ReadState();
+  state_ = ReadKinematicState(robot_, *sim_);
 }
 
 StepResult Env::Step(const Eigen::VectorXd& action) {
@@ -55,7 +57,7 @@ StepResult Env::Step(const Eigen::VectorXd& action) {
   result.blew_up = !sim_->Step(targets);
   previous_action_ = action;
   ++steps_;
-  ReadState();
+  state_ = ReadKinematicState(robot_, *sim_);
   if (result.blew_up) {
     result.terminated = true;
     return result;

@@ -25,6 +25,9 @@ struct StepResult {
   bool blew_up = false;     // numerical failure (counted, reset like a termination)
 };
 
+// The simulator's state as the features see it (end-effectors by forward kinematics).
+KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation);
+
 class Env {
  public:
   // `references` may be null (default-pose starts only); `num_labels` >= 1.
@@ -42,8 +45,6 @@ class Env {
   sim::Simulation& simulation() { return *sim_; }
 
  private:
-  void ReadState();
-
   const robot::Robot& robot_;
   const ReferenceMotions* references_;
   int num_labels_;
