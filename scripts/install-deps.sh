@@ -16,6 +16,8 @@ packages=(
   libbullet-dev
   # libtorch falls back to netlib reference BLAS (6x slower) unless OpenBLAS is installed.
   libopenblas0-openmp
+  # lib/rl: the networks (CPU libtorch; a CUDA build of libtorch works the same)
+  libtorch-dev
   # tests: GoogleTest; numpy interop tests read and write our .npz files from Python
   libgtest-dev python3-numpy
   # lib/render: images and videos (FFmpeg backend)

@@ -1,0 +1,63 @@
+#include "rl/networks.h"
+
+#include <cmath>
+
+namespace csi::rl {
+
+MlpImpl::MlpImpl(int64_t in, const std::vector<int64_t>& hidden, int64_t out) {
+  int64_t width = in;
+  for (int64_t h : hidden) {
+    layers->push_back(torch::nn::Linear(width, h));
+    layers->push_back(torch::nn::ReLU());
+    width = h;
+  }
+  layers->push_back(torch::nn::Linear(width, out));
+  register_module("layers", layers);
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) { return layers->forward(x); }
+
+std::vector<torch::Tensor> MlpImpl::weights() const {
+  std::vector<torch::Tensor> out;
+  for (const auto& p : named_parameters()) {
+    if (p.key().find("weight") != std::string::npos) out.push_back(p.value());
+  }
+  return out;
+}
+
+RunningNormalizer::RunningNormalizer(int64_t size)
+    : mean(torch::zeros({size})), var(torch::ones({size})) {}
+
+void RunningNormalizer::Update(const torch::Tensor& batch) {
+  torch::NoGradGuard no_grad;
+  const double n = static_cast<double>(batch.size(0));
+  if (n == 0) return;
+  torch::Tensor batch_mean = batch.mean(0), batch_var = batch.var(0, /*unbiased=*/false);
+  torch::Tensor delta = batch_mean - mean;
+  const double total = count + n;
+  mean = mean + delta * (n / total);
+  var = (var * count + batch_var * n + delta.pow(2) * (count * n / total)) / total;
+  count = total;
+}
+
+torch::Tensor RunningNormalizer::Normalize(const torch::Tensor& x) const {
+  return ((x - mean.to(x.device())) / (var.to(x.device()) + 1e-8).sqrt()).clamp(-5.0, 5.0);
+}
+
+PolicyImpl::PolicyImpl(int64_t observation, int64_t latent, int64_t action, const std::vector<int64_t>& hidden,
+                       double init_std) {
+  mlp = register_module("mlp", Mlp(observation + latent, hidden, action));
+  log_std = register_parameter("log_std", torch::full({action}, std::log(init_std)));
+}
+
+torch::Tensor PolicyImpl::forward(torch::Tensor observation, torch::Tensor latent) {
+  return mlp->forward(torch::cat({observation, latent}, -1));
+}
+
+torch::Tensor PolicyImpl::LogProb(const torch::Tensor& mean, const torch::Tensor& action) const {
+  torch::Tensor std = log_std.exp();
+  torch::Tensor z = (action - mean) / std;
+  return (-0.5 * z.pow(2) - log_std - 0.5 * std::log(2 * M_PI)).sum(-1);
+}
+
+}  // namespace csi::rl

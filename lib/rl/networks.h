@@ -1,0 +1,42 @@
+// The networks of CSI (libtorch, device-agnostic): MLPs with ReLU, a Gaussian policy with a
+// learned state-independent log-std, the label encoder (one-hot -> z), the value function and
+// the conditional discriminator D(s_t, s_t+1 | c), plus running mean/std normalisers.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <vector>
+
+namespace csi::rl {
+
+// Linear + ReLU hidden layers and a linear output.
+struct MlpImpl : torch::nn::Module {
+  MlpImpl(int64_t in, const std::vector<int64_t>& hidden, int64_t out);
+  torch::Tensor forward(torch::Tensor x);
+  // The weight matrices (not biases) of every layer: what weight decay sums over.
+  std::vector<torch::Tensor> weights() const;
+  torch::nn::Sequential layers;
+};
+TORCH_MODULE(Mlp);
+
+// Running mean and variance of observations (Welford / Chan merge), applied as (x - mu) / sigma.
+struct RunningNormalizer {
+  explicit RunningNormalizer(int64_t size = 0);
+  void Update(const torch::Tensor& batch);  // [B, size]
+  torch::Tensor Normalize(const torch::Tensor& x) const;
+  torch::Tensor mean, var;
+  double count = 1e-4;
+};
+
+struct PolicyImpl : torch::nn::Module {
+  PolicyImpl(int64_t observation, int64_t latent, int64_t action, const std::vector<int64_t>& hidden, double init_std);
+  // Mean of the action distribution for observations and latents.
+  torch::Tensor forward(torch::Tensor observation, torch::Tensor latent);
+  // Log-probability of `action` under N(mean, exp(log_std)^2), summed over dimensions.
+  torch::Tensor LogProb(const torch::Tensor& mean, const torch::Tensor& action) const;
+  Mlp mlp{nullptr};
+  torch::Tensor log_std;
+};
+TORCH_MODULE(Policy);
+
+}  // namespace csi::rl
