@@ -50,3 +50,4 @@ add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cs
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)
 csi_test(rl env SOURCES rl/env_test.cpp LIBS csi_rl_env csi_skills csi_motion)
 csi_test(rl losses SOURCES rl/losses_test.cpp LIBS csi_rl)
+csi_test(rl ppo SOURCES rl/ppo_test.cpp LIBS csi_rl)

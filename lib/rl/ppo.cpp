@@ -1,0 +1,72 @@
+#include "rl/ppo.h"
+
+namespace csi::rl {
+
+ActorCriticImpl::ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions,
+                                 int64_t latent, std::vector<int64_t> hidden, std::vector<int64_t> encoder_hidden,
+                                 double init_std)
+    : one_hot(one_hot_conditions) {
+  const int64_t z = one_hot ? labels : latent;
+  if (!one_hot) encoder = register_module("encoder", Mlp(labels, encoder_hidden, latent));
+  policy = register_module("policy", Policy(observation, z, action, hidden, init_std));
+  value = register_module("value", Mlp(observation + z, hidden, 1));
+}
+
+torch::Tensor ActorCriticImpl::Latent(const torch::Tensor& conditions) {
+  return one_hot ? conditions : encoder->forward(conditions);
+}
+
+torch::Tensor ActorCriticImpl::Mean(const torch::Tensor& observations, const torch::Tensor& conditions) {
+  return policy->forward(observations, Latent(conditions));
+}
+
+torch::Tensor ActorCriticImpl::Value(const torch::Tensor& observations, const torch::Tensor& conditions) {
+  return value->forward(torch::cat({observations, Latent(conditions)}, -1)).squeeze(-1);
+}
+
+PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options)
+    : model_(std::move(model)), options_(options),
+      optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)) {}
+
+PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) {
+  const int64_t m = batch.observations.size(0);
+  const int64_t size = std::min<int64_t>(options_.minibatch_size, m);
+  torch::Tensor advantages = (batch.advantages - batch.advantages.mean()) / (batch.advantages.std() + 1e-8);
+  PpoStats stats;
+  int updates = 0;
+  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+    torch::Tensor order = torch::randperm(m, generator, torch::kLong);
+    for (int64_t begin = 0; begin + size <= m; begin += size) {
+      torch::Tensor index = order.slice(0, begin, begin + size);
+      torch::Tensor obs = batch.observations.index_select(0, index), cond = batch.conditions.index_select(0, index);
+      torch::Tensor mean = model_->Mean(obs, cond);
+      torch::Tensor log_prob = model_->policy->LogProb(mean, batch.actions.index_select(0, index));
+      torch::Tensor ratio = (log_prob - batch.log_probs.index_select(0, index)).exp();
+      torch::Tensor adv = advantages.index_select(0, index);
+      torch::Tensor surrogate = torch::min(ratio * adv, ratio.clamp(1 - options_.clip, 1 + options_.clip) * adv);
+      torch::Tensor policy_loss = -surrogate.mean();
+      torch::Tensor value_loss = (model_->Value(obs, cond) - batch.returns.index_select(0, index)).pow(2).mean();
+      torch::Tensor entropy = (model_->policy->log_std + 0.5 * std::log(2 * M_PI * M_E)).sum();
+      torch::Tensor loss = policy_loss + options_.value_coefficient * value_loss - options_.entropy_coefficient * entropy;
+      optimizer_.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(model_->parameters(), options_.max_grad_norm);
+      optimizer_.step();
+      torch::NoGradGuard no_grad;
+      stats.policy_loss += policy_loss.item<double>();
+      stats.value_loss += value_loss.item<double>();
+      stats.approx_kl += (batch.log_probs.index_select(0, index) - log_prob).mean().item<double>();
+      stats.clip_fraction += ((ratio - 1).abs() > options_.clip).to(torch::kFloat).mean().item<double>();
+      ++updates;
+    }
+  }
+  if (updates > 0) {
+    stats.policy_loss /= updates;
+    stats.value_loss /= updates;
+    stats.approx_kl /= updates;
+    stats.clip_fraction /= updates;
+  }
+  return stats;
+}
+
+}  // namespace csi::rl

@@ -1,0 +1,65 @@
+// PPO (clipped surrogate, value regression, Adam, gradient clipping) over a policy, a value
+// function and the label encoder whose latent both see; minibatches and epochs configurable.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <memory>
+
+#include "rl/networks.h"
+
+namespace csi::rl {
+
+struct PpoOptions {
+  double clip = 0.2;
+  double learning_rate = 5e-5;  // Adam, for every network
+  double value_coefficient = 1.0;
+  double entropy_coefficient = 0.0;
+  double max_grad_norm = 1.0;
+  int epochs = 5;
+  int64_t minibatch_size = 32768;
+};
+
+// The samples of one rollout, flattened over time and environments.
+struct PpoBatch {
+  torch::Tensor observations;  // [M, no], normalised
+  torch::Tensor conditions;    // [M, L] one-hot labels
+  torch::Tensor actions;       // [M, na]
+  torch::Tensor log_probs;     // [M] under the policy that acted
+  torch::Tensor advantages;    // [M]
+  torch::Tensor returns;       // [M]
+};
+
+struct PpoStats {
+  double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0;
+};
+
+// The actor-critic: encoder(c) -> z; policy(o, z); value(o, z). With `one_hot_conditions`
+// (CAMP) the label goes straight in and there is no encoder.
+struct ActorCriticImpl : torch::nn::Module {
+  ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions, int64_t latent = 8,
+                  std::vector<int64_t> hidden = {512, 256}, std::vector<int64_t> encoder_hidden = {128, 128},
+                  double init_std = 0.3);
+  torch::Tensor Latent(const torch::Tensor& conditions);
+  torch::Tensor Mean(const torch::Tensor& observations, const torch::Tensor& conditions);
+  torch::Tensor Value(const torch::Tensor& observations, const torch::Tensor& conditions);
+  Policy policy{nullptr};
+  Mlp value{nullptr}, encoder{nullptr};
+  bool one_hot;
+};
+TORCH_MODULE(ActorCritic);
+
+class PpoLearner {
+ public:
+  PpoLearner(ActorCritic model, const PpoOptions& options);
+  PpoStats Update(const PpoBatch& batch, torch::Generator& generator);
+  ActorCritic& model() { return model_; }
+  torch::optim::Adam& optimizer() { return optimizer_; }
+
+ private:
+  ActorCritic model_;
+  PpoOptions options_;
+  torch::optim::Adam optimizer_;
+};
+
+}  // namespace csi::rl
