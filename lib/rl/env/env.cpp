@@ -54,10 +54,18 @@ void Env::Reset() {
 StepResult Env::Step(const Eigen::VectorXd& action) {
   StepResult result;
   Eigen::VectorXd targets = robot_.DefaultPose() + options_.action_scale * action;
+  const Eigen::VectorXd qd_before = state_.qd;
   result.blew_up = !sim_->Step(targets);
+  result.action_rate = (action - previous_action_).squaredNorm();
   previous_action_ = action;
   ++steps_;
   state_ = ReadKinematicState(robot_, *sim_);
+  const Eigen::VectorXd& tau = sim_->last_torques();
+  if (!result.blew_up) {
+    result.joint_velocity_change = (state_.qd - qd_before).squaredNorm();
+    result.energy = tau.cwiseProduct(state_.qd).cwiseAbs().sum();
+    result.torque = tau.cwiseAbs().sum();
+  }
   if (result.blew_up) {
     result.terminated = true;
     return result;

@@ -23,6 +23,9 @@ struct StepResult {
   bool terminated = false;  // fell: no bootstrapping
   bool timed_out = false;   // time limit: PPO bootstraps
   bool blew_up = false;     // numerical failure (counted, reset like a termination)
+  // The paper's regularisers of this step: sum (qd_t - qd_t+1)^2, sum |tau qd|,
+  // sum (a_t - a_t-1)^2, sum |tau|.
+  double joint_velocity_change = 0, energy = 0, action_rate = 0, torque = 0;
 };
 
 // The simulator's state as the features see it (end-effectors by forward kinematics).

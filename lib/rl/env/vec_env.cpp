@@ -18,6 +18,8 @@ VecEnv::VecEnv(const robot::Robot& robot, const ReferenceMotions* references, in
   observations_.resize(static_cast<size_t>(num_envs) * no_);
   states_.resize(static_cast<size_t>(num_envs) * ds_);
   next_states_.resize(static_cast<size_t>(num_envs) * ds_);
+  next_observations_.resize(static_cast<size_t>(num_envs) * no_);
+  regularizers_.resize(static_cast<size_t>(num_envs) * 4);
   labels_.resize(num_envs);
   terminated_.assign(num_envs, 0);
   timed_out_.assign(num_envs, 0);
@@ -47,6 +49,12 @@ void VecEnv::Step(const float* actions) {
       for (int k = 0; k < nq_; ++k) action[k] = actions[static_cast<size_t>(i) * nq_ + k];
       StepResult r = envs_[i]->Step(action);
       envs_[i]->DiscState(&next_states_[static_cast<size_t>(i) * ds_]);
+      envs_[i]->Observation(&next_observations_[static_cast<size_t>(i) * no_]);
+      float* reg = &regularizers_[static_cast<size_t>(i) * 4];
+      reg[0] = static_cast<float>(r.joint_velocity_change);
+      reg[1] = static_cast<float>(r.energy);
+      reg[2] = static_cast<float>(r.action_rate);
+      reg[3] = static_cast<float>(r.torque);
       terminated_[i] = r.terminated;
       timed_out_[i] = r.timed_out;
       blown_[i] = r.blew_up;

@@ -29,6 +29,10 @@ class VecEnv {
   const std::vector<float>& observations() const { return observations_; }  // num_envs x no
   const std::vector<float>& states() const { return states_; }              // num_envs x ds
   const std::vector<float>& next_states() const { return next_states_; }    // num_envs x ds
+  // Observations before any reset (to bootstrap the value of timed-out episodes).
+  const std::vector<float>& next_observations() const { return next_observations_; }
+  // Per env: the four regularisers of the last step (StepResult order).
+  const std::vector<float>& regularizers() const { return regularizers_; }  // num_envs x 4
   const std::vector<int>& labels() const { return labels_; }
   const std::vector<uint8_t>& terminated() const { return terminated_; }
   const std::vector<uint8_t>& timed_out() const { return timed_out_; }
@@ -40,7 +44,7 @@ class VecEnv {
   std::vector<std::unique_ptr<Env>> envs_;
   core::ThreadPool pool_;
   int nq_, no_, ds_;
-  std::vector<float> observations_, states_, next_states_;
+  std::vector<float> observations_, states_, next_states_, next_observations_, regularizers_;
   std::vector<int> labels_;
   std::vector<uint8_t> terminated_, timed_out_, blown_;
   long blow_ups_ = 0;

@@ -1,0 +1,310 @@
+#include "rl/train.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/interrupt.h"
+#include "core/log.h"
+#include "core/options.h"
+#include "core/progress.h"
+#include "formats/artifact.h"
+#include "rl/env/vec_env.h"
+#include "rl/losses.h"
+#include "rl/ppo.h"
+
+namespace csi::rl {
+namespace fs = std::filesystem;
+namespace {
+
+torch::Tensor FromVector(const std::vector<float>& v, int64_t rows, int64_t cols) {
+  return torch::from_blob(const_cast<float*>(v.data()), {rows, cols}, torch::kFloat).clone();
+}
+
+// Reference transitions (s_t, s_t+1) inside each clip, with their labels.
+void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& refs, torch::Tensor* transitions,
+                          torch::Tensor* labels) {
+  const int ds = DiscriminatorStateSize(robot);
+  std::vector<float> data, s(ds), n(ds);
+  std::vector<int64_t> label;
+  for (const ReferenceClip& clip : refs.clips()) {
+    for (int f = clip.start; f + 1 < clip.start + clip.length; ++f) {
+      DiscriminatorState(robot, refs.frames()[f], s.data());
+      DiscriminatorState(robot, refs.frames()[f + 1], n.data());
+      data.insert(data.end(), s.begin(), s.end());
+      data.insert(data.end(), n.begin(), n.end());
+      label.push_back(clip.label);
+    }
+  }
+  if (label.empty()) throw core::FormatError("the dataset holds no transitions (clips of one frame?)");
+  *transitions = torch::from_blob(data.data(), {static_cast<int64_t>(label.size()), 2 * ds}, torch::kFloat).clone();
+  *labels = torch::tensor(label, torch::kLong);
+}
+
+// A ring buffer of policy transitions for the discriminator's fake samples.
+struct Replay {
+  Replay(int64_t capacity, int64_t width) : data(torch::zeros({capacity, width})), labels(torch::zeros({capacity}, torch::kLong)) {}
+  void Add(const torch::Tensor& transitions, const torch::Tensor& transition_labels) {
+    const int64_t n = transitions.size(0), cap = data.size(0);
+    for (int64_t i = 0; i < n; ++i) {
+      data[next] = transitions[i];
+      labels[next] = transition_labels[i];
+      next = (next + 1) % cap;
+      size = std::min(size + 1, cap);
+    }
+  }
+  torch::Tensor data, labels;
+  int64_t next = 0, size = 0;
+};
+
+}  // namespace
+
+void TrainOptions::Register(CLI::App& app) {
+  app.add_option("--dataset", dataset, "labelled dataset .npz (csi-label)")->required();
+  app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml of the dataset)");
+  app.add_option("-o,--run_dir", run_dir, "run directory to create")->required();
+  app.add_option("--method", method, "csi, baseline-i, baseline-ii or camp");
+  app.add_option("--iterations", iterations, "training iterations");
+  app.add_option("--num_envs", num_envs, "parallel environments");
+  app.add_option("--threads", threads, "environment and torch threads");
+  app.add_option("--horizon", horizon, "steps per environment per iteration");
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--learning_rate", learning_rate, "Adam learning rate of every network");
+  app.add_option("--gamma", gamma, "discount");
+  app.add_option("--lambda", lambda, "GAE lambda");
+  app.add_option("--clip", clip, "PPO clip");
+  app.add_option("--epochs", epochs, "PPO epochs per iteration");
+  app.add_option("--minibatch_size", minibatch_size, "PPO minibatch size");
+  app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
+  app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
+  app.add_option("--replay_size", replay_size, "policy transitions kept for the discriminator");
+  app.add_option("--w_style", w_style, "style reward weight");
+  app.add_option("--w_joint_velocity", w_joint_velocity, "joint-velocity change penalty weight");
+  app.add_option("--w_energy", w_energy, "energy penalty weight");
+  app.add_option("--w_action_rate", w_action_rate, "action-rate penalty weight");
+  app.add_option("--w_torque", w_torque, "torque penalty weight");
+  app.add_option("--checkpoint_every", checkpoint_every, "iterations between checkpoints");
+  app.add_option("--max_episode_steps", max_episode_steps, "episode time limit in steps");
+  app.add_option("--device", device, "cpu or cuda");
+}
+
+void TrainOptions::Check() const {
+  ParseMethod(method);
+  if (iterations < 1 || num_envs < 1 || threads < 1 || horizon < 1 || epochs < 1 || minibatch_size < 1 ||
+      discriminator_batch < 1 || replay_size < 1 || checkpoint_every < 1) {
+    throw core::UsageError("counts (iterations, num_envs, threads, horizon, epochs, batch sizes) must be positive");
+  }
+  if (!(learning_rate > 0) || !(gamma > 0 && gamma <= 1) || !(lambda >= 0 && lambda <= 1) || !(clip > 0)) {
+    throw core::UsageError("learning_rate, gamma, lambda or clip out of range");
+  }
+  if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
+}
+
+void RunTraining(const TrainOptions& options) {
+  options.Check();
+  const Method method = ParseMethod(options.method);
+  if (fs::exists(options.run_dir) && !fs::is_empty(options.run_dir)) {
+    throw core::UsageError("run directory '" + options.run_dir + "' exists and is not empty",
+                           "pick a new --run_dir (resuming a run is not implemented yet)");
+  }
+  torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
+  if (device.is_cuda() && !torch::cuda::is_available()) {
+    throw core::UsageError("--device cuda but this libtorch has no CUDA device", "use --device cpu");
+  }
+  torch::set_num_threads(options.threads);
+  torch::manual_seed(options.seed);
+  auto generator = torch::make_generator<torch::CPUGeneratorImpl>(options.seed);
+
+  core::LogHeading("loading");
+  formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
+  std::string robot_path = options.robot;
+  const std::string robot_name = dataset.meta().value("robot", std::string());
+  if (robot_path.empty()) robot_path = "data/robots/" + robot_name + "/" + robot_name + ".yaml";
+  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
+  ReferenceMotions refs(robot, dataset);
+  const int64_t labels = static_cast<int64_t>(refs.label_names().size());
+  torch::Tensor real, real_labels;
+  ReferenceTransitions(robot, refs, &real, &real_labels);
+  core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference transitions");
+
+  EnvOptions env_options;
+  env_options.max_episode_steps = options.max_episode_steps;
+  VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs, options.threads, env_options, options.seed);
+  const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
+
+  ActorCritic model(no, labels, na, method == Method::kCamp);
+  PpoOptions ppo_options;
+  ppo_options.clip = options.clip;
+  ppo_options.learning_rate = options.learning_rate;
+  ppo_options.epochs = options.epochs;
+  ppo_options.minibatch_size = options.minibatch_size;
+  PpoLearner ppo(model, ppo_options);
+  Mlp discriminator(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
+  torch::optim::Adam disc_optimizer(discriminator->parameters(), torch::optim::AdamOptions(options.learning_rate));
+  const DiscriminatorWeights weights = DiscriminatorWeights::For(method);
+  RunningNormalizer obs_norm(no), state_norm(ds);
+  state_norm.Update(real.slice(1, 0, ds));
+  Replay replay(options.replay_size, 2 * ds);
+
+  fs::create_directories(options.run_dir);
+  core::WriteFileAtomically(options.run_dir + "/config.json", core::Invocation().dump(2) + "\n");
+  std::ofstream log(options.run_dir + "/log.csv");
+  log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
+         "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
+         "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss\n";
+
+  auto normalize_transition = [&](const torch::Tensor& t) {
+    return torch::cat({state_norm.Normalize(t.slice(1, 0, ds)), state_norm.Normalize(t.slice(1, ds, 2 * ds))}, -1);
+  };
+  auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), labels).to(torch::kFloat); };
+
+  long env_steps = 0;
+  // Checkpoints: the networks and normalisers (libtorch archive) and a JSON sidecar header.
+  auto checkpoint = [&](int done) {
+      std::string path = options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt";
+      torch::serialize::OutputArchive archive;
+      model->save(archive);
+      torch::serialize::OutputArchive disc;
+      discriminator->save(disc);
+      archive.write("discriminator", disc);
+      archive.write("obs_mean", obs_norm.mean);
+      archive.write("obs_var", obs_norm.var);
+      archive.write("state_mean", state_norm.mean);
+      archive.write("state_var", state_norm.var);
+      archive.save_to(path + ".tmp");
+      fs::rename(path + ".tmp", path);
+      nlohmann::json header = {{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
+                               {"iteration", done}, {"env_steps", env_steps}, {"method", options.method},
+                               {"robot", robot.config.name}, {"dataset", options.dataset},
+                               {"label_names", refs.label_names()}, {"state_layout", StateLayout(robot)},
+                               {"observation_size", no}, {"action_size", na}};
+      core::WriteFileAtomically(path + ".json", header.dump(2) + "\n");
+      };
+
+  core::LogHeading("training");
+  core::Progress progress("train", options.iterations, "it");
+  long episodes = 0;  // ended in this iteration: the mean episode length is steps / episodes
+  auto start = std::chrono::steady_clock::now();
+  int completed = 0;
+  for (int it = 0; it < options.iterations; ++it) {
+    if (core::InterruptRequested()) {
+      if (completed > 0) checkpoint(completed);
+      throw core::InterruptedError("interrupted after " + std::to_string(completed) + " iterations",
+                                   completed > 0 ? "the run's last state is in " + options.run_dir + "/checkpoint_" +
+                                                       std::to_string(completed) + ".pt"
+                                                 : "no iteration had finished; nothing was saved");
+    }
+    episodes = 0;
+    std::vector<torch::Tensor> obs_t, cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
+    for (int step = 0; step < options.horizon; ++step) {
+      torch::Tensor obs = FromVector(envs.observations(), n, no);
+      obs_norm.Update(obs);
+      torch::Tensor obs_n = obs_norm.Normalize(obs);
+      torch::Tensor label = torch::tensor(envs.labels(), torch::kLong);
+      torch::Tensor cond = one_hot(label);
+      torch::Tensor state = FromVector(envs.states(), n, ds);
+      torch::Tensor action, log_prob, value;
+      {
+        torch::NoGradGuard no_grad;
+        torch::Tensor mean = model->Mean(obs_n, cond);
+        action = mean + model->policy->log_std.exp() * torch::randn(mean.sizes(), generator);
+        log_prob = model->policy->LogProb(mean, action);
+        value = model->Value(obs_n, cond);
+      }
+      std::vector<float> actions(action.data_ptr<float>(), action.data_ptr<float>() + n * na);
+      envs.Step(actions.data());
+      env_steps += n;
+      torch::Tensor next_state = FromVector(envs.next_states(), n, ds);
+      torch::Tensor terminated = torch::tensor(std::vector<float>(envs.terminated().begin(), envs.terminated().end()));
+      torch::Tensor timed_out = torch::tensor(std::vector<float>(envs.timed_out().begin(), envs.timed_out().end()));
+      // Time-outs bootstrap: their value is added to the reward of the last step.
+      torch::Tensor bootstrap = torch::zeros({n});
+      if (timed_out.sum().item<float>() > 0) {
+        torch::NoGradGuard no_grad;
+        torch::Tensor next_obs = obs_norm.Normalize(FromVector(envs.next_observations(), n, no));
+        bootstrap = options.gamma * model->Value(next_obs, cond) * timed_out;
+      }
+      for (int i = 0; i < n; ++i) episodes += envs.terminated()[i] || envs.timed_out()[i];
+      obs_t.push_back(obs_n);
+      cond_t.push_back(cond);
+      act_t.push_back(action);
+      logp_t.push_back(log_prob);
+      val_t.push_back(value);
+      trans_t.push_back(torch::cat({state, next_state}, -1));
+      lab_t.push_back(label);
+      reg_t.push_back(FromVector(envs.regularizers(), n, 4));
+      done_t.push_back(torch::clamp_max(terminated + timed_out, 1.0));
+      timeout_v.push_back(bootstrap);
+    }
+    torch::Tensor transitions = torch::cat(trans_t), transition_labels = torch::cat(lab_t);
+    // Rewards: the conditional style reward plus the paper's regularisers.
+    torch::Tensor style;
+    {
+      torch::NoGradGuard no_grad;
+      style = StyleReward(discriminator->forward(torch::cat({normalize_transition(transitions), one_hot(transition_labels)}, -1)).squeeze(-1), method)
+                  .view({options.horizon, n});
+    }
+    torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
+    torch::Tensor rewards = options.w_style * style + options.w_joint_velocity * reg.select(2, 0) +
+                            options.w_energy * reg.select(2, 1) + options.w_action_rate * reg.select(2, 2) +
+                            options.w_torque * reg.select(2, 3) + torch::stack(timeout_v);
+    torch::Tensor values = torch::stack(val_t), dones = torch::stack(done_t);
+    torch::Tensor last_values;
+    {
+      torch::NoGradGuard no_grad;
+      last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)),
+                                 one_hot(torch::tensor(envs.labels(), torch::kLong)));
+    }
+    auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
+    PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(cond_t), torch::cat(act_t), torch::cat(logp_t),
+                                 advantages.flatten(), returns.flatten()},
+                                generator);
+
+    // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
+    replay.Add(transitions, transition_labels);
+    state_norm.Update(transitions.slice(1, ds, 2 * ds));
+    DiscriminatorLoss last;
+    for (int k = 0; k < options.discriminator_updates; ++k) {
+      torch::Tensor ri = torch::randint(0, real.size(0), {options.discriminator_batch}, generator, torch::kLong);
+      torch::Tensor fi = torch::randint(0, replay.size, {options.discriminator_batch}, generator, torch::kLong);
+      torch::Tensor rl = real_labels.index_select(0, ri);
+      last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), one_hot(rl),
+                                      normalize_transition(replay.data.index_select(0, fi)),
+                                      one_hot(replay.labels.index_select(0, fi)), MismatchedLabels(rl, labels, generator),
+                                      method, weights);
+      disc_optimizer.zero_grad();
+      last.total.backward();
+      disc_optimizer.step();
+    }
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto sigmoid_mean = [&](const torch::Tensor& logit) {
+      if (!logit.defined()) return 0.0;
+      return (method == Method::kCamp ? logit : torch::sigmoid(logit)).mean().item<double>();
+    };
+    char row[1024];
+    std::snprintf(row, sizeof row, "%d,%ld,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%.2f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", it + 1,
+                  env_steps, env_steps / seconds, style.mean().item<double>(), reg.select(2, 0).mean().item<double>(),
+                  reg.select(2, 1).mean().item<double>(), reg.select(2, 2).mean().item<double>(),
+                  reg.select(2, 3).mean().item<double>(),
+                  episodes ? double(options.horizon * n) / episodes : double(options.horizon),
+                  sigmoid_mean(last.real_logit), sigmoid_mean(last.fake_logit), sigmoid_mean(last.mismatched_logit),
+                  last.imitation.item<double>(), last.condition_aware.item<double>(), last.weight_decay.item<double>(),
+                  last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
+    log << row << std::flush;
+    if (sigmoid_mean(last.real_logit) > 0.99 && sigmoid_mean(last.fake_logit) < 0.01 && method != Method::kCamp) {
+      core::LogWarning("iteration ", it + 1, ": the discriminator wins completely (D real ", sigmoid_mean(last.real_logit),
+                       ", fake ", sigmoid_mean(last.fake_logit), ")");
+    }
+    if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) checkpoint(it + 1);
+    completed = it + 1;
+    progress.Update(it + 1);
+  }
+  progress.Finish();
+  core::LogInfo(env_steps, " env steps, ", envs.blow_ups(), " blow-ups, run in ", options.run_dir);
+  std::printf("%s\n", options.run_dir.c_str());
+}
+
+}  // namespace csi::rl

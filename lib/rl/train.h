@@ -1,0 +1,40 @@
+// csi-train: CSI training (PPO + skill-conditioned discriminator) and its baselines Baseline-I
+// (no L_CA), Baseline-II (no L_WD) and CAMP (one-hot labels, least-squares loss), one algorithm
+// with switches. Writes a run directory: config.yaml, log.csv, checkpoints.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace csi::rl {
+
+struct TrainOptions {
+  std::string dataset;           // labelled reference clips (csi-label)
+  std::string robot;             // robot yaml (default data/robots/NAME/NAME.yaml of the dataset)
+  std::string run_dir;           // output directory (created; an existing one needs --resume)
+  std::string method = "csi";    // csi | baseline-i | baseline-ii | camp
+  int iterations = 100;
+  int num_envs = 64;
+  int threads = 2;               // environment threads (and torch intra-op threads)
+  int horizon = 32;              // steps per env per iteration
+  uint64_t seed = 1;
+  // The paper's table.
+  double learning_rate = 5e-5, gamma = 0.95, lambda = 0.95, clip = 0.2;
+  int epochs = 5;
+  int64_t minibatch_size = 32768;
+  int64_t discriminator_batch = 512;
+  int discriminator_updates = 4;  // discriminator minibatches per iteration
+  int64_t replay_size = 1000000;
+  double w_style = 1.0, w_joint_velocity = -1e-4, w_energy = -2e-5, w_action_rate = -1e-2, w_torque = -1e-4;
+  int checkpoint_every = 50;
+  int max_episode_steps = 300;
+  std::string device = "cpu";     // cpu or cuda (a CUDA build of libtorch)
+
+  void Register(CLI::App& app);
+  void Check() const;
+};
+
+void RunTraining(const TrainOptions& options);
+
+}  // namespace csi::rl

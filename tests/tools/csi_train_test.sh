@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# csi-train: a smoke training of every method on the demo dataset, and documented failures.
+set -u
+tool=$1
+src=$2
+label=$3
+source "$(dirname "$0")/common.sh" csi-train
+cd "$src" || exit 1
+"$label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
+small=(--iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
+       --checkpoint_every 1 --threads 2 --log_level warning)
+for method in csi baseline-i baseline-ii camp; do
+  run 0 "smoke training: $method" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_$method" --method "$method" "${small[@]}"
+  [ -s "$tmp/run_$method/checkpoint_2.pt" ] && [ -s "$tmp/run_$method/checkpoint_2.pt.json" ] || fail "$method: no checkpoint"
+  [ "$(wc -l < "$tmp/run_$method/log.csv")" -eq 3 ] || fail "$method: log.csv does not hold a header and 2 rows"
+done
+grep -q '"format": "checkpoint"' "$tmp/run_csi/checkpoint_2.pt.json" || fail "checkpoint sidecar lacks its header"
+run 2 "unknown method" "$tmp/run_x" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_x" --method gail "${small[@]}"
+run 2 "existing run directory" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_csi" "${small[@]}"
+run 3 "missing dataset" "$tmp/run_y" -- "$tool" --dataset "$tmp/none.npz" -o "$tmp/run_y" "${small[@]}"
+echo "not an npz" > "$tmp/bad.npz"
+run 4 "corrupt dataset" "$tmp/run_z" -- "$tool" --dataset "$tmp/bad.npz" -o "$tmp/run_z" "${small[@]}"
+finish
