@@ -35,6 +35,9 @@ find_package(ZLIB REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(assimp REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# Imported targets are directory-scoped: find them here so every directory (tests too) sees them.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(Torch REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)

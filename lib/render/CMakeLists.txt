@@ -1,4 +1,3 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(csi_render STATIC camera.cpp inputs.cpp rasterizer.cpp render.cpp robot_mesh.cpp scene.cpp)
 target_include_directories(csi_render PUBLIC ${OpenCV_INCLUDE_DIRS})
 # No libtorch here: csi-render must stay light (STYLE layering).
