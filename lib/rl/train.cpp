@@ -1,5 +1,6 @@
 #include "rl/train.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -154,7 +155,10 @@ void RunTraining(const TrainOptions& options) {
   std::ofstream log(options.run_dir + "/log.csv");
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
-         "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss\n";
+         "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
+         "seconds_discriminator";
+  for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
+  log << "\n";
 
   auto normalize_transition = [&](const torch::Tensor& t) {
     return torch::cat({state_norm.Normalize(t.slice(1, 0, ds)), state_norm.Normalize(t.slice(1, ds, 2 * ds))}, -1);
@@ -198,6 +202,13 @@ void RunTraining(const TrainOptions& options) {
                                                  : "no iteration had finished; nothing was saved");
     }
     episodes = 0;
+    // Seconds of this iteration by phase: stepping the environments (physics, features),
+    // network inference during the rollout, the PPO update, the discriminator update.
+    double t_env = 0, t_inference = 0, t_ppo = 0, t_disc = 0;
+    auto clock = [] { return std::chrono::steady_clock::now(); };
+    auto since = [](std::chrono::steady_clock::time_point t0) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     std::vector<torch::Tensor> obs_t, cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
     for (int step = 0; step < options.horizon; ++step) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
@@ -207,6 +218,7 @@ void RunTraining(const TrainOptions& options) {
       torch::Tensor cond = one_hot(label);
       torch::Tensor state = FromVector(envs.states(), n, ds);
       torch::Tensor action, log_prob, value;
+      auto t0 = clock();
       {
         torch::NoGradGuard no_grad;
         torch::Tensor mean = model->Mean(obs_n, cond);
@@ -214,8 +226,11 @@ void RunTraining(const TrainOptions& options) {
         log_prob = model->policy->LogProb(mean, action);
         value = model->Value(obs_n, cond);
       }
+      t_inference += since(t0);
       std::vector<float> actions(action.data_ptr<float>(), action.data_ptr<float>() + n * na);
+      t0 = clock();
       envs.Step(actions.data());
+      t_env += since(t0);
       env_steps += n;
       torch::Tensor next_state = FromVector(envs.next_states(), n, ds);
       torch::Tensor terminated = torch::tensor(std::vector<float>(envs.terminated().begin(), envs.terminated().end()));
@@ -241,11 +256,18 @@ void RunTraining(const TrainOptions& options) {
     }
     torch::Tensor transitions = torch::cat(trans_t), transition_labels = torch::cat(lab_t);
     // Rewards: the conditional style reward plus the paper's regularisers.
-    torch::Tensor style;
+    torch::Tensor style, policy_d;
     {
       torch::NoGradGuard no_grad;
-      style = StyleReward(discriminator->forward(torch::cat({normalize_transition(transitions), one_hot(transition_labels)}, -1)).squeeze(-1), method)
-                  .view({options.horizon, n});
+      torch::Tensor output =
+          discriminator->forward(torch::cat({normalize_transition(transitions), one_hot(transition_labels)}, -1)).squeeze(-1);
+      style = StyleReward(output, method).view({options.horizon, n});
+      policy_d = method == Method::kCamp ? output : torch::sigmoid(output);
+    }
+    std::vector<double> skill_d(labels, 0.0);
+    for (int64_t l = 0; l < labels; ++l) {
+      torch::Tensor mask = transition_labels == l;
+      skill_d[l] = mask.any().item<bool>() ? policy_d.masked_select(mask).mean().item<double>() : 0.0;
     }
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
     torch::Tensor rewards = options.w_style * style + options.w_joint_velocity * reg.select(2, 0) +
@@ -259,10 +281,13 @@ void RunTraining(const TrainOptions& options) {
                                  one_hot(torch::tensor(envs.labels(), torch::kLong)));
     }
     auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
+    auto t_update = clock();
     PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(cond_t), torch::cat(act_t), torch::cat(logp_t),
                                  advantages.flatten(), returns.flatten()},
                                 generator);
 
+    t_ppo = since(t_update);
+    t_update = clock();
     // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
     replay.Add(transitions, transition_labels);
     state_norm.Update(transitions.slice(1, ds, 2 * ds));
@@ -279,6 +304,7 @@ void RunTraining(const TrainOptions& options) {
       last.total.backward();
       disc_optimizer.step();
     }
+    t_disc = since(t_update);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto sigmoid_mean = [&](const torch::Tensor& logit) {
       if (!logit.defined()) return 0.0;
@@ -293,7 +319,21 @@ void RunTraining(const TrainOptions& options) {
                   sigmoid_mean(last.real_logit), sigmoid_mean(last.fake_logit), sigmoid_mean(last.mismatched_logit),
                   last.imitation.item<double>(), last.condition_aware.item<double>(), last.weight_decay.item<double>(),
                   last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
-    log << row << std::flush;
+    std::string line = row;
+    line.pop_back();  // the newline: timings and per-skill columns follow
+    for (double t : {t_env, t_inference, t_ppo, t_disc}) line += "," + std::to_string(t);
+    for (double d : skill_d) line += "," + std::to_string(d);
+    log << line << "\n" << std::flush;
+    if (labels >= 2 && method != Method::kCamp) {
+      // Mode collapse shows early as one skill fooling D while the others do not.
+      std::vector<double> sorted = skill_d;
+      std::sort(sorted.rbegin(), sorted.rend());
+      if (sorted[0] > 0.3 && sorted[0] - sorted[1] > 0.25) {
+        size_t best = std::max_element(skill_d.begin(), skill_d.end()) - skill_d.begin();
+        core::LogWarning("iteration ", it + 1, ": policy samples fool the discriminator only for skill '",
+                         refs.label_names()[best], "' (D ", sorted[0], " vs ", sorted[1], " next): mode collapse?");
+      }
+    }
     if (sigmoid_mean(last.real_logit) > 0.99 && sigmoid_mean(last.fake_logit) < 0.01 && method != Method::kCamp) {
       core::LogWarning("iteration ", it + 1, ": the discriminator wins completely (D real ", sigmoid_mean(last.real_logit),
                        ", fake ", sigmoid_mean(last.fake_logit), ")");

@@ -1,0 +1,85 @@
+// Training throughput for H1 with the paper's settings on this machine: env steps/s end to end
+// and the breakdown (environments, inference, PPO update, discriminator update) from log.csv;
+// and the PPO update's FLOP rate against a plain GEMM of the same width. Goals: >= 3k env
+// steps/s; update >= 60 % of the GEMM rate.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <torch/torch.h>
+
+#include "formats/artifact.h"
+#include "rl/env/features.h"
+#include "rl/train.h"
+#include "skills/label.h"
+
+using namespace csi;
+
+int main(int argc, char** argv) {
+  std::string root = argc > 1 ? argv[1] : ".";
+  std::filesystem::current_path(root);
+  std::string dir = (std::filesystem::temp_directory_path() / "csi_train_bench").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  skills::Options label;
+  label.manifest = "data/skills/demo_h1.yaml";
+  label.output = dir + "/demo_h1.npz";
+  formats::Artifact dataset = skills::BuildDataset(label);
+  formats::WriteArtifact(label.output, dataset);
+
+  rl::TrainOptions options;
+  options.dataset = label.output;
+  options.run_dir = dir + "/run";
+  options.iterations = 4;
+  options.num_envs = 256;
+  options.horizon = 32;
+  options.threads = 2;
+  options.checkpoint_every = 1000;
+  rl::RunTraining(options);
+
+  std::ifstream log(options.run_dir + "/log.csv");
+  std::string header, line, last;
+  std::getline(log, header);
+  double t_env = 0, t_inf = 0, t_ppo = 0, t_disc = 0;
+  int rows = 0;
+  while (std::getline(log, line)) {
+    last = line;
+    std::vector<std::string> f;
+    std::stringstream in(line);
+    for (std::string x; std::getline(in, x, ',');) f.push_back(x);
+    if (rows++ == 0) continue;  // the first iteration warms up
+    t_env += std::stod(f[18]);
+    t_inf += std::stod(f[19]);
+    t_ppo += std::stod(f[20]);
+    t_disc += std::stod(f[21]);
+  }
+  const int measured = rows - 1;
+  const double steps = double(options.num_envs) * options.horizon * measured;
+  const double total = t_env + t_inf + t_ppo + t_disc;
+  std::printf("H1, %d envs x %d steps, %d threads, %d measured iterations\n", options.num_envs, options.horizon,
+              options.threads, measured);
+  std::printf("env steps/s %.0f (goal >= 3000)\n", steps / total);
+  std::printf("breakdown: environments %.0f %%, inference %.0f %%, PPO update %.0f %%, discriminator %.0f %%\n",
+              100 * t_env / total, 100 * t_inf / total, 100 * t_ppo / total, 100 * t_disc / total);
+
+  // PPO FLOPs: forward + backward ~ 6 flops per weight per sample, policy and value MLPs.
+  robot::Robot robot = robot::LoadRobot("data/robots/h1/h1.yaml", {}, false);
+  const double in = rl::ObservationSize(robot) + 8, na = robot.model.nq();
+  const double weights = 2 * (in * 512 + 512 * 256) + 256 * na + 256;
+  const double samples = double(options.num_envs) * options.horizon * options.epochs;
+  const double update_flops = 6 * weights * samples;
+  const double update_rate = update_flops / (t_ppo / measured);
+  torch::set_num_threads(options.threads);
+  torch::Tensor a = torch::randn({8192, 512}), b = torch::randn({512, 256});
+  torch::mm(a, b);
+  auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < 20; ++k) torch::mm(a, b);
+  double gemm_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 20;
+  double gemm_rate = 2.0 * 8192 * 512 * 256 / gemm_s;
+  std::printf("PPO update %.1f GFLOP/s vs GEMM %.1f GFLOP/s: %.0f %% (goal >= 60 %%)\n", update_rate / 1e9,
+              gemm_rate / 1e9, 100 * update_rate / gemm_rate);
+  std::filesystem::remove_all(dir);
+  return 0;
+}
