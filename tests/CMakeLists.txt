@@ -54,3 +54,4 @@ csi_test(rl ppo SOURCES rl/ppo_test.cpp LIBS csi_rl)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
   $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label>)
 csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-data)
+csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_rl_features csi_robot)

@@ -13,6 +13,7 @@
 #include "core/options.h"
 #include "core/progress.h"
 #include "formats/artifact.h"
+#include "rl/checkpoint.h"
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/ppo.h"
@@ -168,25 +169,18 @@ void RunTraining(const TrainOptions& options) {
   long env_steps = 0;
   // Checkpoints: the networks and normalisers (libtorch archive) and a JSON sidecar header.
   auto checkpoint = [&](int done) {
-      std::string path = options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt";
-      torch::serialize::OutputArchive archive;
-      model->save(archive);
-      torch::serialize::OutputArchive disc;
-      discriminator->save(disc);
-      archive.write("discriminator", disc);
-      archive.write("obs_mean", obs_norm.mean);
-      archive.write("obs_var", obs_norm.var);
-      archive.write("state_mean", state_norm.mean);
-      archive.write("state_var", state_norm.var);
-      archive.save_to(path + ".tmp");
-      fs::rename(path + ".tmp", path);
-      nlohmann::json header = {{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
-                               {"iteration", done}, {"env_steps", env_steps}, {"method", options.method},
-                               {"robot", robot.config.name}, {"dataset", options.dataset},
-                               {"label_names", refs.label_names()}, {"state_layout", StateLayout(robot)},
-                               {"observation_size", no}, {"action_size", na}};
-      core::WriteFileAtomically(path + ".json", header.dump(2) + "\n");
-      };
+    Checkpoint c;
+    c.model = model;
+    c.discriminator = discriminator;
+    c.observations = obs_norm;
+    c.states = state_norm;
+    c.header = {{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
+                {"iteration", done}, {"env_steps", env_steps}, {"method", options.method},
+                {"robot", robot.config.name}, {"dataset", options.dataset}, {"label_names", refs.label_names()},
+                {"state_layout", StateLayout(robot)}, {"observation_size", no}, {"action_size", na}};
+    SaveCheckpoint(options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
+  };
+
 
   core::LogHeading("training");
   core::Progress progress("train", options.iterations, "it");

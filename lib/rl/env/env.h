@@ -41,6 +41,8 @@ class Env {
   StepResult Step(const Eigen::VectorXd& action);
 
   int label() const { return label_; }
+  // Commands another skill from now on (rollout schedules, language commands).
+  void set_label(int label) { label_ = label; }
   int steps() const { return steps_; }
   const KinematicState& state() const { return state_; }
   void Observation(float* out) const { PolicyObservation(robot_, state_, previous_action_, out); }

@@ -42,6 +42,13 @@ void VecEnv::ResetAll() {
   });
 }
 
+void VecEnv::SetLabels(const std::vector<int>& labels) {
+  for (int i = 0; i < num_envs(); ++i) {
+    envs_[i]->set_label(labels[i]);
+    labels_[i] = labels[i];
+  }
+}
+
 void VecEnv::Step(const float* actions) {
   pool_.ParallelFor(num_envs(), [&](int begin, int end) {
     Eigen::VectorXd action(nq_);

@@ -25,6 +25,8 @@ class VecEnv {
   // labels describe the envs after auto-reset (what the next action is chosen from).
   void Step(const float* actions);
   void ResetAll();
+  // Commands skill labels[i] in env i (observations follow at the next Step).
+  void SetLabels(const std::vector<int>& labels);
 
   const std::vector<float>& observations() const { return observations_; }  // num_envs x no
   const std::vector<float>& states() const { return states_; }              // num_envs x ds

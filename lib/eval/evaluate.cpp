@@ -1,0 +1,290 @@
+#include "eval/evaluate.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "eval/matching.h"
+#include "rl/env/reference.h"
+
+namespace csi::eval {
+namespace fs = std::filesystem;
+namespace {
+
+double NormalizedEntropy(const std::vector<double>& p) {
+  double h = 0;
+  for (double x : p)
+    if (x > 0) h -= x * std::log(x);
+  return p.size() > 1 ? h / std::log(static_cast<double>(p.size())) : 0.0;
+}
+
+void WritePng(const std::string& path, const cv::Mat& image) {
+  std::string tmp = path + ".tmp.png";
+  if (!cv::imwrite(tmp, image)) throw core::FailureError("cannot write '" + path + "'");
+  fs::rename(tmp, path);
+}
+
+cv::Mat BarChart(const std::vector<std::string>& names, const std::vector<double>& values, const std::string& title) {
+  const int bar = 46, height = 360, left = 60, bottom = 150;
+  cv::Mat img(height + bottom, left + bar * static_cast<int>(names.size()) + 20, CV_8UC3, cv::Scalar(255, 255, 255));
+  double top = std::max(1e-9, *std::max_element(values.begin(), values.end()));
+  cv::putText(img, title, {10, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
+  for (size_t i = 0; i < names.size(); ++i) {
+    int h = static_cast<int>((height - 40) * values[i] / top);
+    cv::Point a(left + static_cast<int>(i) * bar + 6, height - h), b(left + static_cast<int>(i + 1) * bar - 6, height);
+    cv::rectangle(img, a, b, cv::Scalar(180, 120, 60), cv::FILLED);
+    char v[32];
+    std::snprintf(v, sizeof v, "%.2f", values[i]);
+    cv::putText(img, v, {a.x, a.y - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::Mat label(24, bottom, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::putText(label, names[i].substr(0, 18), {2, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::Mat rotated;
+    cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+    const int label_h = std::min(rotated.rows, bottom - 8);
+    rotated(cv::Rect(0, rotated.rows - label_h, rotated.cols, label_h))
+        .copyTo(img(cv::Rect(a.x + 8, height + 4, rotated.cols, label_h)));
+  }
+  return img;
+}
+
+cv::Mat Heatmap(const std::vector<std::string>& names, const std::vector<std::vector<double>>& m, const std::string& title,
+                const std::string& rows, const std::string& columns) {
+  const int cell = 40, margin = 150, n = static_cast<int>(names.size());
+  const int side = std::max(margin + cell * n + 10, 480);
+  cv::Mat img(side, side, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::putText(img, title + " (rows " + rows + ", columns " + columns + ")", {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              {0, 0, 0}, 1, cv::LINE_AA);
+  for (int i = 0; i < n; ++i) {
+    cv::putText(img, names[i].substr(0, 18), {4, margin + i * cell + 25}, cv::FONT_HERSHEY_SIMPLEX, 0.38, {0, 0, 0}, 1,
+                cv::LINE_AA);
+    cv::Mat label(20, margin - 40, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::putText(label, names[i].substr(0, 18), {2, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.38, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::Mat rotated;
+    cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+    rotated.copyTo(img(cv::Rect(margin + i * cell + 10, 36, rotated.cols, rotated.rows)));
+    for (int j = 0; j < n; ++j) {
+      double v = std::clamp(m[i][j], 0.0, 1.0);
+      cv::Scalar color(255 * (1 - v), 255 * (1 - 0.6 * v), 255);
+      cv::rectangle(img, {margin + j * cell, margin + i * cell}, {margin + (j + 1) * cell - 1, margin + (i + 1) * cell - 1},
+                    color, cv::FILLED);
+      char text[16];
+      std::snprintf(text, sizeof text, "%.2f", m[i][j]);
+      cv::putText(img, text, {margin + j * cell + 4, margin + i * cell + 24}, cv::FONT_HERSHEY_SIMPLEX, 0.33, {0, 0, 0}, 1,
+                  cv::LINE_AA);
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
+void MatchOptions::Register(CLI::App& app) {
+  app.add_option("--trajectories", trajectories, "trajectories .npz (csi-rollout)")->required();
+  app.add_option("--dataset", dataset, "the reference dataset .npz")->required();
+  app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
+  app.add_option("-o,--output", output, "metrics .json to write")->required();
+  app.add_option("--plots", plots, "PNG prefix for the coverage, confusion and transition plots");
+  app.add_flag("--standardize", standardize, "standardise each feature before matching");
+}
+
+void MatchOptions::Check() const {
+  if (output.size() < 5 || output.substr(output.size() - 5) != ".json") throw core::UsageError("output must end in .json");
+}
+
+void ApdOptions::Register(CLI::App& app) {
+  app.add_option("--trajectories", trajectories, "trajectories .npz (csi-rollout)")->required();
+  app.add_option("-o,--output", output, "metrics .json to write")->required();
+  app.add_option("--samplings", samplings, "random samplings averaged");
+  app.add_option("--sample_size", sample_size, "trajectories per sampling (0: all)");
+  app.add_option("--seed", seed, "random seed");
+}
+
+void ApdOptions::Check() const {
+  if (samplings < 1 || sample_size < 0) throw core::UsageError("--samplings must be positive and --sample_size >= 0");
+  if (output.size() < 5 || output.substr(output.size() - 5) != ".json") throw core::UsageError("output must end in .json");
+}
+
+nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats::Artifact& dataset,
+                            const std::string& robot_path, bool standardize) {
+  if (trajectories.meta().value("robot", std::string()) != dataset.meta().value("robot", std::string())) {
+    throw core::FormatError("trajectories are of robot '" + trajectories.meta().value("robot", std::string()) +
+                                "', the dataset of '" + dataset.meta().value("robot", std::string()) + "'",
+                            "match rollouts against the dataset their policy was trained on");
+  }
+  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
+  rl::ReferenceMotions refs(robot, dataset);
+  const int ds = rl::DiscriminatorStateSize(robot);
+  const auto& shape = trajectories.Get("states").shape;
+  if (shape[2] != ds) {
+    throw core::FormatError("trajectory states have " + std::to_string(shape[2]) + " features, the robot's layout " +
+                            std::to_string(ds), "roll out with the same robot and csi version");
+  }
+  const int64_t n = shape[0], steps = shape[1];
+  const int labels = static_cast<int>(refs.label_names().size());
+  // Reference transitions and their clips.
+  std::vector<int> clip_of;
+  std::vector<float> rows;
+  std::vector<float> s(ds), sn(ds);
+  for (size_t c = 0; c < refs.clips().size(); ++c) {
+    const auto& clip = refs.clips()[c];
+    for (int f = clip.start; f + 1 < clip.start + clip.length; ++f) {
+      rl::DiscriminatorState(robot, refs.frames()[f], s.data());
+      rl::DiscriminatorState(robot, refs.frames()[f + 1], sn.data());
+      rows.insert(rows.end(), s.begin(), s.end());
+      rows.insert(rows.end(), sn.begin(), sn.end());
+      clip_of.push_back(static_cast<int>(c));
+    }
+  }
+  Matrix references = Eigen::Map<Matrix>(rows.data(), static_cast<Eigen::Index>(clip_of.size()), 2 * ds);
+  const auto states = trajectories.Get("states").Values<float>();
+  const auto commanded = trajectories.Get("labels").Values<int32_t>();
+  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  // Every usable transition of every trajectory (none across a termination), tagged by half.
+  std::vector<float> query;
+  std::vector<int64_t> owner;
+  std::vector<uint8_t> second_half;
+  for (int64_t i = 0; i < n; ++i) {
+    for (int64_t t = 0; t + 1 < steps; ++t) {
+      if (terminated[i * steps + t]) continue;
+      const float* a = &states[(i * steps + t) * ds];
+      query.insert(query.end(), a, a + 2 * ds);
+      owner.push_back(i);
+      second_half.push_back(t >= steps / 2);
+    }
+  }
+  Matrix queries = Eigen::Map<Matrix>(query.data(), static_cast<Eigen::Index>(owner.size()), 2 * ds);
+  if (standardize) Standardize(references, &queries, &references);
+  std::vector<int> nearest = NearestRows(queries, references);
+  auto label_of_clip = [&](int c) { return refs.clips()[c].label; };
+  // Whole trajectories and halves: the clip with most matches.
+  std::vector<std::vector<int>> votes(n, std::vector<int>(refs.clips().size(), 0)), first_votes = votes, second_votes = votes;
+  for (size_t k = 0; k < nearest.size(); ++k) {
+    int c = clip_of[nearest[k]];
+    ++votes[owner[k]][c];
+    ++(second_half[k] ? second_votes : first_votes)[owner[k]][c];
+  }
+  auto winner = [&](const std::vector<int>& v) {
+    int best = static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin());
+    return v[best] > 0 ? label_of_clip(best) : -1;
+  };
+  std::vector<double> counts(labels, 0);
+  std::vector<std::vector<double>> confusion(labels, std::vector<double>(labels, 0)), switches = confusion;
+  int correct = 0, classified = 0;
+  bool two_labels = false;
+  for (int64_t i = 0; i < n; ++i) {
+    int matched = winner(votes[i]);
+    if (matched < 0) continue;
+    counts[matched] += 1;
+    int first = commanded[i * steps], last = commanded[i * steps + steps - 1];
+    two_labels = two_labels || first != last;
+    confusion[first][matched] += 1;
+    correct += first == matched;
+    ++classified;
+    int a = winner(first_votes[i]), b = winner(second_votes[i]);
+    if (first != last && a >= 0 && b >= 0) switches[a][b] += 1;
+  }
+  nlohmann::json out;
+  std::vector<double> fractions(labels);
+  for (int l = 0; l < labels; ++l) fractions[l] = classified ? counts[l] / classified : 0.0;
+  out["label_names"] = refs.label_names();
+  out["trajectories"] = n;
+  out["transitions_matched"] = nearest.size();
+  out["reference_transitions"] = clip_of.size();
+  out["standardized"] = standardize;
+  out["coverage"] = {{"counts", counts}, {"fractions", fractions}, {"normalized_entropy", NormalizedEntropy(fractions)}};
+  for (auto& row : confusion) {
+    double total = 0;
+    for (double x : row) total += x;
+    if (total > 0)
+      for (double& x : row) x /= total;
+  }
+  out["confusion"] = confusion;  // rows commanded, columns matched, row-normalised
+  out["accuracy"] = classified ? double(correct) / classified : 0.0;
+  if (two_labels) {
+    int occurring = 0;
+    for (int a = 0; a < labels; ++a) {
+      double total = 0;
+      for (double x : switches[a]) total += x;
+      for (int b = 0; b < labels; ++b) {
+        if (a != b && switches[a][b] > 0) ++occurring;
+        if (total > 0) switches[a][b] /= total;
+      }
+    }
+    out["transitions"] = {{"matrix", switches}, {"occurring", occurring}, {"possible", labels * (labels - 1)}};
+  }
+  return out;
+}
+
+nlohmann::json ApdMetrics(const formats::Artifact& trajectories, int samplings, int sample_size, uint64_t seed) {
+  const auto& shape = trajectories.Get("states").shape;
+  const int64_t n = shape[0], width = shape[1] * shape[2];
+  if (n < 2) throw core::FormatError("APD needs at least 2 trajectories, the file has " + std::to_string(n));
+  auto states = trajectories.Get("states").Values<float>();
+  Matrix all = Eigen::Map<Matrix>(states.data(), n, width);
+  const int64_t size = sample_size > 0 ? std::min<int64_t>(sample_size, n) : n;
+  std::mt19937_64 rng(seed);
+  std::vector<double> values;
+  std::vector<int64_t> index(n);
+  for (int s = 0; s < samplings; ++s) {
+    std::iota(index.begin(), index.end(), 0);
+    std::shuffle(index.begin(), index.end(), rng);
+    Matrix x(size, width);
+    for (int64_t i = 0; i < size; ++i) x.row(i) = all.row(index[i]);
+    // Pairwise distances from the Gram matrix: ||a - b||^2 = |a|^2 + |b|^2 - 2 a.b (in double).
+    Eigen::MatrixXd xd = x.cast<double>();
+    Eigen::MatrixXd gram = xd * xd.transpose();
+    Eigen::VectorXd norms = gram.diagonal();
+    double sum = 0;
+    for (int64_t i = 0; i < size; ++i)
+      for (int64_t j = 0; j < size; ++j)
+        if (i != j) sum += std::sqrt(std::max(0.0, norms[i] + norms[j] - 2 * gram(i, j)));
+    values.push_back(sum / (size * (size - 1)));
+  }
+  double mean = 0, var = 0;
+  for (double v : values) mean += v / values.size();
+  for (double v : values) var += (v - mean) * (v - mean) / values.size();
+  return {{"apd_mean", mean}, {"apd_std", std::sqrt(var)}, {"samplings", values}, {"sample_size", size},
+          {"trajectories", n}};
+}
+
+void RunMatch(const MatchOptions& options) {
+  options.Check();
+  formats::Artifact trajectories = formats::ReadArtifact(options.trajectories, "trajectories");
+  formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
+  std::string robot = options.robot;
+  if (robot.empty()) {
+    std::string name = dataset.meta().value("robot", std::string());
+    robot = "data/robots/" + name + "/" + name + ".yaml";
+  }
+  nlohmann::json metrics = MatchMetrics(trajectories, dataset, robot, options.standardize);
+  core::LogInfo("coverage entropy ", metrics["coverage"]["normalized_entropy"].get<double>(), ", accuracy ",
+                metrics["accuracy"].get<double>());
+  if (!options.plots.empty()) {
+    std::vector<std::string> names = metrics["label_names"];
+    WritePng(options.plots + "_coverage.png", BarChart(names, metrics["coverage"]["fractions"], "skill coverage"));
+    WritePng(options.plots + "_confusion.png", Heatmap(names, metrics["confusion"], "confusion", "commanded", "matched"));
+    if (metrics.contains("transitions")) {
+      WritePng(options.plots + "_transitions.png",
+               Heatmap(names, metrics["transitions"]["matrix"], "transitions", "from", "to"));
+    }
+  }
+  core::WriteFileAtomically(options.output, metrics.dump(2) + "\n");
+  std::printf("%s\n", options.output.c_str());
+}
+
+void RunApd(const ApdOptions& options) {
+  options.Check();
+  formats::Artifact trajectories = formats::ReadArtifact(options.trajectories, "trajectories");
+  nlohmann::json metrics = ApdMetrics(trajectories, options.samplings, options.sample_size, options.seed);
+  core::LogInfo("APD ", metrics["apd_mean"].get<double>(), " +- ", metrics["apd_std"].get<double>());
+  core::WriteFileAtomically(options.output, metrics.dump(2) + "\n");
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace csi::eval

@@ -1,0 +1,26 @@
+// Motion matching (the paper's evaluation): each policy transition (s_t, s_t+1) is matched to the
+// reference clip holding the nearest reference transition (squared distance over both states);
+// a trajectory takes the clip - hence the skill - with the most matches. Distances come from
+// blocked matrix products, not loops.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace csi::eval {
+
+// Row-major transition matrices: rows are [s_t, s_t+1] (2 ds floats).
+using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// For every query row, the index of the nearest reference row (ties: the first).
+std::vector<int> NearestRows(const Matrix& queries, const Matrix& references, int block = 2048);
+
+// The clip with most matches among `transitions` (rows of one trajectory); clip_of_reference maps
+// reference rows to clips. Ties go to the lower clip index.
+int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_of_reference, int num_clips);
+
+// Per-feature mean and standard deviation of the reference rows, and the in-place standardisation
+// (x - mean) / std applied to both sides when --standardize is asked.
+void Standardize(const Matrix& references, Matrix* a, Matrix* b);
+
+}  // namespace csi::eval

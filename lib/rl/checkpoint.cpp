@@ -1,0 +1,68 @@
+#include "rl/checkpoint.h"
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace csi::rl {
+namespace fs = std::filesystem;
+
+void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
+  torch::serialize::OutputArchive archive;
+  c.model->save(archive);
+  torch::serialize::OutputArchive disc;
+  c.discriminator->save(disc);
+  archive.write("discriminator", disc);
+  archive.write("obs_mean", c.observations.mean);
+  archive.write("obs_var", c.observations.var);
+  archive.write("state_mean", c.states.mean);
+  archive.write("state_var", c.states.var);
+  archive.save_to(path + ".tmp");
+  fs::rename(path + ".tmp", path);
+  core::WriteFileAtomically(path + ".json", c.header.dump(2) + "\n");
+}
+
+Checkpoint LoadCheckpoint(const std::string& path) {
+  if (!core::FileExists(path)) throw core::InputError("no such checkpoint: '" + path + "'");
+  Checkpoint c;
+  try {
+    c.header = nlohmann::json::parse(core::ReadFile(path + ".json"));
+  } catch (const nlohmann::json::exception& e) {
+    throw core::FormatError(path + ".json: not valid JSON (" + e.what() + ")");
+  }
+  if (c.header.value("format", std::string()) != "checkpoint") {
+    throw core::FormatError(path + ".json: not a checkpoint header");
+  }
+  if (c.header.value("format_version", 0) > 1) {
+    throw core::FormatError(path + ": checkpoint format_version " + std::to_string(c.header.value("format_version", 0)) +
+                                " is newer than this build reads (1)",
+                            "update csi");
+  }
+  const int64_t no = c.header["observation_size"], na = c.header["action_size"];
+  const int64_t labels = c.header["label_names"].size();
+  int64_t ds = 0;
+  for (const auto& segment : c.header["state_layout"]) ds += segment["size"].get<int64_t>();
+  c.model = ActorCritic(no, labels, na, c.header.value("method", std::string("csi")) == "camp");
+  c.discriminator = Mlp(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    c.model->load(archive);
+    torch::serialize::InputArchive disc;
+    archive.read("discriminator", disc);
+    c.discriminator->load(disc);
+    c.observations = RunningNormalizer(no);
+    c.states = RunningNormalizer(ds);
+    archive.read("obs_mean", c.observations.mean);
+    archive.read("obs_var", c.observations.var);
+    archive.read("state_mean", c.states.mean);
+    archive.read("state_var", c.states.var);
+  } catch (const c10::Error& e) {
+    throw core::FormatError(path + ": cannot read the checkpoint archive (" + std::string(e.what_without_backtrace()) + ")",
+                            "the file is truncated or from another network shape");
+  }
+  return c;
+}
+
+}  // namespace csi::rl

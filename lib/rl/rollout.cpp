@@ -1,0 +1,144 @@
+#include "rl/rollout.h"
+
+#include <random>
+
+#include "core/error.h"
+#include "core/interrupt.h"
+#include "core/log.h"
+#include "core/progress.h"
+#include "rl/checkpoint.h"
+#include "rl/env/vec_env.h"
+
+namespace csi::rl {
+
+void RolloutOptions::Register(CLI::App& app) {
+  app.add_option("--checkpoint", checkpoint, "checkpoint_N.pt of csi-train")->required();
+  app.add_option("--dataset", dataset, "dataset for reference starts (default: the checkpoint's)");
+  app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
+  app.add_option("-o,--output", output, "trajectories .npz to write")->required();
+  app.add_option("--num_trajectories", num_trajectories, "trajectories");
+  app.add_option("--steps", steps, "steps per trajectory (50 Hz)");
+  app.add_option("--schedule", schedule, "random, switch or list");
+  app.add_option("--labels", labels, "label indices for --schedule list");
+  app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
+  app.add_option("--batch", batch, "environments stepped together");
+  app.add_option("--threads", threads, "environment threads");
+  app.add_option("--seed", seed, "random seed");
+}
+
+void RolloutOptions::Check() const {
+  if (num_trajectories < 1 || steps < 2 || batch < 1 || threads < 1) {
+    throw core::UsageError("num_trajectories, steps (>= 2), batch and threads must be positive");
+  }
+  if (schedule != "random" && schedule != "switch" && schedule != "list") {
+    throw core::UsageError("--schedule '" + schedule + "' is not random, switch or list");
+  }
+  if (schedule == "list" && labels.empty()) throw core::UsageError("--schedule list needs --labels");
+  if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") throw core::UsageError("output must end in .npz");
+}
+
+formats::Artifact Rollout(const RolloutOptions& options) {
+  options.Check();
+  Checkpoint checkpoint = LoadCheckpoint(options.checkpoint);
+  const nlohmann::json& header = checkpoint.header;
+  const std::string robot_name = header.value("robot", std::string());
+  const std::string robot_path = options.robot.empty() ? "data/robots/" + robot_name + "/" + robot_name + ".yaml" : options.robot;
+  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
+  const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
+  formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
+  ReferenceMotions refs(robot, dataset);
+  const int labels = static_cast<int>(header["label_names"].size());
+  if (static_cast<int>(refs.label_names().size()) != labels) {
+    throw core::FormatError("dataset '" + dataset_path + "' has " + std::to_string(refs.label_names().size()) +
+                            " skills, the checkpoint " + std::to_string(labels));
+  }
+  for (int l : options.labels) {
+    if (l < 0 || l >= labels) throw core::UsageError("--labels " + std::to_string(l) + " is not a skill index (0.." + std::to_string(labels - 1) + ")");
+  }
+  if (options.schedule == "switch" && labels < 2) throw core::UsageError("--schedule switch needs at least 2 skills");
+
+  // The schedule: first and second label of every trajectory.
+  std::mt19937_64 rng(options.seed);
+  std::vector<int> first(options.num_trajectories), second(options.num_trajectories);
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a < labels; ++a)
+    for (int b = 0; b < labels; ++b)
+      if (a != b) pairs.emplace_back(a, b);
+  for (int k = 0; k < options.num_trajectories; ++k) {
+    if (options.schedule == "random") {
+      first[k] = second[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
+    } else if (options.schedule == "switch") {
+      std::tie(first[k], second[k]) = pairs[k % pairs.size()];
+    } else {
+      first[k] = second[k] = options.labels[k % options.labels.size()];
+    }
+  }
+
+  EnvOptions env_options;
+  env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
+  const int batch = std::min(options.batch, options.num_trajectories);
+  VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
+  const int64_t ds = envs.state_size(), no = envs.observation_size(), na = envs.action_size();
+  const int64_t n_traj = options.num_trajectories, steps = options.steps;
+  std::vector<float> states(static_cast<size_t>(n_traj) * steps * ds);
+  std::vector<int32_t> commanded(static_cast<size_t>(n_traj) * steps);
+  std::vector<bool> terminated(static_cast<size_t>(n_traj) * steps, false);
+  std::vector<uint64_t> seeds(n_traj);
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(options.seed);
+  core::Progress progress("rollout", n_traj, "trajectories");
+  for (int64_t begin = 0; begin < n_traj; begin += batch) {
+    core::ThrowIfInterrupted();
+    const int64_t count = std::min<int64_t>(batch, n_traj - begin);
+    envs.ResetAll();
+    std::vector<int> now(batch, 0);
+    for (int64_t i = 0; i < batch; ++i) now[i] = first[std::min(begin + i, n_traj - 1)];
+    envs.SetLabels(now);
+    for (int64_t t = 0; t < steps; ++t) {
+      if (t == steps / 2) {
+        for (int64_t i = 0; i < batch; ++i) now[i] = second[std::min(begin + i, n_traj - 1)];
+      }
+      envs.SetLabels(now);  // also after auto-resets, which draw a random label
+      for (int64_t i = 0; i < count; ++i) {
+        std::copy(&envs.states()[i * ds], &envs.states()[(i + 1) * ds], &states[((begin + i) * steps + t) * ds]);
+        commanded[(begin + i) * steps + t] = now[i];
+      }
+      torch::Tensor obs = checkpoint.observations.Normalize(
+          torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone());
+      torch::Tensor cond = torch::one_hot(torch::tensor(now, torch::kLong), labels).to(torch::kFloat);
+      torch::Tensor action = checkpoint.model->Mean(obs, cond);
+      if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
+      action = action.contiguous();
+      envs.Step(action.data_ptr<float>());
+      for (int64_t i = 0; i < count; ++i) terminated[(begin + i) * steps + t] = envs.terminated()[i];
+    }
+    for (int64_t i = 0; i < count; ++i) seeds[begin + i] = options.seed * 1000003ull + static_cast<uint64_t>(begin + i);
+    progress.Update(begin + count);
+    (void)na;
+  }
+  progress.Finish();
+  formats::Artifact out("trajectories");
+  out.meta()["robot"] = robot.config.name;
+  out.meta()["fps"] = 1.0 / (env_options.sim.physics_dt * env_options.sim.physics_steps_per_control);
+  out.meta()["state_layout"] = StateLayout(robot);
+  out.meta()["label_names"] = header["label_names"];
+  out.meta()["checkpoint"] = options.checkpoint;
+  out.meta()["dataset"] = dataset_path;
+  out.meta()["schedule"] = options.schedule;
+  out.meta()["deterministic"] = !options.stochastic;
+  out.Set("states", formats::Array::From<float>({n_traj, steps, ds}, states));
+  out.Set("labels", formats::Array::From<int32_t>({n_traj, steps}, commanded));
+  out.Set("terminated", formats::Array::From<bool>({n_traj, steps}, terminated));
+  out.Set("seeds", formats::Array::From<uint64_t>({n_traj}, seeds));
+  out.AddInput(options.checkpoint);
+  out.AddInput(dataset_path);
+  return out;
+}
+
+void RunRollout(const RolloutOptions& options) {
+  formats::Artifact trajectories = Rollout(options);
+  formats::WriteArtifact(options.output, trajectories);
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace csi::rl
