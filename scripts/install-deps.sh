@@ -16,6 +16,8 @@ packages=(
   libbullet-dev
   # libtorch falls back to netlib reference BLAS (6x slower) unless OpenBLAS is installed.
   libopenblas0-openmp
+  # csi-match / csi-apd: Eigen's products through the system BLAS (libblas.so, cblas.h)
+  libblas-dev
   # lib/rl: the networks (CPU libtorch; a CUDA build of libtorch works the same)
   libtorch-dev
   # tests: GoogleTest; numpy interop tests read and write our .npz files from Python

@@ -1,3 +1,6 @@
 # csi-match and csi-apd: no Bullet, no libtorch (the features come from lib/rl/env's feature library).
 add_library(csi_eval STATIC evaluate.cpp matching.cpp)
-target_link_libraries(csi_eval PUBLIC csi_core csi_formats PRIVATE csi_rl_features csi_robot opencv_core opencv_imgproc opencv_imgcodecs)
+# Eigen hands its matrix products to the system BLAS (OpenBLAS, installed by install-deps.sh).
+find_library(BLAS_LIBRARY blas REQUIRED)
+target_compile_definitions(csi_eval PRIVATE EIGEN_USE_BLAS)
+target_link_libraries(csi_eval PUBLIC csi_core csi_formats Eigen3::Eigen PRIVATE ${BLAS_LIBRARY} csi_rl_features csi_robot opencv_core opencv_imgproc opencv_imgcodecs)

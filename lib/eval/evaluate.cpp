@@ -236,14 +236,13 @@ nlohmann::json ApdMetrics(const formats::Artifact& trajectories, int samplings, 
     std::shuffle(index.begin(), index.end(), rng);
     Matrix x(size, width);
     for (int64_t i = 0; i < size; ++i) x.row(i) = all.row(index[i]);
-    // Pairwise distances from the Gram matrix: ||a - b||^2 = |a|^2 + |b|^2 - 2 a.b (in double).
-    Eigen::MatrixXd xd = x.cast<double>();
-    Eigen::MatrixXd gram = xd * xd.transpose();
-    Eigen::VectorXd norms = gram.diagonal();
+    // Pairwise distances from the Gram matrix (one BLAS product): ||a - b||^2 = |a|^2 + |b|^2 - 2 a.b.
+    Eigen::MatrixXf gram = x * x.transpose();
+    Eigen::VectorXd norms = gram.diagonal().cast<double>();
     double sum = 0;
     for (int64_t i = 0; i < size; ++i)
       for (int64_t j = 0; j < size; ++j)
-        if (i != j) sum += std::sqrt(std::max(0.0, norms[i] + norms[j] - 2 * gram(i, j)));
+        if (i != j) sum += std::sqrt(std::max(0.0, norms[i] + norms[j] - 2.0 * gram(i, j)));
     values.push_back(sum / (size * (size - 1)));
   }
   double mean = 0, var = 0;

@@ -1,5 +1,8 @@
 #include "eval/matching.h"
 
+#include "core/thread_pool.h"
+
+#include <algorithm>
 #include <limits>
 
 namespace csi::eval {
@@ -7,17 +10,31 @@ namespace csi::eval {
 std::vector<int> NearestRows(const Matrix& queries, const Matrix& references, int block) {
   std::vector<int> nearest(queries.rows(), 0);
   const Eigen::VectorXf ref_norm = references.rowwise().squaredNorm();
+  const Eigen::Index r = references.rows();
+  Eigen::MatrixXf dots;  // r x block, column-major: one contiguous column per query
+  core::ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   for (Eigen::Index begin = 0; begin < queries.rows(); begin += block) {
     const Eigen::Index rows = std::min<Eigen::Index>(block, queries.rows() - begin);
-    // ||q - r||^2 = ||q||^2 + ||r||^2 - 2 q.r; ||q||^2 is constant per row, so argmin over r of
-    // ||r||^2 - 2 q.r is enough.
-    Eigen::MatrixXf score = -2.0f * (queries.middleRows(begin, rows) * references.transpose());
-    score.rowwise() += ref_norm.transpose();
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      Eigen::Index best;
-      score.row(i).minCoeff(&best);
-      nearest[begin + i] = static_cast<int>(best);
-    }
+    // ||q - x||^2 = ||q||^2 + ||x||^2 - 2 q.x; ||q||^2 is the same for every x, so the argmin of
+    // ||x||^2 - 2 q.x over the references is enough. One BLAS product per block.
+    dots.noalias() = references * queries.middleRows(begin, rows).transpose();
+    // The scan over the references is memory-bound: split the queries over the cores.
+    pool.ParallelFor(static_cast<int>(rows), [&](int first, int last) {
+      for (Eigen::Index j = first; j < last; ++j) {
+        const float* column = dots.data() + j * r;
+        const float* norm = ref_norm.data();
+        float best = std::numeric_limits<float>::infinity();
+        Eigen::Index best_i = 0;
+        for (Eigen::Index i = 0; i < r; ++i) {
+          float score = norm[i] - 2.0f * column[i];
+          if (score < best) {
+            best = score;
+            best_i = i;
+          }
+        }
+        nearest[begin + j] = static_cast<int>(best_i);
+      }
+    });
   }
   return nearest;
 }
