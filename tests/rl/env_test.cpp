@@ -132,6 +132,23 @@ TEST(Env, StartsFromReferencesSeventyPercentWithIndependentLabels) {
   }
 }
 
+TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
+  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
+  ASSERT_FALSE(robot.config.floating_base);
+  formats::Artifact dataset = DemoDataset("h1");
+  ReferenceMotions refs(robot, dataset);
+  EnvOptions options;
+  options.reference_start_probability = 1.0;
+  Env env(robot, &refs, 6, options, 3);
+  for (int k = 0; k < 5; ++k) {
+    env.Reset();
+    EXPECT_FALSE(env.state().q.isApprox(robot.DefaultPose(), 1e-6)) << "joints start from a reference frame";
+    for (int s = 0; s < 20; ++s) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+    EXPECT_NEAR(env.state().world_from_root.translation().z(), robot.config.base_height + 0.005, 1e-5);
+    EXPECT_TRUE(env.state().world_from_root.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-5));
+  }
+}
+
 TEST(Env, FallingTerminatesAndStandingTimesOut) {
   robot::Robot robot = Load("bruce");
   EnvOptions options;

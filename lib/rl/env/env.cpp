@@ -26,7 +26,7 @@ void Env::Reset() {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   sim::RobotState start;
   bool from_reference = references_ && !references_->clips().empty() && unit(rng_) < options_.reference_start_probability;
-  if (from_reference) {
+  if (from_reference && robot_.config.floating_base) {
     const auto& clips = references_->clips();
     const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
     const KinematicState& ref =
@@ -36,6 +36,15 @@ void Env::Reset() {
     start.world_from_root.translation().head<2>().setZero();
     start.root_lin_vel = ref.root_lin_vel;
     start.root_ang_vel = ref.root_ang_vel;
+    start.q = ref.q;
+    start.qd = ref.qd;
+  } else if (from_reference) {
+    // A fixed base stays where it is mounted; only the joints start from the reference.
+    const auto& clips = references_->clips();
+    const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
+    const KinematicState& ref =
+        references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+    start.world_from_root.translation().z() = robot_.config.base_height + 0.005;
     start.q = ref.q;
     start.qd = ref.qd;
   } else {
