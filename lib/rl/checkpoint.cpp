@@ -18,6 +18,16 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   archive.write("obs_var", c.observations.var);
   archive.write("state_mean", c.states.mean);
   archive.write("state_var", c.states.var);
+  if (c.policy_optimizer) {
+    torch::serialize::OutputArchive optimizer;
+    c.policy_optimizer->save(optimizer);
+    archive.write("policy_optimizer", optimizer);
+  }
+  if (c.discriminator_optimizer) {
+    torch::serialize::OutputArchive optimizer;
+    c.discriminator_optimizer->save(optimizer);
+    archive.write("discriminator_optimizer", optimizer);
+  }
   archive.save_to(path + ".tmp");
   fs::rename(path + ".tmp", path);
   core::WriteFileAtomically(path + ".json", c.header.dump(2) + "\n");
@@ -63,6 +73,36 @@ Checkpoint LoadCheckpoint(const std::string& path) {
                             "the file is truncated or from another network shape");
   }
   return c;
+}
+
+namespace {
+
+void CopyParameters(const torch::nn::Module& from, torch::nn::Module& to) {
+  torch::NoGradGuard no_grad;
+  auto source = from.named_parameters();
+  for (auto& p : to.named_parameters()) p.value().copy_(source[p.key()]);
+  auto buffers = from.named_buffers();
+  for (auto& b : to.named_buffers()) b.value().copy_(buffers[b.key()]);
+}
+
+}  // namespace
+
+bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
+                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer) {
+  CopyParameters(*from.model, *model);
+  CopyParameters(*from.discriminator, *discriminator);
+  torch::serialize::InputArchive archive;
+  archive.load_from(path);
+  torch::serialize::InputArchive policy, disc;
+  if (!archive.try_read("policy_optimizer", policy) || !archive.try_read("discriminator_optimizer", disc)) return false;
+  try {
+    policy_optimizer.load(policy);
+    discriminator_optimizer.load(disc);
+  } catch (const c10::Error& e) {
+    throw core::FormatError(path + ": cannot read the optimiser states (" + std::string(e.what_without_backtrace()) + ")",
+                            "the checkpoint is from another network shape");
+  }
+  return true;
 }
 
 }  // namespace csi::rl

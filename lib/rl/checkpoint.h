@@ -1,6 +1,7 @@
 // Checkpoints: the actor-critic, the discriminator and the normalisers in a libtorch archive
 // (NAME.pt), and a JSON sidecar (NAME.pt.json) with the artifact header and what is needed to
-// rebuild the networks (sizes, method, labels, robot, state layout).
+// rebuild the networks (sizes, method, labels, robot, state layout). Training checkpoints also
+// hold the two Adam states, so that `csi-train --resume` continues the optimisation.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,11 +17,19 @@ struct Checkpoint {
   ActorCritic model{nullptr};
   Mlp discriminator{nullptr};
   RunningNormalizer observations, states;
+  // Saved when set; absent from checkpoints written before --resume existed.
+  torch::optim::Adam* policy_optimizer = nullptr;
+  torch::optim::Adam* discriminator_optimizer = nullptr;
 };
 
 // Writes both files atomically (tmp + rename).
 void SaveCheckpoint(const std::string& path, const Checkpoint& checkpoint);
 // Reads both; InputError when missing, FormatError when the sidecar is broken or newer.
 Checkpoint LoadCheckpoint(const std::string& path);
+// Copies a loaded checkpoint's weights into networks of the same shape, and the Adam states
+// saved with it into the optimisers (over those networks' parameters). Returns false when the
+// checkpoint holds no optimiser states (the optimisers are then left fresh).
+bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
+                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer);
 
 }  // namespace csi::rl

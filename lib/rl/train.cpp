@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -91,6 +92,7 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--checkpoint_every", checkpoint_every, "iterations between checkpoints");
   app.add_option("--max_episode_steps", max_episode_steps, "episode time limit in steps");
   app.add_option("--device", device, "cpu or cuda");
+  app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
 }
 
 void TrainOptions::Check() const {
@@ -105,20 +107,69 @@ void TrainOptions::Check() const {
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
 }
 
+namespace {
+
+// The checkpoint with the most iterations in a run directory, with that count; ("", 0) if none.
+std::pair<std::string, int> LatestCheckpoint(const std::string& run_dir) {
+  std::pair<std::string, int> latest{"", 0};
+  for (const auto& entry : fs::directory_iterator(run_dir)) {
+    const std::string name = entry.path().filename().string();
+    int done = 0;
+    char tail = 0;
+    if (std::sscanf(name.c_str(), "checkpoint_%d.p%c", &done, &tail) == 2 && tail == 't' &&
+        name == "checkpoint_" + std::to_string(done) + ".pt" && done > latest.second) {
+      latest = {entry.path().string(), done};
+    }
+  }
+  return latest;
+}
+
+// Keeps log.csv's header and its rows up to `iteration` (rows written after the checkpoint
+// by a run that then died would otherwise repeat).
+void TruncateLog(const std::string& path, int iteration) {
+  std::string kept;
+  std::istringstream in(core::FileExists(path) ? core::ReadFile(path) : std::string());
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
+    header = false;
+  }
+  core::WriteFileAtomically(path, kept);
+}
+
+}  // namespace
+
 void RunTraining(const TrainOptions& options) {
   options.Check();
   const Method method = ParseMethod(options.method);
-  if (fs::exists(options.run_dir) && !fs::is_empty(options.run_dir)) {
+  std::pair<std::string, int> resume_from{"", 0};
+  if (options.resume) {
+    if (!fs::is_directory(options.run_dir)) {
+      throw core::UsageError("--resume: run directory '" + options.run_dir + "' does not exist", "drop --resume to start it");
+    }
+    resume_from = LatestCheckpoint(options.run_dir);
+    if (resume_from.second == 0) {
+      throw core::UsageError("--resume: no checkpoint_N.pt in '" + options.run_dir + "'", "start a new run without --resume");
+    }
+    if (resume_from.second >= options.iterations) {
+      throw core::UsageError("--resume: the run already has " + std::to_string(resume_from.second) + " iterations (--iterations " +
+                                 std::to_string(options.iterations) + ")",
+                             "pass --iterations larger than " + std::to_string(resume_from.second));
+    }
+  } else if (fs::exists(options.run_dir) && !fs::is_empty(options.run_dir)) {
     throw core::UsageError("run directory '" + options.run_dir + "' exists and is not empty",
-                           "pick a new --run_dir (resuming a run is not implemented yet)");
+                           "pick a new --run_dir, or pass --resume to continue it");
   }
   torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
   if (device.is_cuda() && !torch::cuda::is_available()) {
     throw core::UsageError("--device cuda but this libtorch has no CUDA device", "use --device cpu");
   }
   torch::set_num_threads(options.threads);
-  torch::manual_seed(options.seed);
-  auto generator = torch::make_generator<torch::CPUGeneratorImpl>(options.seed);
+  // A resumed run draws fresh random streams (the generators' states are not saved).
+  const uint64_t seed = options.seed + static_cast<uint64_t>(resume_from.second);
+  torch::manual_seed(seed);
+  auto generator = torch::make_generator<torch::CPUGeneratorImpl>(seed);
 
   core::LogHeading("loading");
   formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
@@ -134,7 +185,7 @@ void RunTraining(const TrainOptions& options) {
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.max_episode_steps;
-  VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs, options.threads, env_options, options.seed);
+  VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs, options.threads, env_options, seed);
   const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
 
   ActorCritic model(no, labels, na, method == Method::kCamp);
@@ -151,22 +202,48 @@ void RunTraining(const TrainOptions& options) {
   state_norm.Update(real.slice(1, 0, ds));
   Replay replay(options.replay_size, 2 * ds);
 
+  long env_steps = 0;
+  if (options.resume) {
+    Checkpoint saved = LoadCheckpoint(resume_from.first);
+    const nlohmann::json& h = saved.header;
+    if (h.value("method", std::string()) != options.method || h.value("robot", std::string()) != robot.config.name ||
+        h["label_names"] != nlohmann::json(refs.label_names()) || h["observation_size"] != no || h["action_size"] != na) {
+      throw core::UsageError(resume_from.first + " is a " + h.value("method", std::string("?")) + " run of " +
+                                 h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
+                                 "; this command trains " + options.method + " on " + robot.config.name + " with " +
+                                 nlohmann::json(refs.label_names()).dump(),
+                             "resume with the run's own --dataset and --method");
+    }
+    if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc_optimizer)) {
+      core::LogWarning(resume_from.first, " holds no optimiser states: Adam restarts from zero moments");
+    }
+    obs_norm = saved.observations;
+    state_norm = saved.states;
+    env_steps = h.value("env_steps", 0L);
+    core::LogInfo("resuming ", options.run_dir, " after iteration ", resume_from.second, " (", env_steps, " env steps)");
+  }
+
   fs::create_directories(options.run_dir);
-  core::WriteFileAtomically(options.run_dir + "/config.json", core::Invocation().dump(2) + "\n");
-  std::ofstream log(options.run_dir + "/log.csv");
+  const std::string log_path = options.run_dir + "/log.csv";
+  core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
+                                ".json",
+                            core::Invocation().dump(2) + "\n");
+  if (options.resume) TruncateLog(log_path, resume_from.second);
+  std::ofstream log(log_path, options.resume ? std::ios::app : std::ios::trunc);
+  if (!options.resume) {
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
          "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
          "seconds_discriminator";
   for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
   log << "\n";
+  }
 
   auto normalize_transition = [&](const torch::Tensor& t) {
     return torch::cat({state_norm.Normalize(t.slice(1, 0, ds)), state_norm.Normalize(t.slice(1, ds, 2 * ds))}, -1);
   };
   auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), labels).to(torch::kFloat); };
 
-  long env_steps = 0;
   // Checkpoints: the networks and normalisers (libtorch archive) and a JSON sidecar header.
   auto checkpoint = [&](int done) {
     Checkpoint c;
@@ -174,6 +251,8 @@ void RunTraining(const TrainOptions& options) {
     c.discriminator = discriminator;
     c.observations = obs_norm;
     c.states = state_norm;
+    c.policy_optimizer = &ppo.optimizer();
+    c.discriminator_optimizer = &disc_optimizer;
     c.header = {{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
                 {"iteration", done}, {"env_steps", env_steps}, {"method", options.method},
                 {"robot", robot.config.name}, {"dataset", options.dataset}, {"label_names", refs.label_names()},
@@ -183,13 +262,15 @@ void RunTraining(const TrainOptions& options) {
 
 
   core::LogHeading("training");
-  core::Progress progress("train", options.iterations, "it");
+  const int first = resume_from.second;
+  const long first_env_steps = env_steps;
+  core::Progress progress("train", options.iterations - first, "it");
   long episodes = 0;  // ended in this iteration: the mean episode length is steps / episodes
   auto start = std::chrono::steady_clock::now();
-  int completed = 0;
-  for (int it = 0; it < options.iterations; ++it) {
+  int completed = first;
+  for (int it = first; it < options.iterations; ++it) {
     if (core::InterruptRequested()) {
-      if (completed > 0) checkpoint(completed);
+      if (completed > first) checkpoint(completed);
       throw core::InterruptedError("interrupted after " + std::to_string(completed) + " iterations",
                                    completed > 0 ? "the run's last state is in " + options.run_dir + "/checkpoint_" +
                                                        std::to_string(completed) + ".pt"
@@ -306,7 +387,7 @@ void RunTraining(const TrainOptions& options) {
     };
     char row[1024];
     std::snprintf(row, sizeof row, "%d,%ld,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%.2f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", it + 1,
-                  env_steps, env_steps / seconds, style.mean().item<double>(), reg.select(2, 0).mean().item<double>(),
+                  env_steps, (env_steps - first_env_steps) / seconds, style.mean().item<double>(), reg.select(2, 0).mean().item<double>(),
                   reg.select(2, 1).mean().item<double>(), reg.select(2, 2).mean().item<double>(),
                   reg.select(2, 3).mean().item<double>(),
                   episodes ? double(options.horizon * n) / episodes : double(options.horizon),
@@ -334,7 +415,7 @@ void RunTraining(const TrainOptions& options) {
     }
     if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) checkpoint(it + 1);
     completed = it + 1;
-    progress.Update(it + 1);
+    progress.Update(it + 1 - first);
   }
   progress.Finish();
   core::LogInfo(env_steps, " env steps, ", envs.blow_ups(), " blow-ups, run in ", options.run_dir);

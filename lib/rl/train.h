@@ -30,6 +30,10 @@ struct TrainOptions {
   int checkpoint_every = 50;
   int max_episode_steps = 300;
   std::string device = "cpu";     // cpu or cuda (a CUDA build of libtorch)
+  // Continue the run in run_dir from its latest checkpoint up to `iterations` in all: networks,
+  // Adam states, normalisers and counters come back; environments restart and the replay
+  // buffer starts empty, so a resumed run is close to, not bit-identical with, an unbroken one.
+  bool resume = false;
 
   void Register(CLI::App& app);
   void Check() const;

@@ -7,14 +7,26 @@ label=$3
 source "$(dirname "$0")/common.sh" csi-train
 cd "$src" || exit 1
 "$label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
-small=(--iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
+small=(--num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
        --checkpoint_every 1 --threads 2 --log_level warning)
 for method in csi baseline-i baseline-ii camp; do
-  run 0 "smoke training: $method" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_$method" --method "$method" "${small[@]}"
+  run 0 "smoke training: $method" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_$method" --method "$method" --iterations 2 "${small[@]}"
   [ -s "$tmp/run_$method/checkpoint_2.pt" ] && [ -s "$tmp/run_$method/checkpoint_2.pt.json" ] || fail "$method: no checkpoint"
   [ "$(wc -l < "$tmp/run_$method/log.csv")" -eq 3 ] || fail "$method: log.csv does not hold a header and 2 rows"
 done
 grep -q '"format": "checkpoint"' "$tmp/run_csi/checkpoint_2.pt.json" || fail "checkpoint sidecar lacks its header"
+# --resume continues from the latest checkpoint: rows 3..4 follow rows 1..2, counters carry on.
+run 0 "resume to 4 iterations" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+grep -q "optimiser" "$tmp/stderr" && fail "resume: the Adam states did not come back"
+[ -s "$tmp/run_csi/checkpoint_4.pt" ] || fail "resume: no checkpoint_4.pt"
+[ -s "$tmp/run_csi/config_resume_2.json" ] || fail "resume: its invocation was not recorded"
+[ "$(cut -d, -f1 "$tmp/run_csi/log.csv" | tr '\n' ' ')" = "iteration 1 2 3 4 " ] || fail "resume: log.csv rows are not 1..4"
+steps2=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_2.pt.json")
+steps4=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_4.pt.json")
+[ "$steps4" -eq $((2 * steps2)) ] || fail "resume: env_steps $steps4 after 4 iterations, $steps2 after 2"
+run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 run 2 "unknown method" "$tmp/run_x" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_x" --method gail "${small[@]}"
 run 2 "existing run directory" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_csi" "${small[@]}"
 run 3 "missing dataset" "$tmp/run_y" -- "$tool" --dataset "$tmp/none.npz" -o "$tmp/run_y" "${small[@]}"

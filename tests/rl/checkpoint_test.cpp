@@ -1,0 +1,87 @@
+// Checkpoints round-trip the networks and the Adam states: after restoring into fresh networks
+// and optimisers, one more identical step leaves both copies equal. A fresh Adam (zero moments,
+// step 1) takes a different step, so the test fails if the states are not restored.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "rl/checkpoint.h"
+
+namespace csi::rl {
+namespace {
+
+constexpr int64_t kObservations = 6, kLabels = 2, kActions = 3, kState = 4;
+
+struct Learner {
+  ActorCritic model{kObservations, kLabels, kActions, false};
+  Mlp discriminator{2 * kState + kLabels, std::vector<int64_t>{512, 256}, 1};
+  torch::optim::Adam policy_optimizer{model->parameters(), torch::optim::AdamOptions(1e-3)};
+  torch::optim::Adam discriminator_optimizer{discriminator->parameters(), torch::optim::AdamOptions(1e-3)};
+
+  void Step(uint64_t seed) {
+    auto generator = torch::make_generator<torch::CPUGeneratorImpl>(seed);
+    torch::Tensor x = torch::randn({16, kObservations}, generator);
+    torch::Tensor c = torch::one_hot(torch::randint(0, kLabels, {16}, generator, torch::kLong), kLabels).to(torch::kFloat);
+    torch::Tensor t = torch::randn({16, 2 * kState + kLabels}, generator);
+    policy_optimizer.zero_grad();
+    (model->Mean(x, c).square().sum() + model->Value(x, c).square().sum()).backward();
+    policy_optimizer.step();
+    discriminator_optimizer.zero_grad();
+    discriminator->forward(t).square().sum().backward();
+    discriminator_optimizer.step();
+  }
+};
+
+bool SameParameters(const torch::nn::Module& a, const torch::nn::Module& b) {
+  auto pb = b.named_parameters();
+  for (const auto& p : a.named_parameters()) {
+    if (!torch::equal(p.value(), pb[p.key()])) return false;
+  }
+  return true;
+}
+
+TEST(Checkpoint, RestoresNetworksAndAdamStates) {
+  torch::manual_seed(3);
+  Learner original;
+  for (uint64_t k = 0; k < 3; ++k) original.Step(k);
+  const std::string path = (std::filesystem::temp_directory_path() / "csi_checkpoint_test.pt").string();
+  Checkpoint saved;
+  saved.model = original.model;
+  saved.discriminator = original.discriminator;
+  saved.observations = RunningNormalizer(kObservations);
+  saved.states = RunningNormalizer(kState);
+  saved.policy_optimizer = &original.policy_optimizer;
+  saved.discriminator_optimizer = &original.discriminator_optimizer;
+  saved.header = {{"format", "checkpoint"}, {"format_version", 1}, {"method", "csi"}, {"label_names", {"a", "b"}},
+                  {"observation_size", kObservations}, {"action_size", kActions}, {"state_layout", {{{"size", kState}}}}};
+  SaveCheckpoint(path, saved);
+  const std::string plain = path + ".plain.pt";  // the same weights without the Adam states
+  saved.policy_optimizer = saved.discriminator_optimizer = nullptr;
+  SaveCheckpoint(plain, saved);
+
+  torch::manual_seed(4);  // other initial weights
+  Learner restored, fresh;
+  Checkpoint loaded = LoadCheckpoint(path);
+  ASSERT_TRUE(RestoreTrainingState(path, loaded, restored.model, restored.discriminator, restored.policy_optimizer,
+                                   restored.discriminator_optimizer));
+  EXPECT_TRUE(SameParameters(*original.model, *restored.model));
+  EXPECT_TRUE(SameParameters(*original.discriminator, *restored.discriminator));
+
+  // Weights only, fresh optimisers: the control that shows the states matter.
+  Checkpoint weights_only = LoadCheckpoint(plain);
+  EXPECT_FALSE(RestoreTrainingState(plain, weights_only, fresh.model, fresh.discriminator, fresh.policy_optimizer,
+                                    fresh.discriminator_optimizer));
+  EXPECT_TRUE(SameParameters(*original.model, *fresh.model));
+
+  original.Step(99);
+  restored.Step(99);
+  fresh.Step(99);
+  EXPECT_TRUE(SameParameters(*original.model, *restored.model));
+  EXPECT_TRUE(SameParameters(*original.discriminator, *restored.discriminator));
+  EXPECT_FALSE(SameParameters(*original.model, *fresh.model));
+  for (const std::string& p : {path, path + ".json", plain, plain + ".json"}) std::remove(p.c_str());
+}
+
+}  // namespace
+}  // namespace csi::rl
