@@ -10,18 +10,10 @@
 
 #include "core/thread_pool.h"
 #include "rl/env/vec_env.h"
+#include "timing.h"
 
 using namespace csi;
-
-namespace {
-
-double Seconds(const std::function<void()>& f) {
-  auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using bench::Seconds;
 
 int main(int argc, char** argv) {
   std::string root = argc > 1 ? argv[1] : ".";

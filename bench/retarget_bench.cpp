@@ -9,18 +9,10 @@
 #include "motion/quadruped_ik.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
+#include "timing.h"
 
 using namespace csi;
-
-namespace {
-
-double Seconds(const std::function<void()>& f) {
-  auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using bench::Seconds;
 
 int main(int argc, char** argv) {
   std::string root = argc > 1 ? argv[1] : ".";

@@ -246,6 +246,15 @@ void MeasureQuality(const robot::Robot& robot, const RobotMotion& motion, const 
   quality->jerk_mean_rad_s3 = jerk_terms ? jerk / jerk_terms : 0.0;
 }
 
+void WriteRobotMeta(const robot::Robot& robot, nlohmann::json* meta) {
+  (*meta)["robot"] = robot.config.name;
+  (*meta)["joint_names"] = robot.model.ActuatedJointNames();
+  std::vector<std::string> ee_names;
+  for (const auto& ee : robot.config.end_effectors) ee_names.push_back(ee.name);
+  (*meta)["ee_names"] = ee_names;
+  (*meta)["foot_names"] = robot.config.feet;
+}
+
 formats::Artifact MotionArtifact(const robot::Robot& robot, const RobotMotion& motion, const Quality& quality) {
   const int frames = motion.num_frames();
   const int nq = robot.model.nq();
@@ -280,12 +289,7 @@ formats::Artifact MotionArtifact(const robot::Robot& robot, const RobotMotion& m
   formats::Artifact artifact("motion");
   nlohmann::json& meta = artifact.meta();
   meta["fps"] = motion.fps;
-  meta["robot"] = robot.config.name;
-  meta["joint_names"] = robot.model.ActuatedJointNames();
-  std::vector<std::string> ee_names;
-  for (const auto& ee : robot.config.end_effectors) ee_names.push_back(ee.name);
-  meta["ee_names"] = ee_names;
-  meta["foot_names"] = robot.config.feet;
+  WriteRobotMeta(robot, &meta);
   meta["quality"] = quality.ToJson();
   artifact.Set("root_pos", formats::Array::From<double>({frames, 3}, root_pos));
   artifact.Set("root_quat", formats::Array::From<double>({frames, 4}, root_quat));

@@ -73,6 +73,10 @@ void MeasureQuality(const robot::Robot& robot, const RobotMotion& motion, const 
 
 // The motion artifact (format `motion`): states, central-difference velocities, end-effector
 // positions and contacts; meta gets robot, joint/ee/foot names, fps and the quality report.
+// The robot fields every robot-motion artifact's meta.json carries (motion and dataset
+// schemas): robot, joint_names, ee_names, foot_names.
+void WriteRobotMeta(const robot::Robot& robot, nlohmann::json* meta);
+
 formats::Artifact MotionArtifact(const robot::Robot& robot, const RobotMotion& motion, const Quality& quality);
 
 }  // namespace csi::motion

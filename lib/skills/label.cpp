@@ -223,12 +223,7 @@ formats::Artifact BuildDataset(const Options& options) {
   dataset.Set("clip_loop", formats::Array::From<bool>({n_clips}, loops));
   nlohmann::json& meta = dataset.meta();
   meta["fps"] = manifest.fps;
-  meta["robot"] = robot.config.name;
-  meta["joint_names"] = robot.model.ActuatedJointNames();
-  std::vector<std::string> ee_names;
-  for (const auto& ee : robot.config.end_effectors) ee_names.push_back(ee.name);
-  meta["ee_names"] = ee_names;
-  meta["foot_names"] = robot.config.feet;
+  motion::WriteRobotMeta(robot, &meta);
   meta["labels"] = nlohmann::json::array();
   for (const Label& l : labels) {
     meta["labels"].push_back({{"name", l.name}, {"captions", l.captions}, {"clips", l.clips}, {"duration_s", l.duration_s}});
