@@ -15,7 +15,7 @@ clips:
   - {name: zombie, source: '{data_dir}/cmu/subjects/20/20_08.amc', map: ../maps/cmu_asf_bruce.yaml, start: 0.50, end: 5.48,
      label: Zombie, captions: [walk like a zombie, act as a scary undead creature]}
   - {name: walk_happily, source: '{data_dir}/cmu/subjects/82/82_12.amc', map: ../maps/cmu_asf_bruce.yaml, start: 0.00, end: 4.98,
-     label: Walk Happily, captions: [walk happily, a cheerful walk]}
+     label: Walk Happily, captions: [walk happily, a cheerful walk, walk in a joyful mood]}
   - {name: marching, source: '{data_dir}/cmu/subjects/91/91_19.amc', map: ../maps/cmu_asf_bruce.yaml, start: 0.50, end: 5.48,
      label: Marching, captions: [march like a soldier]}
   - {name: walk_slowly, source: '{data_dir}/cmu/subjects/07/07_04.amc', map: ../maps/cmu_asf_bruce.yaml, start: 0.00, end: 3.65,
