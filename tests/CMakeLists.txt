@@ -58,3 +58,4 @@ csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-d
 csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_rl_features csi_robot)
 add_test(NAME tools/csi-evaluation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_eval_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_nli)

@@ -156,8 +156,10 @@ const LexicalEntailment::Concept& LexicalEntailment::ConceptOf(const Term& term)
   for (const auto& [id, weight] : direct) {
     raise(id, weight);
     const Synset& s = wordnet_->Get(id);
-    const std::string definition = Definition(s.gloss);
-    for (const Term& g : Terms(definition)) c.gloss_words.insert(g.lemmas.begin(), g.lemmas.end());
+    // Only the main sense's definition: rarer senses' glosses matched too much by chance.
+    if (weight == 1.0) {
+      for (const Term& g : Terms(Definition(s.gloss))) c.gloss_words.insert(g.lemmas.begin(), g.lemmas.end());
+    }
     for (const Pointer& p : s.pointers) {
       if (p.symbol == "!") c.antonyms.insert(p.target);
       if (!IsNearLink(p.symbol)) continue;
