@@ -24,6 +24,9 @@ packages=(
   libgtest-dev python3-numpy
   # lib/render: images and videos (FFmpeg backend)
   libopencv-dev
+  # lib/language: WordNet 3.0 for the built-in entailment backend; the tests export tiny
+  # TorchScript NLI models with Debian's PyTorch (the same 1.13 as libtorch)
+  wordnet-base python3-torch
 )
 
 missing=()

@@ -59,3 +59,5 @@ csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills c
 add_test(NAME tools/csi-evaluation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_eval_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_nli)
+add_test(NAME tools/csi-command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_command_test.sh
+  ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})

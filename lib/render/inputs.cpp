@@ -68,6 +68,10 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
   const auto names = a.meta()["label_names"];
   const double fps = a.meta()["fps"].get<double>();
   Track track(fs::path(a.source()).filename().string(), fps, robot);
+  // csi-command's trajectories carry the commanded texts: each shows from its step on.
+  const nlohmann::json commands = a.meta().value("commands", nlohmann::json::array());
+  size_t command = 0;
+  std::string caption;
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   for (int64_t t = 0; t < steps; ++t) {
     const float* s = &states[(static_cast<size_t>(options.trajectory) * steps + t) * ds];
@@ -83,6 +87,11 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
     int label = labels[static_cast<size_t>(options.trajectory) * steps + t];
     if (label >= 0 && label < static_cast<int>(names.size())) frame.label = names[label].get<std::string>();
     frame.clip = "trajectory " + std::to_string(options.trajectory);
+    while (command < commands.size() && commands[command].value("step", int64_t{0}) <= t) {
+      caption = "\"" + commands[command].value("text", std::string()) + "\"";
+      ++command;
+    }
+    frame.caption = caption;
     track.frames().push_back(frame);
   }
   return track;

@@ -37,16 +37,11 @@ void RolloutOptions::Check() const {
   if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") throw core::UsageError("output must end in .npz");
 }
 
-formats::Artifact Rollout(const RolloutOptions& options) {
-  options.Check();
-  Checkpoint checkpoint = LoadCheckpoint(options.checkpoint);
-  const nlohmann::json& header = checkpoint.header;
-  const std::string robot_name = header.value("robot", std::string());
-  const std::string robot_path = options.robot.empty() ? "data/robots/" + robot_name + "/" + robot_name + ".yaml" : options.robot;
-  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
-  const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
-  formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
-  ReferenceMotions refs(robot, dataset);
+namespace {
+
+// The checkpoint's labels, checked against the dataset and --labels.
+int CheckedLabelCount(const nlohmann::json& header, const ReferenceMotions& refs, const std::string& dataset_path,
+                      const RolloutOptions& options) {
   const int labels = static_cast<int>(header["label_names"].size());
   if (static_cast<int>(refs.label_names().size()) != labels) {
     throw core::FormatError("dataset '" + dataset_path + "' has " + std::to_string(refs.label_names().size()) +
@@ -56,30 +51,61 @@ formats::Artifact Rollout(const RolloutOptions& options) {
     if (l < 0 || l >= labels) throw core::UsageError("--labels " + std::to_string(l) + " is not a skill index (0.." + std::to_string(labels - 1) + ")");
   }
   if (options.schedule == "switch" && labels < 2) throw core::UsageError("--schedule switch needs at least 2 skills");
+  return labels;
+}
 
-  // The schedule: first and second label of every trajectory.
-  std::mt19937_64 rng(options.seed);
-  std::vector<int> first(options.num_trajectories), second(options.num_trajectories);
-  std::vector<std::pair<int, int>> pairs;
-  for (int a = 0; a < labels; ++a)
-    for (int b = 0; b < labels; ++b)
-      if (a != b) pairs.emplace_back(a, b);
-  for (int k = 0; k < options.num_trajectories; ++k) {
-    if (options.schedule == "random") {
-      first[k] = second[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
-    } else if (options.schedule == "switch") {
-      std::tie(first[k], second[k]) = pairs[k % pairs.size()];
-    } else {
-      first[k] = second[k] = options.labels[k % options.labels.size()];
+}  // namespace
+
+formats::Artifact Rollout(const RolloutOptions& options) {
+  // The schedule: first and second label of every trajectory, drawn once the label count is known.
+  std::vector<int> first, second;
+  const int64_t n_traj = options.num_trajectories, half = options.steps / 2;
+  return Rollout(options, [&](int64_t begin, int64_t t, int labels, std::vector<int>* now) {
+    if (first.empty()) {
+      std::mt19937_64 rng(options.seed);
+      std::vector<std::pair<int, int>> pairs;
+      for (int a = 0; a < labels; ++a)
+        for (int b = 0; b < labels; ++b)
+          if (a != b) pairs.emplace_back(a, b);
+      first.resize(n_traj);
+      second.resize(n_traj);
+      for (int64_t k = 0; k < n_traj; ++k) {
+        if (options.schedule == "random") {
+          first[k] = second[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
+        } else if (options.schedule == "switch") {
+          std::tie(first[k], second[k]) = pairs[k % pairs.size()];
+        } else {
+          first[k] = second[k] = options.labels[k % options.labels.size()];
+        }
+      }
     }
-  }
+    for (size_t i = 0; i < now->size(); ++i) {
+      const int64_t k = std::min<int64_t>(begin + static_cast<int64_t>(i), n_traj - 1);
+      (*now)[i] = t < half ? first[k] : second[k];
+    }
+    return true;
+  });
+}
+
+formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& schedule) {
+  options.Check();
+  Checkpoint checkpoint = LoadCheckpoint(options.checkpoint);
+  const nlohmann::json& header = checkpoint.header;
+  const std::string robot_name = header.value("robot", std::string());
+  const std::string robot_path = options.robot.empty() ? "data/robots/" + robot_name + "/" + robot_name + ".yaml" : options.robot;
+  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
+  const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
+  formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
+  ReferenceMotions refs(robot, dataset);
+  const int labels = CheckedLabelCount(header, refs, dataset_path, options);
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   const int batch = std::min(options.batch, options.num_trajectories);
   VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
-  const int64_t ds = envs.state_size(), no = envs.observation_size(), na = envs.action_size();
-  const int64_t n_traj = options.num_trajectories, steps = options.steps;
+  const int64_t ds = envs.state_size(), no = envs.observation_size();
+  const int64_t n_traj = options.num_trajectories;
+  int64_t steps = options.steps;
   std::vector<float> states(static_cast<size_t>(n_traj) * steps * ds);
   std::vector<int32_t> commanded(static_cast<size_t>(n_traj) * steps);
   std::vector<bool> terminated(static_cast<size_t>(n_traj) * steps, false);
@@ -92,16 +118,20 @@ formats::Artifact Rollout(const RolloutOptions& options) {
     const int64_t count = std::min<int64_t>(batch, n_traj - begin);
     envs.ResetAll();
     std::vector<int> now(batch, 0);
-    for (int64_t i = 0; i < batch; ++i) now[i] = first[std::min(begin + i, n_traj - 1)];
-    envs.SetLabels(now);
     for (int64_t t = 0; t < steps; ++t) {
-      if (t == steps / 2) {
-        for (int64_t i = 0; i < batch; ++i) now[i] = second[std::min(begin + i, n_traj - 1)];
+      if (!schedule(begin, t, labels, &now)) {
+        if (count != n_traj) throw core::UsageError("a schedule can end trajectories early only when they fit in one --batch");
+        if (t < 2) throw core::UsageError("the schedule ended after " + std::to_string(t) + " steps; a trajectory needs 2");
+        steps = t;
+        break;
+      }
+      for (int l : now) {
+        if (l < 0 || l >= labels) throw core::UsageError("scheduled label " + std::to_string(l) + " is not a skill index");
       }
       envs.SetLabels(now);  // also after auto-resets, which draw a random label
       for (int64_t i = 0; i < count; ++i) {
-        std::copy(&envs.states()[i * ds], &envs.states()[(i + 1) * ds], &states[((begin + i) * steps + t) * ds]);
-        commanded[(begin + i) * steps + t] = now[i];
+        std::copy(&envs.states()[i * ds], &envs.states()[(i + 1) * ds], &states[((begin + i) * options.steps + t) * ds]);
+        commanded[(begin + i) * options.steps + t] = now[i];
       }
       torch::Tensor obs = checkpoint.observations.Normalize(
           torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone());
@@ -110,13 +140,26 @@ formats::Artifact Rollout(const RolloutOptions& options) {
       if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
       action = action.contiguous();
       envs.Step(action.data_ptr<float>());
-      for (int64_t i = 0; i < count; ++i) terminated[(begin + i) * steps + t] = envs.terminated()[i];
+      for (int64_t i = 0; i < count; ++i) terminated[(begin + i) * options.steps + t] = envs.terminated()[i];
     }
     for (int64_t i = 0; i < count; ++i) seeds[begin + i] = options.seed * 1000003ull + static_cast<uint64_t>(begin + i);
     progress.Update(begin + count);
-    (void)na;
   }
   progress.Finish();
+  if (steps < options.steps) {  // ended early: keep the steps taken (one batch, rows of options.steps)
+    std::vector<float> kept_states;
+    std::vector<int32_t> kept_labels;
+    std::vector<bool> kept_terminated;
+    for (int64_t k = 0; k < n_traj; ++k) {
+      const size_t row = static_cast<size_t>(k) * options.steps;
+      kept_states.insert(kept_states.end(), states.begin() + row * ds, states.begin() + (row + steps) * ds);
+      kept_labels.insert(kept_labels.end(), commanded.begin() + row, commanded.begin() + row + steps);
+      kept_terminated.insert(kept_terminated.end(), terminated.begin() + row, terminated.begin() + row + steps);
+    }
+    states.swap(kept_states);
+    commanded.swap(kept_labels);
+    terminated.swap(kept_terminated);
+  }
   formats::Artifact out("trajectories");
   out.meta()["robot"] = robot.config.name;
   out.meta()["fps"] = 1.0 / (env_options.sim.physics_dt * env_options.sim.physics_steps_per_control);

@@ -1,6 +1,7 @@
 // csi-rollout: trajectories of a trained policy under a label schedule, in discriminator states.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,16 @@ struct RolloutOptions {
   void Check() const;
 };
 
-// The trajectories artifact (states, commanded labels, terminations, seeds) in memory.
+// The trajectories artifact (states, commanded labels, terminations, seeds) in memory, under
+// options.schedule.
 formats::Artifact Rollout(const RolloutOptions& options);
+
+// Before every step, fills the commanded label (0..num_labels-1, the checkpoint's) of each
+// environment of the batch that starts at trajectory `first`; labels arrive holding the
+// previous step's. Returning false ends the trajectories at `step` (only when they all fit in
+// one batch). Language commands use this.
+using LabelSchedule = std::function<bool(int64_t first, int64_t step, int num_labels, std::vector<int>* labels)>;
+formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& schedule);
 void RunRollout(const RolloutOptions& options);
 
 }  // namespace csi::rl
