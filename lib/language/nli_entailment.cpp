@@ -28,6 +28,15 @@ NliEntailment::NliEntailment(const std::string& model_dir, const std::string& de
     nlohmann::json c = nlohmann::json::parse(core::ReadFile(config), nullptr, false);
     if (c.is_discarded()) throw core::FormatError(config + ": not JSON");
     if (c.contains("max_position_embeddings")) max_length_ = c["max_position_embeddings"].get<int64_t>();
+    // A traced model may only take the input shape it was traced with: pad every batch to it.
+    if (c.contains("csi_trace_shape")) {
+      const auto& shape = c["csi_trace_shape"];
+      if (!shape.is_array() || shape.size() != 2 || shape[0].get<int64_t>() < 1 || shape[1].get<int64_t>() < 4) {
+        throw core::FormatError(config + ": csi_trace_shape must be [batch, sequence length]");
+      }
+      batch_ = static_cast<int>(shape[0].get<int64_t>());
+      max_length_ = fixed_width_ = shape[1].get<int64_t>();
+    }
     if (c.contains("id2label")) {
       entailment_ = contradiction_ = -1;
       for (const auto& [id, label] : c["id2label"].items()) {
@@ -59,6 +68,11 @@ torch::Tensor NliEntailment::Logits(const std::string& premise, const std::vecto
       }
       width = std::max<int64_t>(width, pairs.back().ids.size());
     }
+    const int64_t count = static_cast<int64_t>(pairs.size());
+    if (fixed_width_ > 0) {
+      width = fixed_width_;
+      while (static_cast<int>(pairs.size()) < batch_) pairs.push_back(pairs.front());  // filler rows, dropped below
+    }
     const int64_t rows = static_cast<int64_t>(pairs.size());
     torch::Tensor ids = torch::full({rows, width}, tokenizer_->pad_id(), torch::kLong);
     torch::Tensor mask = torch::zeros({rows, width}, torch::kLong);
@@ -82,7 +96,7 @@ torch::Tensor NliEntailment::Logits(const std::string& premise, const std::vecto
       throw core::FormatError("the NLI model returned logits of shape " + std::to_string(logits.dim()) +
                               "-D, expected [pairs, classes] with classes > " + std::to_string(std::max(entailment_, contradiction_)));
     }
-    out.push_back(logits.to(torch::kCPU).to(torch::kFloat));
+    out.push_back(logits.slice(0, 0, count).to(torch::kCPU).to(torch::kFloat));
   }
   return out.empty() ? torch::zeros({0, 3}) : torch::cat(out);
 }

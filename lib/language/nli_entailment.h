@@ -3,7 +3,9 @@
 //   model.pt                   torch.jit.trace/script of model(input_ids, attention_mask) -> logits [B, classes]
 //   vocab.json + merges.txt    (BART, RoBERTa) or vocab.txt (BERT-style; token_type_ids passed third)
 //   config.json (optional)     its "id2label" names the entailment and contradiction classes;
-//                              without it bart-large-mnli's order: 0 contradiction, 1 neutral, 2 entailment
+//                              without it bart-large-mnli's order: 0 contradiction, 1 neutral, 2 entailment;
+//                              "csi_trace_shape": [batch, length] pads every call to the shape a
+//                              traced model was traced with (Hugging Face traces are shape-bound)
 // A hypothesis' score is P(entailment) against contradiction alone, as zero-shot classification
 // does for independent candidates.
 #pragma once
@@ -36,6 +38,7 @@ class NliEntailment : public EntailmentScorer {
   int batch_;
   int entailment_ = 2, contradiction_ = 0;
   int64_t max_length_ = 1024;
+  int64_t fixed_width_ = 0;  // > 0: every batch padded to [batch_, fixed_width_]
 };
 
 }  // namespace csi::language

@@ -258,6 +258,17 @@ TEST_F(NliModels, KnownWeightsGiveKnownOrderAndConfigLabels) {
   EXPECT_EQ(selector.Select("anything").ranked[0].name, "Jump");
 }
 
+TEST_F(NliModels, TraceShapePadsEveryBatchAndGivesTheSameScores) {
+  const fs::path fixed = dir_ / "known_fixed";
+  fs::create_directories(fixed);
+  for (const char* f : {"model.pt", "vocab.json", "merges.txt"}) fs::copy_file(dir_ / "known" / f, fixed / f, fs::copy_options::overwrite_existing);
+  std::ofstream(fixed / "config.json") << R"({"id2label": {"0": "entailment", "1": "neutral", "2": "contradiction"}, "csi_trace_shape": [2, 40]})";
+  const std::vector<std::string> hypotheses = {"This example is wave.", "This example is jump.", "This example is walk."};
+  NliEntailment flexible((dir_ / "known").string()), traced(fixed.string());
+  EXPECT_EQ(flexible.Score("a premise", hypotheses), traced.Score("a premise", hypotheses));
+  EXPECT_THROW(traced.Score(std::string(200, 'x'), hypotheses), csi::core::UsageError);  // longer than the trace
+}
+
 TEST_F(NliModels, RandomTransformerWithTypeIdsHasTheRightShapes) {
   NliEntailment nli((dir_ / "random").string(), "cpu", 2);  // batches of 2: padding across batches
   const std::vector<std::string> hypotheses = {"this example is jump.", "walking", "this is walk"};
