@@ -144,9 +144,29 @@ TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
     env.Reset();
     EXPECT_FALSE(env.state().q.isApprox(robot.DefaultPose(), 1e-6)) << "joints start from a reference frame";
     for (int s = 0; s < 20; ++s) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
-    EXPECT_NEAR(env.state().world_from_root.translation().z(), robot.config.base_height + 0.005, 1e-5);
+    EXPECT_NEAR(env.state().world_from_root.translation().z(), MountHeight(robot), 1e-5);
     EXPECT_TRUE(env.state().world_from_root.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-5));
   }
+}
+
+// A fixed base cannot follow a clip's root: its references carry the joints on the mounted
+// root, so policy and reference differ only where the joints do (else the discriminator tells a
+// march apart by its root bob alone).
+TEST(Features, AFixedBaseSeesItsReferencesOnTheMountedRoot) {
+  robot::Robot fixed = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
+  formats::Artifact dataset = DemoDataset("h1");
+  ReferenceMotions refs(fixed, dataset), floating(Load("h1"), dataset);
+  bool root_moves = false;
+  for (size_t t = 0; t < refs.frames().size(); ++t) {
+    const KinematicState& s = refs.frames()[t];
+    ASSERT_NEAR(s.world_from_root.translation().z(), MountHeight(fixed), 1e-12);
+    ASSERT_TRUE(s.world_from_root.linear().isIdentity(1e-12));
+    ASSERT_EQ(s.root_lin_vel.norm() + s.root_ang_vel.norm(), 0.0);
+    ASSERT_TRUE(s.q.isApprox(floating.frames()[t].q));
+    root_moves = root_moves || floating.frames()[t].root_lin_vel.norm() > 0.1;
+  }
+  EXPECT_TRUE(root_moves) << "the demo clips' roots move: the test would not show the pinning";
+  CheckFeatureEquality(fixed, dataset);  // set into the fixed simulation, the same features
 }
 
 TEST(Env, FallingTerminatesAndStandingTimesOut) {

@@ -44,11 +44,12 @@ void Env::Reset() {
     const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
     const KinematicState& ref =
         references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
-    start.world_from_root.translation().z() = robot_.config.base_height + 0.005;
+    start.world_from_root.translation().z() = MountHeight(robot_);
     start.q = ref.q;
     start.qd = ref.qd;
   } else {
-    start.world_from_root.translation().z() = robot_.config.base_height + 0.005;
+    // Floating bases drop 5 mm onto their feet; fixed ones are mounted there.
+    start.world_from_root.translation().z() = MountHeight(robot_);
     start.q = robot_.DefaultPose();
     start.qd = Eigen::VectorXd::Zero(robot_.model.nq());
   }

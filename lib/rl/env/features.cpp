@@ -62,6 +62,8 @@ void PolicyObservation(const robot::Robot& robot, const KinematicState& state, c
   for (int i = 0; i < state.qd.size(); ++i) out[k++] = static_cast<float>(state.qd[i]);
 }
 
+double MountHeight(const robot::Robot& robot) { return robot.config.base_height + 0.005; }
+
 std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, const Eigen::Isometry3d& world_from_root,
                                                   const Eigen::VectorXd& q) {
   robot::RobotData data(robot.model);

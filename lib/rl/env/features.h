@@ -20,6 +20,10 @@ struct KinematicState {
   std::vector<Eigen::Vector3d> ee_pos;
 };
 
+// Where a fixed-base robot is mounted in the environments: its standing root height plus 5 mm,
+// so the feet clear the ground; also the root of its reference frames.
+double MountHeight(const robot::Robot& robot);
+
 // Sizes: ds = 1 + 6 + 3 + 3 + 2 nq + 3 ne; no = nq + 3 + 3 + nq + nq.
 int DiscriminatorStateSize(const robot::Robot& robot);
 int ObservationSize(const robot::Robot& robot);

@@ -28,6 +28,16 @@ ReferenceMotions::ReferenceMotions(const robot::Robot& robot, const formats::Art
     s.q = Eigen::Map<const Eigen::VectorXd>(&q[t * nq], nq);
     s.qd = Eigen::Map<const Eigen::VectorXd>(&qd[t * nq], nq);
     for (int e = 0; e < ne; ++e) s.ee_pos.emplace_back(ee[(t * ne + e) * 3], ee[(t * ne + e) * 3 + 1], ee[(t * ne + e) * 3 + 2]);
+    if (!robot.config.floating_base) {
+      // A fixed-base robot cannot follow the clip's root: its references are the joint motion
+      // on the mounted root (as the simulation reports it), or the discriminator would tell
+      // policy from reference by the root alone (height bob, tilt, velocity of a march).
+      s.world_from_root = Eigen::Isometry3d::Identity();
+      s.world_from_root.translation().z() = MountHeight(robot);
+      s.root_lin_vel.setZero();
+      s.root_ang_vel.setZero();
+      s.ee_pos = EndEffectorPositions(robot, s.world_from_root, s.q);
+    }
     frames_.push_back(std::move(s));
   }
   if (a.format() == "dataset") {
