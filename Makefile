@@ -28,4 +28,16 @@ test: build
 clean:
 	rm -rf $(BUILD) $(OUT)
 
+# SCALE=smoke: every pipeline at a few seconds of training (CI); full: the paper's budgets
+# (experiments) and the 12-minute demo training.
+SCALE ?= full
+ifeq ($(filter $(SCALE),smoke full),)
+$(error SCALE must be smoke or full, not '$(SCALE)')
+endif
+# The learning check's training settings (the demo uses them too).
+CHECK_ITERATIONS := 400
+CHECK_TRAIN := --num_envs 128 --horizon 32 --minibatch_size 1024 --learning_rate 2e-4 --discriminator_updates 1 \
+  --w_energy 0 --w_torque 0 --w_joint_velocity 0 --w_action_rate 0 --checkpoint_every 50 --threads 2
+
+include pipelines/task.mk
 include pipelines/demo.mk

@@ -1,8 +1,12 @@
-# The demo pipeline on shipped data. It grows with each stage; today:
+# The demo pipeline: the whole method on shipped data.
 #   1. validate and describe every shipped robot          -> $(OUT)/demo/robots/<robot>.txt
 #   2. retarget the demo clips onto the humanoids          -> $(OUT)/demo/motions/<robot>/<clip>.npz
 #   3. label them into the demo datasets                   -> $(OUT)/demo/datasets/demo_<robot>.npz
 #   4. render the datasets' reference motions              -> $(OUT)/demo/videos/demo_<robot>.{mp4,png}
+#   5. the learning-check task (data/skills/check_h1.yaml: march, wave, stand on the fixed-base H1):
+#      train CSI -> rollouts -> coverage, transitions, APD -> video -> a language-directed rollout
+#      -> report                                           -> $(OUT)/demo/check_h1/
+# SCALE=smoke (CI) trains for seconds; otherwise training takes about 12 minutes on 2 cores.
 # Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's exit code.
 DEMO_ROBOTS := h1 bruce aliengo
@@ -14,14 +18,55 @@ DEMO_MOTIONS := $(foreach r,$(DEMO_HUMANOIDS),$(foreach c,$(DEMO_CLIPS),$(DEMO_D
 DEMO_DATASETS := $(DEMO_HUMANOIDS:%=$(DEMO_DIR)/datasets/demo_%.npz)
 DEMO_VIDEOS := $(DEMO_HUMANOIDS:%=$(DEMO_DIR)/videos/demo_%.mp4)
 
+# 5. The learning-check task through pipelines/task.mk.
+demo_check_DIR := $(DEMO_DIR)/check_h1
+demo_check_DATASET := $(DEMO_DIR)/datasets/check_h1.npz
+demo_check_METHODS := csi
+demo_check_ROBOT := --robot data/robots/h1/h1_fixed.yaml
+demo_check_TITLE := Demo: march, wave and stand on the fixed-base H1 (CSI)
+demo_check_PAPER :=
+ifeq ($(SCALE),smoke)
+demo_check_ITERATIONS := 2
+demo_check_TRAIN := --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 1 --checkpoint_every 1
+demo_check_TRAJ := 6
+demo_check_STEPS := 20
+demo_check_APD := --samplings 2
+else
+# Settings of the learning check (tests/rl/learning_check_test.sh): about 12 minutes here.
+demo_check_ITERATIONS := $(CHECK_ITERATIONS)
+demo_check_TRAIN := $(CHECK_TRAIN)
+demo_check_TRAJ := 60
+demo_check_STEPS := 200
+demo_check_APD := --samplings 10 --sample_size 30
+endif
+demo_check_REPORT_EXTRA_FILES := $(demo_check_DIR)/commanded.npz
+demo_check_REPORT_EXTRA := --extra "Language-directed rollout (data/language/demo_commands.txt)=$(demo_check_DIR)/commanded.npz"
 demo: build
 	$(MAKE) --no-print-directory demo-artifacts
 	@echo "demo: robot summaries in $(DEMO_DIR)/robots/, retargeted motions in $(DEMO_DIR)/motions/,"
 	@echo "      labelled datasets in $(DEMO_DIR)/datasets/ (csi-inspect prints their skill tables)"
 	@echo "demo: videos of the reference motions: $(DEMO_VIDEOS) (contact sheets beside them, .png)"
+	@echo "demo: trained policy $(demo_check_csi_CHECKPOINT)"
+	@echo "demo: video of the policy switching skills: $(demo_check_DIR)/csi/rollout.mp4"
+	@echo "demo: video of the language-directed rollout: $(demo_check_DIR)/commanded.mp4"
+	@echo "demo: metrics $(demo_check_DIR)/report.json, report $(demo_check_DIR)/report.md"
 
 .PHONY: demo-artifacts
-demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS)
+demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS) \
+  $(demo_check_DIR)/report.md $(demo_check_DIR)/commanded.mp4
+
+$(eval $(call task_rules,demo_check))
+
+$(demo_check_DATASET): data/skills/check_h1.yaml $(wildcard data/mocap/demo/*.bvh) $(wildcard data/maps/*.yaml) $(BIN)/csi-label
+	@mkdir -p $(@D)
+	$(BIN)/csi-label $< -o $@ --log_level warning
+
+$(demo_check_DIR)/commanded.npz: $(demo_check_csi_CHECKPOINT) data/language/demo_commands.txt $(BIN)/csi-command
+	$(BIN)/csi-command --checkpoint $< --dataset $(demo_check_DATASET) $(demo_check_ROBOT) \
+	  --script data/language/demo_commands.txt -o $@ --log_level warning
+
+$(demo_check_DIR)/commanded.mp4: $(demo_check_DIR)/commanded.npz $(BIN)/csi-render
+	$(BIN)/csi-render $< $(demo_check_ROBOT) -o $@ --sheet $(@:.mp4=.png) --size 480x360 --log_level warning
 
 # One rule makes both: the video and its contact sheet.
 define demo_video_rule

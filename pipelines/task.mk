@@ -1,0 +1,56 @@
+# One task's pipeline, shared by the demo and every experiment: for each method, train ->
+# rollouts (one uniform label per trajectory, and label switches) -> csi-match coverage and
+# transitions -> csi-apd -> a rollout video; then csi-report over the methods.
+#
+# $(eval $(call task_rules,T)) reads these variables of task T:
+#   T_DIR         output directory                 T_DATASET   the labelled dataset (its rule is the caller's)
+#   T_METHODS     csi baseline-i ...               T_ROBOT     extra robot option, e.g. --robot data/robots/h1/h1_fixed.yaml
+#   T_ITERATIONS  training iterations              T_TRAIN     further csi-train options (envs, horizon, rates)
+#   T_TRAJ        rollout trajectories             T_STEPS     steps per trajectory (switch rollouts: twice that)
+#   T_APD         csi-apd options                  T_TITLE     report title; T_PAPER: the paper's task name (APD column)
+# Every stage writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
+# leaves no output and Make stops with that stage's error. Training runs in run.tmp and becomes
+# run/ when finished; an interrupted training is resumed (csi-train --resume) by the next make.
+
+define task_method_rules
+$(1)_$(2)_CHECKPOINT := $$($(1)_DIR)/$(2)/run/checkpoint_$$($(1)_ITERATIONS).pt
+
+$$($(1)_$(2)_CHECKPOINT): $$($(1)_DATASET) $$(BIN)/csi-train
+	@mkdir -p $$($(1)_DIR)/$(2)
+	@if [ -d $$($(1)_DIR)/$(2)/run.tmp ] && ls $$($(1)_DIR)/$(2)/run.tmp/checkpoint_*.pt >/dev/null 2>&1; then \
+	  echo "resuming $$($(1)_DIR)/$(2)/run.tmp"; resume=--resume; else rm -rf $$($(1)_DIR)/$(2)/run.tmp; resume=; fi; \
+	$$(BIN)/csi-train --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$($(1)_DIR)/$(2)/run.tmp --method $(2) \
+	  --iterations $$($(1)_ITERATIONS) $$($(1)_TRAIN) --log_level warning $$$$resume
+	rm -rf $$($(1)_DIR)/$(2)/run && mv $$($(1)_DIR)/$(2)/run.tmp $$($(1)_DIR)/$(2)/run
+
+$$($(1)_DIR)/$(2)/rollouts.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
+	$$(BIN)/csi-rollout --checkpoint $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
+	  --num_trajectories $$($(1)_TRAJ) --steps $$($(1)_STEPS) --log_level warning
+
+$$($(1)_DIR)/$(2)/switches.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
+	$$(BIN)/csi-rollout --checkpoint $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule switch \
+	  --num_trajectories $$($(1)_TRAJ) --steps $$$$((2 * $$($(1)_STEPS))) --log_level warning
+
+$$($(1)_DIR)/$(2)/coverage.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-match
+	$$(BIN)/csi-match --trajectories $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --plots $$(@:.json=) --log_level warning
+
+$$($(1)_DIR)/$(2)/transitions.json: $$($(1)_DIR)/$(2)/switches.npz $$(BIN)/csi-match
+	$$(BIN)/csi-match --trajectories $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --plots $$(@:.json=) --log_level warning
+
+$$($(1)_DIR)/$(2)/apd.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-apd
+	$$(BIN)/csi-apd --trajectories $$< -o $$@ $$($(1)_APD) --log_level warning
+
+$$($(1)_DIR)/$(2)/rollout.mp4: $$($(1)_DIR)/$(2)/switches.npz $$(BIN)/csi-render
+	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning
+
+$(1)_ARTIFACTS += $$(addprefix $$($(1)_DIR)/$(2)/,coverage.json transitions.json apd.json rollout.mp4)
+endef
+
+define task_rules
+$(1)_ARTIFACTS :=
+$$(foreach m,$$($(1)_METHODS),$$(eval $$(call task_method_rules,$(1),$$(m))))
+
+$$($(1)_DIR)/report.md: $$($(1)_ARTIFACTS) $$($(1)_REPORT_EXTRA_FILES) $$(BIN)/csi-report
+	$$(BIN)/csi-report --title "$$($(1)_TITLE)" $$(if $$($(1)_PAPER),--paper_task $$($(1)_PAPER)) \
+	  $$(foreach m,$$($(1)_METHODS),--run $$(m)=$$($(1)_DIR)/$$(m)) $$($(1)_REPORT_EXTRA) -o $$@ --log_level warning
+endef
