@@ -61,3 +61,4 @@ add_test(NAME tools/csi-evaluation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tool
 csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_nli)
 add_test(NAME tools/csi-command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_command_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
+add_test(NAME tools/pipelines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
