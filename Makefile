@@ -34,6 +34,12 @@ SCALE ?= full
 ifeq ($(filter $(SCALE),smoke full),)
 $(error SCALE must be smoke or full, not '$(SCALE)')
 endif
+# What SCALE=smoke runs in every pipeline: seconds of training, a handful of short rollouts.
+SMOKE_ITERATIONS := 2
+SMOKE_TRAIN := --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 1 --checkpoint_every 1
+SMOKE_TRAJ := 6
+SMOKE_STEPS := 20
+SMOKE_APD := --samplings 2
 # The learning check's training settings (the demo uses them too).
 CHECK_ITERATIONS := 400
 CHECK_TRAIN := --num_envs 128 --horizon 32 --minibatch_size 1024 --learning_rate 2e-4 --discriminator_updates 1 \

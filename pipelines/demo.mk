@@ -26,11 +26,11 @@ demo_check_ROBOT := --robot data/robots/h1/h1_fixed.yaml
 demo_check_TITLE := Demo: march, wave and stand on the fixed-base H1 (CSI)
 demo_check_PAPER :=
 ifeq ($(SCALE),smoke)
-demo_check_ITERATIONS := 2
-demo_check_TRAIN := --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 1 --checkpoint_every 1
-demo_check_TRAJ := 6
-demo_check_STEPS := 20
-demo_check_APD := --samplings 2
+demo_check_ITERATIONS := $(SMOKE_ITERATIONS)
+demo_check_TRAIN := $(SMOKE_TRAIN)
+demo_check_TRAJ := $(SMOKE_TRAJ)
+demo_check_STEPS := $(SMOKE_STEPS)
+demo_check_APD := $(SMOKE_APD)
 else
 # Settings of the learning check (tests/rl/learning_check_test.sh): about 12 minutes here.
 demo_check_ITERATIONS := $(CHECK_ITERATIONS)

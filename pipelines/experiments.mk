@@ -13,11 +13,11 @@ EXP_METHODS := csi baseline-i baseline-ii camp
 EXP_TASKS := h_locomotion h_walkstyle q_locomotion h_interaction scalability_h1
 
 ifeq ($(SCALE),smoke)
-EXP_ITERATIONS := 2
-EXP_TRAIN := --num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 1 --checkpoint_every 1
-EXP_TRAJ := 8
-EXP_STEPS := 20
-EXP_APD := --samplings 2
+EXP_ITERATIONS := $(SMOKE_ITERATIONS)
+EXP_TRAIN := $(SMOKE_TRAIN)
+EXP_TRAJ := $(SMOKE_TRAJ)
+EXP_STEPS := $(SMOKE_STEPS)
+EXP_APD := $(SMOKE_APD)
 else
 # 2e9 steps = 15259 iterations of 4096 environments x 32 steps; the rest are csi-train's
 # defaults, the paper's table. Checkpoints every 100 iterations: an interrupted run resumes.
