@@ -8,6 +8,7 @@ endif()
 option(CSI_NATIVE "Compile with -march=native (binaries only run on this CPU kind)" OFF)
 option(CSI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CSI_BUILD_BENCH "Build the bench/ programs" ON)
+option(CSI_MPI "Data-parallel csi-train over MPI when OpenMPI is installed" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +28,9 @@ if(NOT CSI_GIT_COMMIT)
 endif()
 
 find_package(PkgConfig REQUIRED)
+if(CSI_MPI)
+  find_package(MPI COMPONENTS CXX)  # optional: csi-train is one rank without it
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

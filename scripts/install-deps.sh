@@ -18,8 +18,9 @@ packages=(
   libopenblas0-openmp
   # csi-match / csi-apd: Eigen's products through the system BLAS (libblas.so, cblas.h)
   libblas-dev
-  # lib/rl: the networks (CPU libtorch; a CUDA build of libtorch works the same)
-  libtorch-dev
+  # lib/rl: the networks (CPU libtorch; a CUDA build of libtorch works the same), and
+  # data-parallel training across processes and machines (mpirun -np N csi-train)
+  libtorch-dev libopenmpi-dev openmpi-bin
   # tests: GoogleTest; numpy interop tests read and write our .npz files from Python
   libgtest-dev python3-numpy
   # lib/render: images and videos (FFmpeg backend)

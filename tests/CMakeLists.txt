@@ -62,3 +62,10 @@ csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_
 add_test(NAME tools/csi-command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_command_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 add_test(NAME tools/pipelines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# MPI data parallelism: the equivalence program and the csi-train runs under mpirun.
+add_executable(mpi_equivalence rl/mpi_equivalence.cpp)
+target_link_libraries(mpi_equivalence PRIVATE csi_rl)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(mpi_equivalence PRIVATE CSI_WITH_MPI)
+endif()
+add_test(NAME tools/mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -20,9 +20,14 @@ struct MlpImpl : torch::nn::Module {
 TORCH_MODULE(Mlp);
 
 // Running mean and variance of observations (Welford / Chan merge), applied as (x - mu) / sigma.
+class Distributed;
+
 struct RunningNormalizer {
   explicit RunningNormalizer(int64_t size = 0);
-  void Update(const torch::Tensor& batch);  // [B, size]
+  // Adds a batch [B, size]; with several ranks, every rank's batch (the merged moments are
+  // exactly those of the concatenated batches, so all ranks keep the same statistics).
+  void Update(const torch::Tensor& batch);
+  void Update(const torch::Tensor& batch, const Distributed& ranks);
   torch::Tensor Normalize(const torch::Tensor& x) const;
   torch::Tensor mean, var;
   double count = 1e-4;

@@ -24,14 +24,15 @@ torch::Tensor ActorCriticImpl::Value(const torch::Tensor& observations, const to
   return value->forward(torch::cat({observations, Latent(conditions)}, -1)).squeeze(-1);
 }
 
-PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options)
+PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options, const Distributed& ranks)
     : model_(std::move(model)), options_(options),
-      optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)) {}
+      optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {}
 
 PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) {
   const int64_t m = batch.observations.size(0);
-  const int64_t size = std::min<int64_t>(options_.minibatch_size, m);
-  torch::Tensor advantages = (batch.advantages - batch.advantages.mean()) / (batch.advantages.std() + 1e-8);
+  const int64_t size = std::min<int64_t>(std::max<int64_t>(1, options_.minibatch_size / ranks_.size()), m);
+  const auto [adv_mean, adv_std] = ranks_.MeanStd(batch.advantages);
+  torch::Tensor advantages = (batch.advantages - adv_mean) / (adv_std + 1e-8);
   PpoStats stats;
   int updates = 0;
   for (int epoch = 0; epoch < options_.epochs; ++epoch) {
@@ -50,6 +51,7 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::Tensor loss = policy_loss + options_.value_coefficient * value_loss - options_.entropy_coefficient * entropy;
       optimizer_.zero_grad();
       loss.backward();
+      ranks_.AverageGradients(model_->parameters());
       torch::nn::utils::clip_grad_norm_(model_->parameters(), options_.max_grad_norm);
       optimizer_.step();
       torch::NoGradGuard no_grad;

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "rl/distributed.h"
 #include "rl/networks.h"
 
 namespace csi::rl {
@@ -49,9 +50,12 @@ struct ActorCriticImpl : torch::nn::Module {
 };
 TORCH_MODULE(ActorCritic);
 
+// With several ranks every rank updates on its own samples: the advantages are normalised with
+// the statistics of all ranks, each minibatch takes minibatch_size / ranks rows per rank and
+// its gradients are averaged before clipping, so the update equals one rank's on all samples.
 class PpoLearner {
  public:
-  PpoLearner(ActorCritic model, const PpoOptions& options);
+  PpoLearner(ActorCritic model, const PpoOptions& options, const Distributed& ranks = Distributed::Single());
   PpoStats Update(const PpoBatch& batch, torch::Generator& generator);
   ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return optimizer_; }
@@ -60,6 +64,7 @@ class PpoLearner {
   ActorCritic model_;
   PpoOptions options_;
   torch::optim::Adam optimizer_;
+  const Distributed& ranks_;
 };
 
 }  // namespace csi::rl

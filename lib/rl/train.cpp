@@ -13,8 +13,10 @@
 #include "core/log.h"
 #include "core/options.h"
 #include "core/progress.h"
+#include "core/run_tool.h"
 #include "formats/artifact.h"
 #include "rl/checkpoint.h"
+#include "rl/distributed.h"
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/ppo.h"
@@ -138,11 +140,16 @@ void TruncateLog(const std::string& path, int iteration) {
   core::WriteFileAtomically(path, kept);
 }
 
-}  // namespace
-
-void RunTraining(const TrainOptions& options) {
+void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
   options.Check();
   const Method method = ParseMethod(options.method);
+  if (options.num_envs % ranks.size() != 0 || options.discriminator_batch < ranks.size() ||
+      options.minibatch_size < ranks.size()) {
+    throw core::UsageError("--num_envs " + std::to_string(options.num_envs) + " does not split evenly over " +
+                               std::to_string(ranks.size()) + " ranks (or a batch is smaller than the rank count)",
+                           "--num_envs, --minibatch_size and --discriminator_batch are totals over all ranks");
+  }
+  if (!ranks.is_root()) core::SetLogLevel(std::max(core::GetLogLevel(), core::LogLevel::kError));
   std::pair<std::string, int> resume_from{"", 0};
   if (options.resume) {
     if (!fs::is_directory(options.run_dir)) {
@@ -161,13 +168,15 @@ void RunTraining(const TrainOptions& options) {
     throw core::UsageError("run directory '" + options.run_dir + "' exists and is not empty",
                            "pick a new --run_dir, or pass --resume to continue it");
   }
+  ranks.Barrier();  // every rank checked the run directory before rank 0 writes into it
   torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
   if (device.is_cuda() && !torch::cuda::is_available()) {
     throw core::UsageError("--device cuda but this libtorch has no CUDA device", "use --device cpu");
   }
   torch::set_num_threads(options.threads);
-  // A resumed run draws fresh random streams (the generators' states are not saved).
-  const uint64_t seed = options.seed + static_cast<uint64_t>(resume_from.second);
+  // A resumed run draws fresh random streams (the generators' states are not saved); every rank
+  // has its own.
+  const uint64_t seed = options.seed + static_cast<uint64_t>(resume_from.second) + 1000003ull * ranks.rank();
   torch::manual_seed(seed);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(seed);
 
@@ -185,7 +194,7 @@ void RunTraining(const TrainOptions& options) {
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.max_episode_steps;
-  VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs, options.threads, env_options, seed);
+  VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs / ranks.size(), options.threads, env_options, seed);
   const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
 
   ActorCritic model(no, labels, na, method == Method::kCamp);
@@ -194,7 +203,7 @@ void RunTraining(const TrainOptions& options) {
   ppo_options.learning_rate = options.learning_rate;
   ppo_options.epochs = options.epochs;
   ppo_options.minibatch_size = options.minibatch_size;
-  PpoLearner ppo(model, ppo_options);
+  PpoLearner ppo(model, ppo_options, ranks);
   Mlp discriminator(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
   torch::optim::Adam disc_optimizer(discriminator->parameters(), torch::optim::AdamOptions(options.learning_rate));
   const DiscriminatorWeights weights = DiscriminatorWeights::For(method);
@@ -222,19 +231,30 @@ void RunTraining(const TrainOptions& options) {
     env_steps = h.value("env_steps", 0L);
     core::LogInfo("resuming ", options.run_dir, " after iteration ", resume_from.second, " (", env_steps, " env steps)");
   }
+  // Every rank starts from rank 0's parameters (a resumed run's are equal anyway).
+  {
+    std::vector<torch::Tensor> shared = model->parameters();
+    for (const auto& p : discriminator->parameters()) shared.push_back(p);
+    ranks.Broadcast(shared);
+  }
+  if (ranks.size() > 1) core::LogInfo(ranks.size(), " ranks x ", options.num_envs / ranks.size(), " environments");
 
-  fs::create_directories(options.run_dir);
+  // Rank 0 alone writes the run directory.
   const std::string log_path = options.run_dir + "/log.csv";
+  std::ofstream log;
+  if (ranks.is_root()) {
+  fs::create_directories(options.run_dir);
   core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
                                 ".json",
                             core::Invocation().dump(2) + "\n");
   if (options.resume) TruncateLog(log_path, resume_from.second);
-  std::ofstream log(log_path, options.resume ? std::ios::app : std::ios::trunc);
-  if (!options.resume) {
+  log.open(log_path, options.resume ? std::ios::app : std::ios::trunc);
+  }
+  if (ranks.is_root() && !options.resume) {
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
          "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-         "seconds_discriminator";
+         "seconds_discriminator,seconds_allreduce";
   for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
   log << "\n";
   }
@@ -246,6 +266,7 @@ void RunTraining(const TrainOptions& options) {
 
   // Checkpoints: the networks and normalisers (libtorch archive) and a JSON sidecar header.
   auto checkpoint = [&](int done) {
+    if (!ranks.is_root()) return;
     Checkpoint c;
     c.model = model;
     c.discriminator = discriminator;
@@ -269,7 +290,7 @@ void RunTraining(const TrainOptions& options) {
   auto start = std::chrono::steady_clock::now();
   int completed = first;
   for (int it = first; it < options.iterations; ++it) {
-    if (core::InterruptRequested()) {
+    if (ranks.Any(core::InterruptRequested())) {  // all ranks stop at the same iteration
       if (completed > first) checkpoint(completed);
       throw core::InterruptedError("interrupted after " + std::to_string(completed) + " iterations",
                                    completed > 0 ? "the run's last state is in " + options.run_dir + "/checkpoint_" +
@@ -280,6 +301,7 @@ void RunTraining(const TrainOptions& options) {
     // Seconds of this iteration by phase: stepping the environments (physics, features),
     // network inference during the rollout, the PPO update, the discriminator update.
     double t_env = 0, t_inference = 0, t_ppo = 0, t_disc = 0;
+    const double communication_before = ranks.communication_seconds();
     auto clock = [] { return std::chrono::steady_clock::now(); };
     auto since = [](std::chrono::steady_clock::time_point t0) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -287,7 +309,7 @@ void RunTraining(const TrainOptions& options) {
     std::vector<torch::Tensor> obs_t, cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
     for (int step = 0; step < options.horizon; ++step) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
-      obs_norm.Update(obs);
+      obs_norm.Update(obs, ranks);
       torch::Tensor obs_n = obs_norm.Normalize(obs);
       torch::Tensor label = torch::tensor(envs.labels(), torch::kLong);
       torch::Tensor cond = one_hot(label);
@@ -306,7 +328,7 @@ void RunTraining(const TrainOptions& options) {
       t0 = clock();
       envs.Step(actions.data());
       t_env += since(t0);
-      env_steps += n;
+      env_steps += n * ranks.size();
       torch::Tensor next_state = FromVector(envs.next_states(), n, ds);
       torch::Tensor terminated = torch::tensor(std::vector<float>(envs.terminated().begin(), envs.terminated().end()));
       torch::Tensor timed_out = torch::tensor(std::vector<float>(envs.timed_out().begin(), envs.timed_out().end()));
@@ -365,11 +387,12 @@ void RunTraining(const TrainOptions& options) {
     t_update = clock();
     // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
     replay.Add(transitions, transition_labels);
-    state_norm.Update(transitions.slice(1, ds, 2 * ds));
+    state_norm.Update(transitions.slice(1, ds, 2 * ds), ranks);
+    const int64_t disc_batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
     DiscriminatorLoss last;
     for (int k = 0; k < options.discriminator_updates; ++k) {
-      torch::Tensor ri = torch::randint(0, real.size(0), {options.discriminator_batch}, generator, torch::kLong);
-      torch::Tensor fi = torch::randint(0, replay.size, {options.discriminator_batch}, generator, torch::kLong);
+      torch::Tensor ri = torch::randint(0, real.size(0), {disc_batch}, generator, torch::kLong);
+      torch::Tensor fi = torch::randint(0, replay.size, {disc_batch}, generator, torch::kLong);
       torch::Tensor rl = real_labels.index_select(0, ri);
       last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), one_hot(rl),
                                       normalize_transition(replay.data.index_select(0, fi)),
@@ -377,6 +400,7 @@ void RunTraining(const TrainOptions& options) {
                                       method, weights);
       disc_optimizer.zero_grad();
       last.total.backward();
+      ranks.AverageGradients(discriminator->parameters());
       disc_optimizer.step();
     }
     t_disc = since(t_update);
@@ -396,9 +420,11 @@ void RunTraining(const TrainOptions& options) {
                   last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
     std::string line = row;
     line.pop_back();  // the newline: timings and per-skill columns follow
-    for (double t : {t_env, t_inference, t_ppo, t_disc}) line += "," + std::to_string(t);
+    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before}) {
+      line += "," + std::to_string(t);
+    }
     for (double d : skill_d) line += "," + std::to_string(d);
-    log << line << "\n" << std::flush;
+    if (ranks.is_root()) log << line << "\n" << std::flush;
     if (labels >= 2 && method != Method::kCamp) {
       // Mode collapse shows early as one skill fooling D while the others do not.
       std::vector<double> sorted = skill_d;
@@ -418,8 +444,26 @@ void RunTraining(const TrainOptions& options) {
     progress.Update(it + 1 - first);
   }
   progress.Finish();
-  core::LogInfo(env_steps, " env steps, ", envs.blow_ups(), " blow-ups, run in ", options.run_dir);
-  std::printf("%s\n", options.run_dir.c_str());
+  core::LogInfo(env_steps, " env steps, ", envs.blow_ups(), " blow-ups (rank 0), run in ", options.run_dir);
+  if (ranks.is_root()) std::printf("%s\n", options.run_dir.c_str());
+}
+
+}  // namespace
+
+void RunTraining(const TrainOptions& options) {
+  const Distributed& ranks = Distributed::World();
+  try {
+    TrainOnThisRank(options, ranks);
+  } catch (const core::Error& e) {
+    // One rank's failure ends the job (the others would wait in the next allreduce forever).
+    if (ranks.size() == 1) throw;
+    core::ReportError(e.what(), "rank " + std::to_string(ranks.rank()) + ": " + e.hint(), static_cast<int>(e.code()));
+    ranks.Abort(static_cast<int>(e.code()));
+  } catch (const std::exception& e) {
+    if (ranks.size() == 1) throw;
+    core::ReportError(e.what(), "rank " + std::to_string(ranks.rank()), 1);
+    ranks.Abort(1);
+  }
 }
 
 }  // namespace csi::rl
