@@ -11,13 +11,11 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=se
 "$build/bin/csi-label" data/skills/demo_h1.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null
 iterations=12
 common=(--dataset "$tmp/demo.npz" --iterations $iterations --num_envs 256 --horizon 32 --checkpoint_every 1000 --log_level quiet)
-# Mean steps/s and allreduce share over the iterations after the first two (warm-up).
+# Steps/s over the whole run (the log's last row) and the share of that time in collectives.
 summary() {
-  awk -F, -v skip=2 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-    NR - 1 > skip { n++; t += $col["seconds_env"] + $col["seconds_inference"] + $col["seconds_ppo"] + $col["seconds_discriminator"];
-                    a += $col["seconds_allreduce"]; steps = $col["env_steps"] - first }
-    NR - 1 == skip { first = $col["env_steps"] }
-    END { printf "%.0f env steps/s, %.1f %% of the time in allreduce\n", steps / t, 100 * a / t }' "$1"
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    { a += $col["seconds_allreduce"]; steps = $col["env_steps"]; rate = $col["steps_per_s"] }
+    END { printf "%.0f env steps/s, %.1f %% of the time in allreduce\n", rate, 100 * a * rate / steps }' "$1"
 }
 "$build/bin/csi-train" "${common[@]}" -o "$tmp/one" --threads 2 >/dev/null
 one=$(summary "$tmp/one/log.csv")
