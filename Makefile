@@ -6,11 +6,11 @@ JOBS ?= $(shell nproc)
 # NATIVE=ON compiles with -march=native (faster; binaries then only run on this CPU kind).
 NATIVE ?= OFF
 CMAKE_FLAGS ?=
-# e.g. CTEST_FLAGS="-LE slow" or "-L shared-data"
+# e.g. CTEST_FLAGS="-L shared-data"; `make test` leaves out the `slow` label (make test-slow runs it)
 CTEST_FLAGS ?=
 BIN := $(BUILD)/bin
 
-.PHONY: all deps configure build test demo clean
+.PHONY: all deps configure build test test-slow demo clean
 all: build
 
 deps:
@@ -23,7 +23,11 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) $(CTEST_FLAGS)
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow $(CTEST_FLAGS)
+
+# The learning check (about 12 minutes on 2 cores): CSI must perform the commanded skill.
+test-slow: build
+	cd $(BUILD) && ctest --output-on-failure -L slow $(CTEST_FLAGS)
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -3,7 +3,7 @@
 #   2. retarget the demo clips onto the humanoids          -> $(OUT)/demo/motions/<robot>/<clip>.npz
 #   3. label them into the demo datasets                   -> $(OUT)/demo/datasets/demo_<robot>.npz
 #   4. render the datasets' reference motions              -> $(OUT)/demo/videos/demo_<robot>.{mp4,png}
-#   5. the learning-check task (data/skills/check_h1.yaml: march, wave, stand on the fixed-base H1):
+#   5. the learning-check task (data/skills/check_h1.yaml: wave right, wave left, stand; fixed-base H1):
 #      train CSI -> rollouts -> coverage, transitions, APD -> video -> a language-directed rollout
 #      -> report                                           -> $(OUT)/demo/check_h1/
 # SCALE=smoke (CI) trains for seconds; otherwise training takes about 12 minutes on 2 cores.
@@ -23,7 +23,7 @@ demo_check_DIR := $(DEMO_DIR)/check_h1
 demo_check_DATASET := $(DEMO_DIR)/datasets/check_h1.npz
 demo_check_METHODS := csi
 demo_check_ROBOT := --robot data/robots/h1/h1_fixed.yaml
-demo_check_TITLE := Demo: march, wave and stand on the fixed-base H1 (CSI)
+demo_check_TITLE := Demo: wave right, wave left and stand on the fixed-base H1 (CSI)
 demo_check_PAPER :=
 ifeq ($(SCALE),smoke)
 demo_check_ITERATIONS := $(SMOKE_ITERATIONS)
@@ -32,7 +32,7 @@ demo_check_TRAJ := $(SMOKE_TRAJ)
 demo_check_STEPS := $(SMOKE_STEPS)
 demo_check_APD := $(SMOKE_APD)
 else
-# Settings of the learning check (tests/rl/learning_check_test.sh): about 12 minutes here.
+# Settings of the learning check (tests/tools/learning_check_test.sh): about 12 minutes here.
 demo_check_ITERATIONS := $(CHECK_ITERATIONS)
 demo_check_TRAIN := $(CHECK_TRAIN)
 demo_check_TRAJ := 60
@@ -50,6 +50,10 @@ demo: build
 	@echo "demo: video of the policy switching skills: $(demo_check_DIR)/csi/rollout.mp4"
 	@echo "demo: video of the language-directed rollout: $(demo_check_DIR)/commanded.mp4"
 	@echo "demo: metrics $(demo_check_DIR)/report.json, report $(demo_check_DIR)/report.md"
+
+# The learning check (tests/tools/learning_check_test.sh): the demo task's coverage and transitions.
+.PHONY: learning-check
+learning-check: $(demo_check_DIR)/csi/coverage.json $(demo_check_DIR)/csi/transitions.json
 
 .PHONY: demo-artifacts
 demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS) \
