@@ -14,6 +14,11 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   torch::serialize::OutputArchive disc;
   c.discriminator->save(disc);
   archive.write("discriminator", disc);
+  if (c.motion_encoder) {
+    torch::serialize::OutputArchive encoder;
+    c.motion_encoder->save(encoder);
+    archive.write("motion_encoder", encoder);
+  }
   archive.write("obs_mean", c.observations.mean);
   archive.write("obs_var", c.observations.var);
   archive.write("state_mean", c.states.mean);
@@ -49,12 +54,10 @@ Checkpoint LoadCheckpoint(const std::string& path) {
                                 " is newer than this build reads (1)",
                             "update csi");
   }
-  const int64_t no = c.header["observation_size"], na = c.header["action_size"];
-  const int64_t labels = c.header["label_names"].size();
+  const int64_t no = c.header["observation_size"];
   int64_t ds = 0;
   for (const auto& segment : c.header["state_layout"]) ds += segment["size"].get<int64_t>();
-  c.model = ActorCritic(no, labels, na, c.header.value("method", std::string("csi")) == "camp");
-  c.discriminator = Mlp(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
+  BuildNetworks(c.header, &c.model, &c.discriminator, &c.motion_encoder);
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path);
@@ -62,6 +65,11 @@ Checkpoint LoadCheckpoint(const std::string& path) {
     torch::serialize::InputArchive disc;
     archive.read("discriminator", disc);
     c.discriminator->load(disc);
+    if (c.motion_encoder) {
+      torch::serialize::InputArchive encoder;
+      archive.read("motion_encoder", encoder);
+      c.motion_encoder->load(encoder);
+    }
     c.observations = RunningNormalizer(no);
     c.states = RunningNormalizer(ds);
     archive.read("obs_mean", c.observations.mean);
@@ -73,6 +81,25 @@ Checkpoint LoadCheckpoint(const std::string& path) {
                             "the file is truncated or from another network shape");
   }
   return c;
+}
+
+void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discriminator, MotionEncoder* encoder) {
+  const int64_t no = header["observation_size"], na = header["action_size"];
+  const int64_t labels = header["label_names"].size();
+  int64_t ds = 0;
+  for (const auto& segment : header["state_layout"]) ds += segment["size"].get<int64_t>();
+  const std::string method = header.value("method", std::string("csi"));
+  if (method == "calm") {
+    CalmOptions calm;
+    calm.latent = header.value("latent_size", calm.latent);
+    calm.window = header.value("window", calm.window);
+    *model = ActorCritic(no, calm.latent, na, /*one_hot_conditions=*/true, 8, calm.hidden);
+    *discriminator = Mlp(2 * ds + calm.latent, calm.hidden, 1);
+    *encoder = MotionEncoder(calm.window * ds, calm);
+  } else {
+    *model = ActorCritic(no, labels, na, method == "camp");
+    *discriminator = Mlp(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
+  }
 }
 
 namespace {
@@ -88,9 +115,11 @@ void CopyParameters(const torch::nn::Module& from, torch::nn::Module& to) {
 }  // namespace
 
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
-                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer) {
+                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,
+                          MotionEncoder* encoder) {
   CopyParameters(*from.model, *model);
   CopyParameters(*from.discriminator, *discriminator);
+  if (encoder && *encoder && from.motion_encoder) CopyParameters(*from.motion_encoder, **encoder);
   torch::serialize::InputArchive archive;
   archive.load_from(path);
   torch::serialize::InputArchive policy, disc;

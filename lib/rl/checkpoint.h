@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rl/calm.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
 
@@ -16,6 +17,7 @@ struct Checkpoint {
   nlohmann::json header;
   ActorCritic model{nullptr};
   Mlp discriminator{nullptr};
+  MotionEncoder motion_encoder{nullptr};  // CALM only
   RunningNormalizer observations, states;
   // Saved when set; absent from checkpoints written before --resume existed.
   torch::optim::Adam* policy_optimizer = nullptr;
@@ -29,7 +31,11 @@ Checkpoint LoadCheckpoint(const std::string& path);
 // Copies a loaded checkpoint's weights into networks of the same shape, and the Adam states
 // saved with it into the optimisers (over those networks' parameters). Returns false when the
 // checkpoint holds no optimiser states (the optimisers are then left fresh).
+// CALM's motion encoder comes back too when `encoder` is given.
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
-                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer);
+                          torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,
+                          MotionEncoder* encoder = nullptr);
+// The networks a checkpoint header describes (sizes, method), untrained.
+void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discriminator, MotionEncoder* encoder);
 
 }  // namespace csi::rl

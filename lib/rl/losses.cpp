@@ -9,12 +9,13 @@ Method ParseMethod(const std::string& name) {
   if (name == "baseline-i") return Method::kBaselineI;
   if (name == "baseline-ii") return Method::kBaselineII;
   if (name == "camp") return Method::kCamp;
-  throw core::UsageError("unknown method '" + name + "'", "use csi, baseline-i, baseline-ii or camp");
+  if (name == "calm") return Method::kCalm;
+  throw core::UsageError("unknown method '" + name + "'", "use csi, baseline-i, baseline-ii, camp or calm");
 }
 
 DiscriminatorWeights DiscriminatorWeights::For(Method method) {
   DiscriminatorWeights w;
-  if (method == Method::kBaselineI || method == Method::kCamp) w.condition_aware = 0.0;
+  if (method == Method::kBaselineI || method == Method::kCamp || method == Method::kCalm) w.condition_aware = 0.0;
   if (method == Method::kBaselineII || method == Method::kCamp) w.weight_decay = 0.0;
   return w;
 }

@@ -8,8 +8,10 @@
 
 namespace csi::rl {
 
-enum class Method { kCsi, kBaselineI, kBaselineII, kCamp };
-Method ParseMethod(const std::string& name);  // csi, baseline-i, baseline-ii, camp (UsageError else)
+// CALM conditions on motion-encoder latents instead of labels (rl/calm.h); its discriminator
+// loss is CSI's without L_CA.
+enum class Method { kCsi, kBaselineI, kBaselineII, kCamp, kCalm };
+Method ParseMethod(const std::string& name);  // csi, baseline-i, baseline-ii, camp, calm (UsageError else)
 
 struct DiscriminatorWeights {
   double imitation = 1.0;         // w_i

@@ -6,6 +6,7 @@
 #include "core/interrupt.h"
 #include "core/log.h"
 #include "core/progress.h"
+#include "rl/calm.h"
 #include "rl/checkpoint.h"
 #include "rl/env/vec_env.h"
 
@@ -98,6 +99,12 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
   ReferenceMotions refs(robot, dataset);
   const int labels = CheckedLabelCount(header, refs, dataset_path, options);
+  // CALM has no label input: a skill is commanded by encoding a random reference window of a
+  // clip of that skill, held until the schedule commands another skill.
+  const bool calm = header.value("method", std::string()) == "calm";
+  std::unique_ptr<ReferenceWindows> windows;
+  if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
+  std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
@@ -117,7 +124,8 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
     core::ThrowIfInterrupted();
     const int64_t count = std::min<int64_t>(batch, n_traj - begin);
     envs.ResetAll();
-    std::vector<int> now(batch, 0);
+    std::vector<int> now(batch, 0), latent_skill(batch, -1);
+    torch::Tensor latents = calm ? torch::zeros({batch, header.value("latent_size", CalmOptions().latent)}) : torch::Tensor();
     for (int64_t t = 0; t < steps; ++t) {
       if (!schedule(begin, t, labels, &now)) {
         if (count != n_traj) throw core::UsageError("a schedule can end trajectories early only when they fit in one --batch");
@@ -135,7 +143,18 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
       }
       torch::Tensor obs = checkpoint.observations.Normalize(
           torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone());
-      torch::Tensor cond = torch::one_hot(torch::tensor(now, torch::kLong), labels).to(torch::kFloat);
+      torch::Tensor cond;
+      if (calm) {
+        for (int64_t i = 0; i < batch; ++i) {
+          if (now[i] == latent_skill[i]) continue;
+          auto ends = windows->RandomEnds(1, now[i], latent_rng).first;
+          latents[i].copy_(checkpoint.motion_encoder->forward(windows->Windows(ends, checkpoint.states))[0]);
+          latent_skill[i] = now[i];
+        }
+        cond = latents;
+      } else {
+        cond = torch::one_hot(torch::tensor(now, torch::kLong), labels).to(torch::kFloat);
+      }
       torch::Tensor action = checkpoint.model->Mean(obs, cond);
       if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
       action = action.contiguous();

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -15,6 +17,7 @@
 #include "core/progress.h"
 #include "core/run_tool.h"
 #include "formats/artifact.h"
+#include "rl/calm.h"
 #include "rl/checkpoint.h"
 #include "rl/distributed.h"
 #include "rl/env/vec_env.h"
@@ -31,12 +34,13 @@ torch::Tensor FromVector(const std::vector<float>& v, int64_t rows, int64_t cols
 
 // Reference transitions (s_t, s_t+1) inside each clip, with their labels.
 void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& refs, torch::Tensor* transitions,
-                          torch::Tensor* labels) {
+                          torch::Tensor* labels, torch::Tensor* frames) {
   const int ds = DiscriminatorStateSize(robot);
   std::vector<float> data, s(ds), n(ds);
-  std::vector<int64_t> label;
+  std::vector<int64_t> label, frame;
   for (const ReferenceClip& clip : refs.clips()) {
     for (int f = clip.start; f + 1 < clip.start + clip.length; ++f) {
+      frame.push_back(f);
       DiscriminatorState(robot, refs.frames()[f], s.data());
       DiscriminatorState(robot, refs.frames()[f + 1], n.data());
       data.insert(data.end(), s.begin(), s.end());
@@ -47,6 +51,7 @@ void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& ref
   if (label.empty()) throw core::FormatError("the dataset holds no transitions (clips of one frame?)");
   *transitions = torch::from_blob(data.data(), {static_cast<int64_t>(label.size()), 2 * ds}, torch::kFloat).clone();
   *labels = torch::tensor(label, torch::kLong);
+  *frames = torch::tensor(frame, torch::kLong);
 }
 
 // A ring buffer of policy transitions for the discriminator's fake samples.
@@ -71,7 +76,8 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--dataset", dataset, "labelled dataset .npz (csi-label)")->required();
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml of the dataset)");
   app.add_option("-o,--run_dir", run_dir, "run directory to create")->required();
-  app.add_option("--method", method, "csi, baseline-i, baseline-ii or camp");
+  app_ = &app;
+  app.add_option("--method", method, "csi, baseline-i, baseline-ii, camp or calm");
   app.add_option("--iterations", iterations, "training iterations");
   app.add_option("--num_envs", num_envs, "parallel environments");
   app.add_option("--threads", threads, "environment and torch threads");
@@ -95,6 +101,17 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--max_episode_steps", max_episode_steps, "episode time limit in steps");
   app.add_option("--device", device, "cpu or cuda");
   app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
+}
+
+TrainOptions TrainOptions::WithMethodDefaults() const {
+  TrainOptions o = *this;
+  auto given = [&](const char* name) { return app_ && app_->count(name) > 0; };
+  if (ParseMethod(method) == Method::kCalm) {  // CALM's table (the paper's supplementary)
+    if (!given("--learning_rate")) o.learning_rate = 2e-5;
+    if (!given("--minibatch_size")) o.minibatch_size = 16384;
+    if (!given("--gamma")) o.gamma = 0.99;
+  }
+  return o;
 }
 
 void TrainOptions::Check() const {
@@ -140,9 +157,12 @@ void TruncateLog(const std::string& path, int iteration) {
   core::WriteFileAtomically(path, kept);
 }
 
-void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
-  options.Check();
+void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks) {
+  given_options.Check();
+  const TrainOptions options = given_options.WithMethodDefaults();
   const Method method = ParseMethod(options.method);
+  const bool calm = method == Method::kCalm;
+  const CalmOptions calm_options;
   if (options.num_envs % ranks.size() != 0 || options.discriminator_batch < ranks.size() ||
       options.minibatch_size < ranks.size()) {
     throw core::UsageError("--num_envs " + std::to_string(options.num_envs) + " does not split evenly over " +
@@ -188,8 +208,8 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   ReferenceMotions refs(robot, dataset);
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());
-  torch::Tensor real, real_labels;
-  ReferenceTransitions(robot, refs, &real, &real_labels);
+  torch::Tensor real, real_labels, real_frames;
+  ReferenceTransitions(robot, refs, &real, &real_labels, &real_frames);
   core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference transitions");
 
   EnvOptions env_options;
@@ -197,19 +217,38 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
   VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs / ranks.size(), options.threads, env_options, seed);
   const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
 
-  ActorCritic model(no, labels, na, method == Method::kCamp);
+  // What policy, value and discriminator are conditioned on: a label (one-hot for CAMP, through
+  // the encoder for CSI and its baselines) or, for CALM, a motion latent.
+  nlohmann::json sizes = {{"observation_size", no}, {"action_size", na}, {"label_names", refs.label_names()},
+                          {"state_layout", StateLayout(robot)}, {"method", options.method}};
+  if (calm) {
+    sizes["latent_size"] = calm_options.latent;
+    sizes["window"] = calm_options.window;
+    core::LogInfo("calm: learning rate ", options.learning_rate, ", minibatch ", options.minibatch_size, ", gamma ",
+                  options.gamma, ", latent ", calm_options.latent, ", window ", calm_options.window);
+  }
+  ActorCritic model{nullptr};
+  Mlp discriminator{nullptr};
+  MotionEncoder encoder{nullptr};
+  BuildNetworks(sizes, &model, &discriminator, &encoder);
+  const int64_t cond_width = calm ? calm_options.latent : labels;
+  std::unique_ptr<ReferenceWindows> windows;
+  if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, calm_options.window);
   PpoOptions ppo_options;
   ppo_options.clip = options.clip;
   ppo_options.learning_rate = options.learning_rate;
   ppo_options.epochs = options.epochs;
   ppo_options.minibatch_size = options.minibatch_size;
   PpoLearner ppo(model, ppo_options, ranks);
-  Mlp discriminator(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
-  torch::optim::Adam disc_optimizer(discriminator->parameters(), torch::optim::AdamOptions(options.learning_rate));
+  std::vector<torch::Tensor> disc_parameters = discriminator->parameters();
+  if (calm) {  // the encoder learns through the discriminator's loss
+    for (const auto& p : encoder->parameters()) disc_parameters.push_back(p);
+  }
+  torch::optim::Adam disc_optimizer(disc_parameters, torch::optim::AdamOptions(options.learning_rate));
   const DiscriminatorWeights weights = DiscriminatorWeights::For(method);
   RunningNormalizer obs_norm(no), state_norm(ds);
   state_norm.Update(real.slice(1, 0, ds));
-  Replay replay(options.replay_size, 2 * ds);
+  Replay replay(options.replay_size, 2 * ds + (calm ? cond_width : 0));  // CALM keeps each transition's latent
 
   long env_steps = 0;
   if (options.resume) {
@@ -223,7 +262,8 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
                                  nlohmann::json(refs.label_names()).dump(),
                              "resume with the run's own --dataset and --method");
     }
-    if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc_optimizer)) {
+    if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc_optimizer,
+                              calm ? &encoder : nullptr)) {
       core::LogWarning(resume_from.first, " holds no optimiser states: Adam restarts from zero moments");
     }
     obs_norm = saved.observations;
@@ -234,7 +274,7 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
   // Every rank starts from rank 0's parameters (a resumed run's are equal anyway).
   {
     std::vector<torch::Tensor> shared = model->parameters();
-    for (const auto& p : discriminator->parameters()) shared.push_back(p);
+    for (const auto& p : disc_parameters) shared.push_back(p);
     ranks.Broadcast(shared);
   }
   if (ranks.size() > 1) core::LogInfo(ranks.size(), " ranks x ", options.num_envs / ranks.size(), " environments");
@@ -270,17 +310,41 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
     Checkpoint c;
     c.model = model;
     c.discriminator = discriminator;
+    c.motion_encoder = encoder;
     c.observations = obs_norm;
     c.states = state_norm;
     c.policy_optimizer = &ppo.optimizer();
     c.discriminator_optimizer = &disc_optimizer;
-    c.header = {{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
-                {"iteration", done}, {"env_steps", env_steps}, {"method", options.method},
-                {"robot", robot.config.name}, {"dataset", options.dataset}, {"label_names", refs.label_names()},
-                {"state_layout", StateLayout(robot)}, {"observation_size", no}, {"action_size", na}};
+    c.header = sizes;
+    c.header.update({{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
+                     {"iteration", done}, {"env_steps", env_steps}, {"robot", robot.config.name},
+                     {"dataset", options.dataset}});
     SaveCheckpoint(options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
   };
 
+
+  // CALM: every environment holds a latent (an encoded random reference window) for a random
+  // number of steps, and draws a new one then or when its episode ends; `latent_label` is the
+  // skill of the window's clip (for the per-skill log columns).
+  torch::Tensor latents = torch::zeros({n, cond_width});
+  std::vector<int> hold(n, 0), latent_label(n, 0);
+  std::mt19937_64 latent_rng(seed ^ 0x9e3779b97f4a7c15ull);
+  auto refresh_latents = [&](const std::vector<int64_t>& which) {
+    if (which.empty()) return;
+    auto [ends, clips] = windows->RandomEnds(static_cast<int64_t>(which.size()), -1, latent_rng);
+    torch::NoGradGuard no_grad;
+    torch::Tensor z = encoder->forward(windows->Windows(ends, state_norm));
+    for (size_t k = 0; k < which.size(); ++k) {
+      latents[which[k]].copy_(z[k]);
+      hold[which[k]] = std::uniform_int_distribution<int>(calm_options.hold_min, calm_options.hold_max)(latent_rng);
+      latent_label[which[k]] = windows->label_of_clip(static_cast<int>(clips[k].item<int64_t>()));
+    }
+  };
+  if (calm) {
+    std::vector<int64_t> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    refresh_latents(all);
+  }
 
   core::LogHeading("training");
   const int first = resume_from.second;
@@ -311,8 +375,8 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
       obs_norm.Update(obs, ranks);
       torch::Tensor obs_n = obs_norm.Normalize(obs);
-      torch::Tensor label = torch::tensor(envs.labels(), torch::kLong);
-      torch::Tensor cond = one_hot(label);
+      torch::Tensor label = calm ? torch::tensor(latent_label, torch::kLong) : torch::tensor(envs.labels(), torch::kLong);
+      torch::Tensor cond = calm ? latents.clone() : one_hot(label);
       torch::Tensor state = FromVector(envs.states(), n, ds);
       torch::Tensor action, log_prob, value;
       auto t0 = clock();
@@ -340,6 +404,13 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
         bootstrap = options.gamma * model->Value(next_obs, cond) * timed_out;
       }
       for (int i = 0; i < n; ++i) episodes += envs.terminated()[i] || envs.timed_out()[i];
+      if (calm) {
+        std::vector<int64_t> expired;
+        for (int i = 0; i < n; ++i) {
+          if (--hold[i] <= 0 || envs.terminated()[i] || envs.timed_out()[i]) expired.push_back(i);
+        }
+        refresh_latents(expired);
+      }
       obs_t.push_back(obs_n);
       cond_t.push_back(cond);
       act_t.push_back(action);
@@ -352,12 +423,13 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
       timeout_v.push_back(bootstrap);
     }
     torch::Tensor transitions = torch::cat(trans_t), transition_labels = torch::cat(lab_t);
+    torch::Tensor transition_conditions = torch::cat(cond_t);
     // Rewards: the conditional style reward plus the paper's regularisers.
     torch::Tensor style, policy_d;
     {
       torch::NoGradGuard no_grad;
       torch::Tensor output =
-          discriminator->forward(torch::cat({normalize_transition(transitions), one_hot(transition_labels)}, -1)).squeeze(-1);
+          discriminator->forward(torch::cat({normalize_transition(transitions), transition_conditions}, -1)).squeeze(-1);
       style = StyleReward(output, method).view({options.horizon, n});
       policy_d = method == Method::kCamp ? output : torch::sigmoid(output);
     }
@@ -375,7 +447,7 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
     {
       torch::NoGradGuard no_grad;
       last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)),
-                                 one_hot(torch::tensor(envs.labels(), torch::kLong)));
+                                 calm ? latents : one_hot(torch::tensor(envs.labels(), torch::kLong)));
     }
     auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
     auto t_update = clock();
@@ -386,7 +458,7 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
     t_ppo = since(t_update);
     t_update = clock();
     // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
-    replay.Add(transitions, transition_labels);
+    replay.Add(calm ? torch::cat({transitions, transition_conditions}, -1) : transitions, transition_labels);
     state_norm.Update(transitions.slice(1, ds, 2 * ds), ranks);
     const int64_t disc_batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
     DiscriminatorLoss last;
@@ -394,13 +466,29 @@ void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
       torch::Tensor ri = torch::randint(0, real.size(0), {disc_batch}, generator, torch::kLong);
       torch::Tensor fi = torch::randint(0, replay.size, {disc_batch}, generator, torch::kLong);
       torch::Tensor rl = real_labels.index_select(0, ri);
-      last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), one_hot(rl),
-                                      normalize_transition(replay.data.index_select(0, fi)),
-                                      one_hot(replay.labels.index_select(0, fi)), MismatchedLabels(rl, labels, generator),
-                                      method, weights);
+      torch::Tensor fake = replay.data.index_select(0, fi);
+      torch::Tensor real_cond, fake_cond, encoder_loss;
+      if (calm) {
+        // Real transitions are conditioned on the latent of the window ending at their s_t+1.
+        torch::Tensor ends = real_frames.index_select(0, ri) + 1;
+        real_cond = encoder->forward(windows->Windows(ends, state_norm));
+        torch::Tensor shifts = torch::randint(1, calm_options.window / 2, {disc_batch}, generator, torch::kLong);
+        torch::Tensor overlap = encoder->forward(windows->Windows(windows->Shifted(ends, shifts), state_norm));
+        std::vector<int64_t> clip_ids;
+        for (int64_t k = 0; k < disc_batch; ++k) clip_ids.push_back(windows->clip_of(ends[k].item<int64_t>()));
+        encoder_loss = EncoderRegularization(real_cond, overlap, torch::tensor(clip_ids, torch::kLong));
+        fake_cond = fake.slice(1, 2 * ds);
+      } else {
+        real_cond = one_hot(rl);
+        fake_cond = one_hot(replay.labels.index_select(0, fi));
+      }
+      last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), real_cond,
+                                      normalize_transition(fake.slice(1, 0, 2 * ds)), fake_cond,
+                                      calm ? torch::Tensor() : MismatchedLabels(rl, labels, generator), method, weights);
+      torch::Tensor total = calm ? last.total + calm_options.encoder_coefficient * encoder_loss : last.total;
       disc_optimizer.zero_grad();
-      last.total.backward();
-      ranks.AverageGradients(discriminator->parameters());
+      total.backward();
+      ranks.AverageGradients(disc_parameters);
       disc_optimizer.step();
     }
     t_disc = since(t_update);

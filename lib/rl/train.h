@@ -13,7 +13,7 @@ struct TrainOptions {
   std::string dataset;           // labelled reference clips (csi-label)
   std::string robot;             // robot yaml (default data/robots/NAME/NAME.yaml of the dataset)
   std::string run_dir;           // output directory (created; an existing one needs --resume)
-  std::string method = "csi";    // csi | baseline-i | baseline-ii | camp
+  std::string method = "csi";    // csi | baseline-i | baseline-ii | camp | calm
   int iterations = 100;
   int num_envs = 64;
   int threads = 2;               // environment threads (and torch intra-op threads)
@@ -37,6 +37,12 @@ struct TrainOptions {
 
   void Register(CLI::App& app);
   void Check() const;
+  // These options with CALM's table (lr 2e-5, minibatch 16384, discount 0.99) where the method
+  // is calm and the command line did not set them.
+  TrainOptions WithMethodDefaults() const;
+
+ private:
+  const CLI::App* app_ = nullptr;  // which options the command line set
 };
 
 void RunTraining(const TrainOptions& options);

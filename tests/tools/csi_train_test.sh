@@ -9,12 +9,16 @@ cd "$src" || exit 1
 "$label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
 small=(--num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
        --checkpoint_every 1 --threads 2 --log_level warning)
-for method in csi baseline-i baseline-ii camp; do
+for method in csi baseline-i baseline-ii camp calm; do
   run 0 "smoke training: $method" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_$method" --method "$method" --iterations 2 "${small[@]}"
   [ -s "$tmp/run_$method/checkpoint_2.pt" ] && [ -s "$tmp/run_$method/checkpoint_2.pt.json" ] || fail "$method: no checkpoint"
   [ "$(wc -l < "$tmp/run_$method/log.csv")" -eq 3 ] || fail "$method: log.csv does not hold a header and 2 rows"
 done
 grep -q '"format": "checkpoint"' "$tmp/run_csi/checkpoint_2.pt.json" || fail "checkpoint sidecar lacks its header"
+grep -q '"latent_size": 64' "$tmp/run_calm/checkpoint_2.pt.json" || fail "calm: the sidecar lacks the latent size"
+# CALM's rollouts command a skill by encoding a window of one of its clips.
+run 0 "calm rollout with switches" - -- "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/run_calm/checkpoint_2.pt" \
+  --dataset "$tmp/demo.npz" -o "$tmp/calm_switch.npz" --num_trajectories 12 --steps 20 --schedule switch
 # --resume continues from the latest checkpoint: rows 3..4 follow rows 1..2, counters carry on.
 run 0 "resume to 4 iterations" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 grep -q "optimiser" "$tmp/stderr" && fail "resume: the Adam states did not come back"
