@@ -52,3 +52,4 @@ CHECK_TRAIN := --num_envs 128 --horizon 32 --minibatch_size 1024 --learning_rate
 include pipelines/task.mk
 include pipelines/demo.mk
 include pipelines/experiments.mk
+include pipelines/comparisons.mk
