@@ -160,7 +160,7 @@ TEST(Manifests, ShippedManifestsAreConsistent) {
       EXPECT_FALSE(e.captions.empty()) << file.path() << " " << e.name << " has no caption";
     }
   }
-  EXPECT_EQ(manifests, 7);
+  EXPECT_EQ(manifests, 8);  // demo_h1, demo_bruce, check_h1 and the paper's five
   Manifest scalability = LoadManifest(Repo("data/skills/scalability_h1.yaml"), "/data");
   int mirrored = 0;
   for (const auto& e : scalability.clips) mirrored += !e.mirror_label.empty();
