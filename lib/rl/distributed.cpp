@@ -8,6 +8,7 @@
 #endif
 
 namespace csi::rl {
+#ifdef CSI_WITH_MPI
 namespace {
 
 bool LaunchedByMpirun() {
@@ -25,6 +26,7 @@ struct Timer {
 };
 
 }  // namespace
+#endif
 
 Distributed& Distributed::Single() {
   static Distributed single(0, 1);
