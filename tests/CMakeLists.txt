@@ -44,7 +44,7 @@ csi_test(skills label SOURCES skills/label_test.cpp LIBS csi_skills csi_robot cs
 csi_test(skills shared SOURCES skills/shared_data_test.cpp LIBS csi_skills LABELS shared-data)
 add_test(NAME tools/csi-label COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_label_test.sh
   $<TARGET_FILE:csi-label> ${PROJECT_SOURCE_DIR})
-csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot csi_formats)
+csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot csi_formats csi_rl_features)
 add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
   $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)

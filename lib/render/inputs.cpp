@@ -33,14 +33,16 @@ std::shared_ptr<const robot::Robot> RobotFor(const formats::Artifact& artifact, 
 }
 
 // Rotation from the 6-D tangent-normal encoding: the first two columns of R, re-orthonormalised.
-Eigen::Matrix3d RotationFrom6d(const float* v) {
+// R_r holds the first and third columns (tangent and normal, as AMP stores them) of the root
+// rotation with its heading removed (lib/rl/env/features.cpp).
+Eigen::Matrix3d RotationFromTangentNormal(const float* v) {
   Eigen::Vector3d a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
   Eigen::Vector3d x = a.normalized();
-  Eigen::Vector3d y = (b - b.dot(x) * x).normalized();
+  Eigen::Vector3d z = (b - b.dot(x) * x).normalized();
   Eigen::Matrix3d r;
   r.col(0) = x;
-  r.col(1) = y;
-  r.col(2) = x.cross(y);
+  r.col(1) = z.cross(x);
+  r.col(2) = z;
   return r;
 }
 
@@ -73,13 +75,15 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
   size_t command = 0;
   std::string caption;
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  double yaw = 0;
   for (int64_t t = 0; t < steps; ++t) {
     const float* s = &states[(static_cast<size_t>(options.trajectory) * steps + t) * ds];
     TrackFrame frame;
-    Eigen::Matrix3d rotation = RotationFrom6d(s + layout["R_r"].first);
-    frame.root.linear() = rotation;
-    // States carry no horizontal position: integrate the heading-frame velocity.
-    double yaw = std::atan2(rotation(1, 0), rotation(0, 0));
+    // States carry neither the horizontal position nor the heading: integrate the yaw rate and
+    // the velocity, both in the heading frame.
+    if (t > 0) yaw += s[layout["w_r"].first + 2] / fps;
+    frame.root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                          RotationFromTangentNormal(s + layout["R_r"].first);
     Eigen::Vector2d v(s[layout["v_r"].first], s[layout["v_r"].first + 1]);
     if (t > 0) xy += Eigen::Rotation2Dd(yaw) * v / fps;
     frame.root.translation() = Eigen::Vector3d(xy.x(), xy.y(), s[layout["h"].first]);

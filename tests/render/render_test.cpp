@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "rl/env/features.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -147,31 +149,37 @@ TEST(Render, ToolWritesVideoAndSheetOfAMocapClip) {
   EXPECT_FALSE(std::filesystem::exists(dir / "w.mp4.tmp.mp4"));
 }
 
-// A trajectories artifact (the csi-rollout layout of lib/formats/README.md) renders as the robot
-// walking: the root path is integrated from the heading-frame velocity, labels overlay.
+// A trajectories artifact in csi-rollout's own features (rl::DiscriminatorState) renders as the
+// robot moved: tilt from R_r, heading and path integrated from w_r and v_r, labels overlay.
 TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   csi::testing::TempDir dir;
   auto robot = H1();
-  const int nq = robot->model.nq(), steps = 50;
-  // s = {h 1, R_r 6, v_r 3, w_r 3, q nq, qd nq}: walking +X at 1 m/s, yaw 0.
-  const int ds = 1 + 6 + 3 + 3 + 2 * nq;
+  const int steps = 50, ds = rl::DiscriminatorStateSize(*robot);
+  const double pitch = 0.2, yaw_rate = 0.5, speed = 1.0, fps = 50;
   std::vector<float> states(2 * steps * ds, 0.0f);
+  std::vector<Eigen::Matrix3d> truth;
   for (int n = 0; n < 2; ++n) {
     for (int t = 0; t < steps; ++t) {
-      float* s = &states[(n * steps + t) * ds];
-      s[0] = static_cast<float>(robot->config.base_height);
-      s[1] = 1; s[5] = 1;  // R_r columns x and y of the identity
-      s[7] = 1.0f;         // v_r x
-      for (int i = 0; i < nq; ++i) s[13 + i] = static_cast<float>(robot->DefaultPose()[i]);
+      // Walking forward at 1 m/s while turning left at 0.5 rad/s, leaning forward 0.2 rad.
+      const double yaw = yaw_rate * t / fps;
+      rl::KinematicState k;
+      k.world_from_root.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY())).toRotationMatrix();
+      k.world_from_root.translation() = Eigen::Vector3d(0, 0, robot->config.base_height);
+      k.root_lin_vel = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(speed, 0, 0);
+      k.root_ang_vel = Eigen::Vector3d(0, 0, yaw_rate);
+      k.q = robot->DefaultPose();
+      k.qd = Eigen::VectorXd::Zero(robot->model.nq());
+      k.ee_pos = rl::EndEffectorPositions(*robot, k.world_from_root, k.q);
+      rl::DiscriminatorState(*robot, k, &states[(n * steps + t) * ds]);
+      if (n == 0) truth.push_back(k.world_from_root.linear());
     }
   }
   formats::Artifact a("trajectories");
   a.meta()["robot"] = "h1";
-  a.meta()["fps"] = 50;
+  a.meta()["fps"] = fps;
   a.meta()["label_names"] = {"Walk Forward", "Stand Still"};
-  a.meta()["state_layout"] = {{{"name", "h"}, {"offset", 0}, {"size", 1}},     {{"name", "R_r"}, {"offset", 1}, {"size", 6}},
-                              {{"name", "v_r"}, {"offset", 7}, {"size", 3}},   {{"name", "w_r"}, {"offset", 10}, {"size", 3}},
-                              {{"name", "q"}, {"offset", 13}, {"size", nq}},   {{"name", "qd"}, {"offset", 13 + nq}, {"size", nq}}};
+  a.meta()["state_layout"] = rl::StateLayout(*robot);
   a.Set("states", formats::Array::From<float>({2, steps, ds}, states));
   a.Set("labels", formats::Array::From<int32_t>({2, steps}, std::vector<int32_t>(2 * steps, 0)));
   a.Set("terminated", formats::Array::From<bool>({2, steps}, std::vector<bool>(2 * steps, false)));
@@ -182,7 +190,15 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   inputs.trajectory = 1;
   Track track = LoadTrack(dir / "t.npz", inputs);
   ASSERT_EQ(track.num_frames(), steps);
-  EXPECT_NEAR(track.frame(steps - 1).root.translation().x(), (steps - 1) / 50.0, 1e-4);  // 1 m/s for 0.98 s
+  for (int t : {0, 10, steps - 1}) {
+    // Upright with the right lean and heading (not lying on its back, as decoding R_r as the
+    // first two columns would draw it).
+    EXPECT_TRUE(track.frame(t).root.linear().isApprox(truth[t], 1e-5)) << "frame " << t << "\n" << track.frame(t).root.linear();
+  }
+  // The path: an arc of radius speed / yaw_rate = 2 m, 0.98 s long (to the integration's step).
+  const double arc = yaw_rate * (steps - 1) / fps;
+  EXPECT_NEAR(track.frame(steps - 1).root.translation().x(), 2.0 * std::sin(arc), 0.03);
+  EXPECT_NEAR(track.frame(steps - 1).root.translation().y(), 2.0 * (1 - std::cos(arc)), 0.03);
   EXPECT_NEAR(track.frame(10).root.translation().z(), robot->config.base_height, 1e-6);
   EXPECT_EQ(track.frame(0).label, "Walk Forward");
   inputs.trajectory = 2;
