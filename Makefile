@@ -46,8 +46,7 @@ SMOKE_STEPS := 20
 SMOKE_APD := --samplings 2
 # The learning check's training settings (the demo uses them too).
 CHECK_ITERATIONS := 400
-CHECK_TRAIN := --num_envs 128 --horizon 32 --minibatch_size 1024 --learning_rate 2e-4 --discriminator_updates 1 \
-  --w_energy 0 --w_torque 0 --w_joint_velocity 0 --w_action_rate 0 --checkpoint_every 50 --threads 2
+CHECK_TRAIN := --config data/train/check_h1.yaml
 
 include pipelines/task.mk
 include pipelines/demo.mk
