@@ -23,6 +23,9 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   archive.write("obs_var", c.observations.var);
   archive.write("state_mean", c.states.mean);
   archive.write("state_var", c.states.var);
+  // Sample counts: without them a resumed normaliser would weigh its first batch as everything.
+  archive.write("obs_count", torch::tensor(c.observations.count, torch::kDouble));
+  archive.write("state_count", torch::tensor(c.states.count, torch::kDouble));
   if (c.policy_optimizer) {
     torch::serialize::OutputArchive optimizer;
     c.policy_optimizer->save(optimizer);
@@ -76,6 +79,9 @@ Checkpoint LoadCheckpoint(const std::string& path) {
     archive.read("obs_var", c.observations.var);
     archive.read("state_mean", c.states.mean);
     archive.read("state_var", c.states.var);
+    torch::Tensor count;
+    if (archive.try_read("obs_count", count)) c.observations.count = count.item<double>();
+    if (archive.try_read("state_count", count)) c.states.count = count.item<double>();
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the checkpoint archive (" + std::string(e.what_without_backtrace()) + ")",
                             "the file is truncated or from another network shape");

@@ -51,6 +51,8 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
   saved.discriminator = original.discriminator;
   saved.observations = RunningNormalizer(kObservations);
   saved.states = RunningNormalizer(kState);
+  saved.observations.Update(torch::randn({300, kObservations}) * 2 + 1);
+  saved.states.Update(torch::randn({70, kState}));
   saved.policy_optimizer = &original.policy_optimizer;
   saved.discriminator_optimizer = &original.discriminator_optimizer;
   saved.header = {{"format", "checkpoint"}, {"format_version", 1}, {"method", "csi"}, {"label_names", {"a", "b"}},
@@ -67,6 +69,13 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
                                    restored.discriminator_optimizer));
   EXPECT_TRUE(SameParameters(*original.model, *restored.model));
   EXPECT_TRUE(SameParameters(*original.discriminator, *restored.discriminator));
+  // The normalisers come back with their sample counts, so a resumed run's next batch is one
+  // batch among 300 samples, not all of them.
+  EXPECT_TRUE(torch::equal(loaded.observations.mean, saved.observations.mean));
+  EXPECT_TRUE(torch::equal(loaded.observations.var, saved.observations.var));
+  EXPECT_NEAR(loaded.observations.count, saved.observations.count, 1e-9);
+  EXPECT_NEAR(loaded.states.count, saved.states.count, 1e-9);
+  EXPECT_GT(loaded.observations.count, 299.0);
 
   // Weights only, fresh optimisers: the control that shows the states matter.
   Checkpoint weights_only = LoadCheckpoint(plain);
