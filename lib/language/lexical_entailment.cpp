@@ -36,8 +36,9 @@ std::vector<std::string> Words(const std::string& text) {
   std::string s;
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
-    if (c == '\'' || c == static_cast<char>(0xe2)) {  // ASCII or a UTF-8 right single quote (e2 80 99)
-      if (c != '\'') i += 2;
+    const bool curly = text.compare(i, 3, "\xe2\x80\x99") == 0;  // U+2019, the typographic apostrophe
+    if (c == '\'' || curly) {
+      if (curly) i += 2;
       if (!s.empty() && s.back() == 'n' && i + 1 < text.size() && std::tolower(static_cast<unsigned char>(text[i + 1])) == 't') {
         s.back() = ' ';
         s += " not ";

@@ -152,7 +152,7 @@ std::vector<std::string> ByteLevelBpeTokenizer::Bpe(const std::string& mapped) c
   return parts;
 }
 
-int64_t ByteLevelBpeTokenizer::Id(const std::string& token, const std::string&) const {
+int64_t ByteLevelBpeTokenizer::Id(const std::string& token) const {
   auto it = vocab_.find(token);
   return it != vocab_.end() ? it->second : unk_;
 }
@@ -162,7 +162,7 @@ std::vector<int64_t> ByteLevelBpeTokenizer::Encode(const std::string& text) cons
   for (const std::string& word : PreTokenize(text)) {
     std::string mapped;
     for (unsigned char c : word) mapped += byte_to_unicode_[c];
-    for (const std::string& piece : Bpe(mapped)) ids.push_back(Id(piece, word));
+    for (const std::string& piece : Bpe(mapped)) ids.push_back(Id(piece));
   }
   return ids;
 }

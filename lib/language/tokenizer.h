@@ -42,7 +42,7 @@ class ByteLevelBpeTokenizer : public Tokenizer {
   std::vector<std::string> Bpe(const std::string& mapped_word) const;
 
  private:
-  int64_t Id(const std::string& token, const std::string& what) const;
+  int64_t Id(const std::string& token) const;
   std::unordered_map<std::string, int64_t> vocab_;
   std::map<std::pair<std::string, std::string>, int> ranks_;
   std::string byte_to_unicode_[256];

@@ -11,14 +11,14 @@ namespace fs = std::filesystem;
 void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   torch::serialize::OutputArchive archive;
   c.model->save(archive);
-  torch::serialize::OutputArchive disc;
-  c.discriminator->save(disc);
-  archive.write("discriminator", disc);
-  if (c.motion_encoder) {
-    torch::serialize::OutputArchive encoder;
-    c.motion_encoder->save(encoder);
-    archive.write("motion_encoder", encoder);
-  }
+  // Each further network or optimiser is a sub-archive of its own.
+  auto write = [&](const char* name, const auto& saveable) {
+    torch::serialize::OutputArchive sub;
+    saveable.save(sub);
+    archive.write(name, sub);
+  };
+  write("discriminator", *c.discriminator);
+  if (c.motion_encoder) write("motion_encoder", *c.motion_encoder);
   archive.write("obs_mean", c.observations.mean);
   archive.write("obs_var", c.observations.var);
   archive.write("state_mean", c.states.mean);
@@ -26,16 +26,8 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   // Sample counts: without them a resumed normaliser would weigh its first batch as everything.
   archive.write("obs_count", torch::tensor(c.observations.count, torch::kDouble));
   archive.write("state_count", torch::tensor(c.states.count, torch::kDouble));
-  if (c.policy_optimizer) {
-    torch::serialize::OutputArchive optimizer;
-    c.policy_optimizer->save(optimizer);
-    archive.write("policy_optimizer", optimizer);
-  }
-  if (c.discriminator_optimizer) {
-    torch::serialize::OutputArchive optimizer;
-    c.discriminator_optimizer->save(optimizer);
-    archive.write("discriminator_optimizer", optimizer);
-  }
+  if (c.policy_optimizer) write("policy_optimizer", *c.policy_optimizer);
+  if (c.discriminator_optimizer) write("discriminator_optimizer", *c.discriminator_optimizer);
   archive.save_to(path + ".tmp");
   fs::rename(path + ".tmp", path);
   core::WriteFileAtomically(path + ".json", c.header.dump(2) + "\n");

@@ -57,14 +57,23 @@ void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& ref
 // A ring buffer of policy transitions for the discriminator's fake samples.
 struct Replay {
   Replay(int64_t capacity, int64_t width) : data(torch::zeros({capacity, width})), labels(torch::zeros({capacity}, torch::kLong)) {}
+  // Whole slices, wrapping at the end (a copy per row cost a tensor index per transition).
   void Add(const torch::Tensor& transitions, const torch::Tensor& transition_labels) {
-    const int64_t n = transitions.size(0), cap = data.size(0);
-    for (int64_t i = 0; i < n; ++i) {
-      data[next] = transitions[i];
-      labels[next] = transition_labels[i];
-      next = (next + 1) % cap;
-      size = std::min(size + 1, cap);
+    torch::NoGradGuard no_grad;
+    const int64_t cap = data.size(0);
+    int64_t n = transitions.size(0), from = 0;
+    if (n > cap) {  // only the newest `cap` rows survive
+      from = n - cap;
+      n = cap;
     }
+    for (int64_t done = 0; done < n;) {
+      const int64_t chunk = std::min(n - done, cap - next);
+      data.slice(0, next, next + chunk).copy_(transitions.slice(0, from + done, from + done + chunk));
+      labels.slice(0, next, next + chunk).copy_(transition_labels.slice(0, from + done, from + done + chunk));
+      next = (next + chunk) % cap;
+      done += chunk;
+    }
+    size = std::min(size + n, cap);
   }
   torch::Tensor data, labels;
   int64_t next = 0, size = 0;

@@ -105,6 +105,11 @@ TEST(LexicalEntailment, TermsNegationAndCollocations) {
   EXPECT_TRUE(terms[0].negated);
   EXPECT_EQ(terms[1].word, "stand_still");  // the clause break ended the negation
   EXPECT_FALSE(terms[1].negated);
+  terms = lex.Terms("Don\u2019t jump. Walk\u2014run");  // a typographic apostrophe negates; a dash is no apostrophe
+  ASSERT_EQ(terms.size(), 3u);
+  EXPECT_TRUE(terms[0].negated);
+  EXPECT_EQ(terms[1].word, "walk");
+  EXPECT_EQ(terms[2].word, "run");
   terms = lex.Terms("Show me your jumping skills");  // stop and command words go
   ASSERT_EQ(terms.size(), 1u);
   EXPECT_NE(std::find(terms[0].lemmas.begin(), terms[0].lemmas.end(), "jump"), terms[0].lemmas.end());
