@@ -23,6 +23,7 @@
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/ppo.h"
+#include "rl/train_state.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -203,8 +204,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     throw core::UsageError("--device cuda but this libtorch has no CUDA device", "use --device cpu");
   }
   torch::set_num_threads(options.threads);
-  // A resumed run draws fresh random streams (the generators' states are not saved); every rank
-  // has its own.
+  // Every rank has its own streams. A resumed run restores them from the checkpoint's training
+  // state; without one it draws fresh streams (hence the offset).
   const uint64_t seed = options.seed + static_cast<uint64_t>(resume_from.second) + 1000003ull * ranks.rank();
   torch::manual_seed(seed);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(seed);
@@ -313,25 +314,6 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   };
   auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), labels).to(torch::kFloat); };
 
-  // Checkpoints: the networks and normalisers (libtorch archive) and a JSON sidecar header.
-  auto checkpoint = [&](int done) {
-    if (!ranks.is_root()) return;
-    Checkpoint c;
-    c.model = model;
-    c.discriminator = discriminator;
-    c.motion_encoder = encoder;
-    c.observations = obs_norm;
-    c.states = state_norm;
-    c.policy_optimizer = &ppo.optimizer();
-    c.discriminator_optimizer = &disc_optimizer;
-    c.header = sizes;
-    c.header.update({{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
-                     {"iteration", done}, {"env_steps", env_steps}, {"robot", robot.config.name},
-                     {"dataset", options.dataset}});
-    SaveCheckpoint(options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
-  };
-
-
   // CALM: every environment holds a latent (an encoded random reference window) for a random
   // number of steps, and draws a new one then or when its episode ends; `latent_label` is the
   // skill of the window's clip (for the per-skill log columns).
@@ -353,6 +335,116 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     std::vector<int64_t> all(n);
     std::iota(all.begin(), all.end(), 0);
     refresh_latents(all);
+  }
+
+  // What the checkpoint leaves out (environments, random streams, replay, CALM's latents), as
+  // this rank has it now.
+  auto current_state = [&](int done) {
+    TrainState st;
+    st.header = {{"iteration", done}, {"num_envs", n}, {"ranks", ranks.size()}, {"rank", ranks.rank()},
+                 {"replay_size", options.replay_size}, {"method", options.method}};
+    st.envs = envs.Snapshot();
+    st.blow_ups = envs.blow_ups();
+    st.generator = generator.get_state();
+    st.default_generator = at::detail::getDefaultCPUGenerator().get_state();
+    // Copies of the filled rows: a view would drag the whole capacity's storage into the file.
+    st.replay = replay.data.slice(0, 0, replay.size).clone();
+    st.replay_labels = replay.labels.slice(0, 0, replay.size).clone();
+    st.replay_next = replay.next;
+    if (calm) {
+      st.latents = latents.clone();
+      st.hold.assign(hold.begin(), hold.end());
+      st.latent_labels.assign(latent_label.begin(), latent_label.end());
+      std::ostringstream text;
+      text << latent_rng;
+      st.latent_rng = text.str();
+    }
+    return st;
+  };
+  // Why a state file cannot continue this run exactly ("" when it can).
+  auto mismatch = [&](const TrainState& st) -> std::string {
+    for (const char* key : {"num_envs", "ranks", "replay_size"}) {
+      const int64_t want = key == std::string("num_envs") ? n : key == std::string("ranks") ? ranks.size() : options.replay_size;
+      if (st.header.value(key, int64_t{-1}) != want) {
+        return std::string(key) + " was " + st.header.value(key, nlohmann::json()).dump() + ", now " + std::to_string(want);
+      }
+    }
+    if (st.replay.size(0) > options.replay_size || st.replay.size(1) != replay.data.size(1)) return "the replay width differs";
+    if (calm != st.latents.defined()) return "the method differs";
+    return "";
+  };
+  auto restore_state = [&](const TrainState& st) {
+    envs.Restore(st.envs);
+    envs.set_blow_ups(st.blow_ups);
+    generator.set_state(st.generator);
+    at::Generator global = at::detail::getDefaultCPUGenerator();  // a handle on the global one
+    global.set_state(st.default_generator);
+    replay.data.slice(0, 0, st.replay.size(0)).copy_(st.replay);
+    replay.labels.slice(0, 0, st.replay.size(0)).copy_(st.replay_labels);
+    replay.size = st.replay.size(0);
+    replay.next = st.replay_next;
+    if (calm) {
+      latents.copy_(st.latents);
+      for (int64_t i = 0; i < n; ++i) {
+        hold[i] = static_cast<int>(st.hold.at(i));
+        latent_label[i] = static_cast<int>(st.latent_labels.at(i));
+      }
+      std::istringstream text(st.latent_rng);
+      if (!(text >> latent_rng)) throw core::FormatError("the training state's latent random stream is unreadable");
+    }
+  };
+
+  // Checkpoints: the networks and normalisers (libtorch archive) with a JSON sidecar header from
+  // rank 0, and every rank's training state beside it. The environments then continue from
+  // their own snapshot in rebuilt Bullet worlds, as a run resumed from this checkpoint does, so
+  // that both go on identically. Older state files go once the new checkpoint is complete.
+  auto checkpoint = [&](int done) {
+    TrainState st = current_state(done);
+    SaveTrainState(TrainStatePath(options.run_dir, done, ranks.rank(), ranks.size()), st);
+    ranks.Barrier();
+    if (ranks.is_root()) {
+      Checkpoint c;
+      c.model = model;
+      c.discriminator = discriminator;
+      c.motion_encoder = encoder;
+      c.observations = obs_norm;
+      c.states = state_norm;
+      c.policy_optimizer = &ppo.optimizer();
+      c.discriminator_optimizer = &disc_optimizer;
+      c.header = sizes;
+      c.header.update({{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
+                       {"iteration", done}, {"env_steps", env_steps}, {"robot", robot.config.name},
+                       {"dataset", options.dataset}});
+      SaveCheckpoint(options.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
+    }
+    ranks.Barrier();
+    for (const auto& entry : fs::directory_iterator(options.run_dir)) {
+      int older = 0;
+      const std::string name = entry.path().filename().string();
+      if (std::sscanf(name.c_str(), "checkpoint_%d.state", &older) == 1 && older < done &&
+          entry.path().string() == TrainStatePath(options.run_dir, older, ranks.rank(), ranks.size())) {
+        fs::remove(entry.path());
+      }
+    }
+    envs.Restore(st.envs);
+  };
+
+  // A resumed run continues exactly when its checkpoint's training state is there and fits.
+  if (options.resume) {
+    const std::string state_path = TrainStatePath(options.run_dir, resume_from.second, ranks.rank(), ranks.size());
+    std::string why = core::FileExists(state_path) ? "" : "there is no " + state_path;
+    TrainState st;
+    if (why.empty()) {
+      st = LoadTrainState(state_path);
+      why = mismatch(st);
+    }
+    if (why.empty()) {
+      restore_state(st);
+      core::LogInfo("continuing exactly from ", state_path);
+    } else {
+      core::LogWarning("resuming approximately (", why, "): environments restart, the replay buffer starts empty "
+                       "and the random streams are fresh");
+    }
   }
 
   core::LogHeading("training");

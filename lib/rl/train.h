@@ -31,8 +31,10 @@ struct TrainOptions {
   int max_episode_steps = 300;
   std::string device = "cpu";     // cpu or cuda (a CUDA build of libtorch)
   // Continue the run in run_dir from its latest checkpoint up to `iterations` in all: networks,
-  // Adam states, normalisers and counters come back; environments restart and the replay
-  // buffer starts empty, so a resumed run is close to, not bit-identical with, an unbroken one.
+  // Adam states, normalisers and counters from the checkpoint, environments, random streams,
+  // replay buffer and CALM latents from its training state (rl/train_state.h), so that the
+  // result equals an unbroken run's. Without a fitting training state (lost, or another
+  // --num_envs) the environments restart and the replay starts empty: close, not identical.
   bool resume = false;
 
   void Register(CLI::App& app);

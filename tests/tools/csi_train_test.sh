@@ -28,9 +28,21 @@ grep -q "optimiser" "$tmp/stderr" && fail "resume: the Adam states did not come 
 steps2=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_2.pt.json")
 steps4=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_4.pt.json")
 [ "$steps4" -eq $((2 * steps2)) ] || fail "resume: env_steps $steps4 after 4 iterations, $steps2 after 2"
+# Beside the latest checkpoint lies its training state (environments, RNGs, replay); older ones go.
+[ -s "$tmp/run_csi/checkpoint_4.state.pt" ] || fail "resume: no checkpoint_4.state.pt"
+[ -e "$tmp/run_csi/checkpoint_2.state.pt" ] && fail "resume: the older training state was kept"
+grep -q "resuming approximately" "$tmp/stderr" && fail "resume: did not continue from the training state"
 run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
+# A damaged training state stops the resume (exit 4) and names the file; nothing is overwritten.
+echo "damaged" > "$tmp/run_csi/checkpoint_4.state.pt"
+run 4 "resume from a damaged training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+grep -q "checkpoint_4.state.pt" "$tmp/stderr" || fail "damaged state: the error does not name the file"
+[ -e "$tmp/run_csi/checkpoint_6.pt" ] && fail "damaged state: the run went on"
+rm "$tmp/run_csi/checkpoint_4.state.pt"
+run 0 "resume without a training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+grep -q "resuming approximately" "$tmp/stderr" || fail "no state: no warning that the continuation is approximate"
 run 2 "unknown method" "$tmp/run_x" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_x" --method gail "${small[@]}"
 run 2 "existing run directory" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_csi" "${small[@]}"
 run 3 "missing dataset" "$tmp/run_y" -- "$tool" --dataset "$tmp/none.npz" -o "$tmp/run_y" "${small[@]}"

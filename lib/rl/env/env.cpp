@@ -1,5 +1,9 @@
 #include "rl/env/env.h"
 
+#include <sstream>
+
+#include "core/error.h"
+
 namespace csi::rl {
 
 Env::Env(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, const EnvOptions& options,
@@ -58,6 +62,50 @@ void Env::Reset() {
   label_ = std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_);
   previous_action_.setZero();
   steps_ = 0;
+  state_ = ReadKinematicState(robot_, *sim_);
+}
+
+EnvSnapshot Env::Snapshot() const {
+  EnvSnapshot s;
+  s.robot = sim_->GetState();
+  s.previous_action = previous_action_;
+  s.label = label_;
+  s.steps = steps_;
+  std::ostringstream rng;
+  rng << rng_;
+  s.rng = rng.str();
+  return s;
+}
+
+namespace {
+
+std::mt19937_64 ParseRng(const std::string& text) {
+  std::istringstream in(text);
+  std::mt19937_64 rng;
+  if (!(in >> rng)) throw core::FormatError("environment snapshot: unreadable random-generator state");
+  return rng;
+}
+
+}  // namespace
+
+void Env::CheckSnapshot(const EnvSnapshot& s) const {
+  const int nq = robot_.model.nq();
+  if (s.robot.q.size() != nq || s.robot.qd.size() != nq || s.previous_action.size() != nq) {
+    throw core::FormatError("environment snapshot of " + std::to_string(s.robot.q.size()) + " joints for a robot with " +
+                                std::to_string(nq),
+                            "the snapshot is from another robot");
+  }
+  ParseRng(s.rng);
+}
+
+void Env::Restore(const EnvSnapshot& s) {
+  CheckSnapshot(s);
+  sim_ = std::make_unique<sim::Simulation>(robot_, options_.sim);
+  sim_->SetState(s.robot);
+  rng_ = ParseRng(s.rng);
+  previous_action_ = s.previous_action;
+  label_ = s.label;
+  steps_ = s.steps;
   state_ = ReadKinematicState(robot_, *sim_);
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "rl/env/reference.h"
 #include "sim/simulation.h"
@@ -28,6 +29,15 @@ struct StepResult {
   double joint_velocity_change = 0, energy = 0, action_rate = 0, torque = 0;
 };
 
+// Everything an environment carries from one step to the next: with it, training continues
+// exactly in another process (csi-train --resume).
+struct EnvSnapshot {
+  sim::RobotState robot;
+  Eigen::VectorXd previous_action;
+  int label = 0, steps = 0;
+  std::string rng;  // the mt19937_64 in its standard text form
+};
+
 // The simulator's state as the features see it (end-effectors by forward kinematics).
 KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation);
 
@@ -48,6 +58,14 @@ class Env {
   void Observation(float* out) const { PolicyObservation(robot_, state_, previous_action_, out); }
   void DiscState(float* out) const { DiscriminatorState(robot_, state_, out); }
   sim::Simulation& simulation() { return *sim_; }
+
+  EnvSnapshot Snapshot() const;
+  // Continues from a snapshot in a freshly built Bullet world. Bullet keeps contact caches
+  // (warm-start impulses) and broadphase pairs that no state setter resets, so an unbroken run
+  // that restores its own snapshot and a resumed run step identical worlds from here on.
+  void Restore(const EnvSnapshot& snapshot);
+  // FormatError when a snapshot does not fit this robot (Restore checks it too).
+  void CheckSnapshot(const EnvSnapshot& snapshot) const;
 
  private:
   const robot::Robot& robot_;

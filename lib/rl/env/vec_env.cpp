@@ -1,5 +1,7 @@
 #include "rl/env/vec_env.h"
 
+#include "core/error.h"
+
 namespace csi::rl {
 
 VecEnv::VecEnv(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, int num_envs, int threads,
@@ -37,6 +39,28 @@ void VecEnv::ResetAll() {
   pool_.ParallelFor(num_envs(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       envs_[i]->Reset();
+      Write(i);
+    }
+  });
+}
+
+std::vector<EnvSnapshot> VecEnv::Snapshot() const {
+  std::vector<EnvSnapshot> snapshots;
+  for (const auto& env : envs_) snapshots.push_back(env->Snapshot());
+  return snapshots;
+}
+
+void VecEnv::Restore(const std::vector<EnvSnapshot>& snapshots) {
+  if (snapshots.size() != envs_.size()) {
+    throw core::FormatError(std::to_string(snapshots.size()) + " environment snapshots for " +
+                                std::to_string(envs_.size()) + " environments",
+                            "resume with the --num_envs (and rank count) the run had");
+  }
+  // Checked first: the pool's workers must not throw.
+  for (int i = 0; i < num_envs(); ++i) envs_[i]->CheckSnapshot(snapshots[i]);
+  pool_.ParallelFor(num_envs(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      envs_[i]->Restore(snapshots[i]);
       Write(i);
     }
   });

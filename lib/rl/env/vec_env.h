@@ -28,6 +28,10 @@ class VecEnv {
   // Commands skill labels[i] in env i (observations follow at the next Step).
   void SetLabels(const std::vector<int>& labels);
 
+  // Every environment's snapshot, and the continuation from them (worlds rebuilt, in parallel).
+  std::vector<EnvSnapshot> Snapshot() const;
+  void Restore(const std::vector<EnvSnapshot>& snapshots);
+
   const std::vector<float>& observations() const { return observations_; }  // num_envs x no
   const std::vector<float>& states() const { return states_; }              // num_envs x ds
   const std::vector<float>& next_states() const { return next_states_; }    // num_envs x ds
@@ -39,6 +43,7 @@ class VecEnv {
   const std::vector<uint8_t>& terminated() const { return terminated_; }
   const std::vector<uint8_t>& timed_out() const { return timed_out_; }
   long blow_ups() const { return blow_ups_; }
+  void set_blow_ups(long count) { blow_ups_ = count; }
   Env& env(int i) { return *envs_[i]; }
 
  private:

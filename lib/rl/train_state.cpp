@@ -1,0 +1,176 @@
+#include "rl/train_state.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace csi::rl {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+// Per env one row of doubles: world_from_root (4x4, row-major), root linear and angular
+// velocity, q, qd, previous action.
+int64_t EnvRowWidth(int64_t nq) { return 16 + 3 + 3 + 3 * nq; }
+
+torch::Tensor PackEnvs(const std::vector<EnvSnapshot>& envs, torch::Tensor* counters) {
+  const int64_t n = static_cast<int64_t>(envs.size());
+  const int64_t nq = n ? envs[0].robot.q.size() : 0;
+  torch::Tensor rows = torch::zeros({n, EnvRowWidth(nq)}, torch::kDouble);
+  *counters = torch::zeros({n, 2}, torch::kLong);
+  for (int64_t i = 0; i < n; ++i) {
+    const EnvSnapshot& e = envs[i];
+    double* r = rows[i].data_ptr<double>();
+    const Eigen::Matrix4d pose = e.robot.world_from_root.matrix();
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) *r++ = pose(a, b);
+    }
+    for (int k = 0; k < 3; ++k) *r++ = e.robot.root_lin_vel[k];
+    for (int k = 0; k < 3; ++k) *r++ = e.robot.root_ang_vel[k];
+    for (const Eigen::VectorXd* v : {&e.robot.q, &e.robot.qd, &e.previous_action}) {
+      for (int64_t k = 0; k < nq; ++k) *r++ = (*v)[k];
+    }
+    (*counters)[i][0] = e.label;
+    (*counters)[i][1] = e.steps;
+  }
+  return rows;
+}
+
+std::vector<EnvSnapshot> UnpackEnvs(const torch::Tensor& rows, const torch::Tensor& counters,
+                                    const std::vector<std::string>& rngs) {
+  const int64_t n = rows.size(0), nq = (rows.size(1) - 22) / 3;
+  if (rows.size(1) != EnvRowWidth(nq) || counters.size(0) != n || static_cast<int64_t>(rngs.size()) != n) {
+    throw core::FormatError("environment rows, counters and random streams do not agree");
+  }
+  std::vector<EnvSnapshot> envs(n);
+  for (int64_t i = 0; i < n; ++i) {
+    EnvSnapshot& e = envs[i];
+    const double* r = rows[i].data_ptr<double>();
+    Eigen::Matrix4d pose;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) pose(a, b) = *r++;
+    }
+    e.robot.world_from_root.matrix() = pose;
+    for (int k = 0; k < 3; ++k) e.robot.root_lin_vel[k] = *r++;
+    for (int k = 0; k < 3; ++k) e.robot.root_ang_vel[k] = *r++;
+    for (Eigen::VectorXd* v : {&e.robot.q, &e.robot.qd, &e.previous_action}) {
+      v->resize(nq);
+      for (int64_t k = 0; k < nq; ++k) (*v)[k] = *r++;
+    }
+    e.label = static_cast<int>(counters[i][0].item<int64_t>());
+    e.steps = static_cast<int>(counters[i][1].item<int64_t>());
+    e.rng = rngs[i];
+  }
+  return envs;
+}
+
+std::string JoinLines(const std::vector<std::string>& lines) {
+  std::string joined;
+  for (const std::string& l : lines) joined += l + "\n";
+  return joined;
+}
+
+std::vector<std::string> SplitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+std::string ReadString(torch::serialize::InputArchive& archive, const char* key) {
+  c10::IValue value;
+  archive.read(key, value);
+  if (!value.isString()) throw core::FormatError(std::string("entry '") + key + "' is not text");
+  return value.toStringRef();
+}
+
+torch::Tensor LongTensor(const std::vector<int64_t>& v) { return torch::tensor(v, torch::kLong); }
+
+std::vector<int64_t> LongVector(const torch::Tensor& t) {
+  torch::Tensor c = t.to(torch::kLong).contiguous();
+  return std::vector<int64_t>(c.data_ptr<int64_t>(), c.data_ptr<int64_t>() + c.numel());
+}
+
+}  // namespace
+
+std::string TrainStatePath(const std::string& run_dir, int iteration, int rank, int ranks) {
+  std::string path = run_dir + "/checkpoint_" + std::to_string(iteration) + ".state";
+  if (ranks > 1) path += ".r" + std::to_string(rank);
+  return path + ".pt";
+}
+
+void SaveTrainState(const std::string& path, const TrainState& s) {
+  torch::serialize::OutputArchive archive;
+  nlohmann::json header = s.header;
+  header["format"] = "train_state";
+  header["format_version"] = kFormatVersion;
+  archive.write("header", c10::IValue(header.dump()));
+  torch::Tensor counters;
+  archive.write("env_rows", PackEnvs(s.envs, &counters));
+  archive.write("env_counters", counters);
+  std::vector<std::string> rngs;
+  for (const EnvSnapshot& e : s.envs) rngs.push_back(e.rng);
+  archive.write("env_rngs", c10::IValue(JoinLines(rngs)));
+  archive.write("blow_ups", torch::tensor(static_cast<int64_t>(s.blow_ups), torch::kLong));
+  archive.write("generator", s.generator);
+  archive.write("default_generator", s.default_generator);
+  archive.write("replay", s.replay);  // the filled rows only (not a view of the whole buffer)
+  archive.write("replay_labels", s.replay_labels);
+  archive.write("replay_next", torch::tensor(s.replay_next, torch::kLong));
+  if (s.latents.defined()) {
+    archive.write("latents", s.latents);
+    archive.write("hold", LongTensor(s.hold));
+    archive.write("latent_labels", LongTensor(s.latent_labels));
+    archive.write("latent_rng", c10::IValue(s.latent_rng));
+  }
+  archive.save_to(path + ".tmp");
+  fs::rename(path + ".tmp", path);
+}
+
+TrainState LoadTrainState(const std::string& path) {
+  if (!core::FileExists(path)) throw core::InputError("no such training state: '" + path + "'");
+  TrainState s;
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    try {
+      s.header = nlohmann::json::parse(ReadString(archive, "header"));
+    } catch (const nlohmann::json::exception& e) {
+      throw core::FormatError(path + ": the header is not valid JSON (" + e.what() + ")");
+    }
+    if (s.header.value("format", std::string()) != "train_state") throw core::FormatError(path + ": not a training state");
+    if (s.header.value("format_version", 0) > kFormatVersion) {
+      throw core::FormatError(path + ": train_state format_version " + std::to_string(s.header.value("format_version", 0)) +
+                                  " is newer than this build reads (" + std::to_string(kFormatVersion) + ")",
+                              "update csi");
+    }
+    torch::Tensor rows, counters, t;
+    archive.read("env_rows", rows);
+    archive.read("env_counters", counters);
+    s.envs = UnpackEnvs(rows, counters, SplitLines(ReadString(archive, "env_rngs")));
+    archive.read("blow_ups", t);
+    s.blow_ups = static_cast<long>(t.item<int64_t>());
+    archive.read("generator", s.generator);
+    archive.read("default_generator", s.default_generator);
+    archive.read("replay", s.replay);
+    archive.read("replay_labels", s.replay_labels);
+    archive.read("replay_next", t);
+    s.replay_next = t.item<int64_t>();
+    if (archive.try_read("latents", s.latents)) {
+      archive.read("hold", t);
+      s.hold = LongVector(t);
+      archive.read("latent_labels", t);
+      s.latent_labels = LongVector(t);
+      s.latent_rng = ReadString(archive, "latent_rng");
+    }
+  } catch (const c10::Error& e) {
+    throw core::FormatError(path + ": cannot read the training state (" + std::string(e.what_without_backtrace()) + ")",
+                            "the file is truncated; delete it to resume approximately from the checkpoint alone");
+  }
+  return s;
+}
+
+}  // namespace csi::rl

@@ -1,0 +1,103 @@
+// csi-train --resume continues exactly: N iterations straight equal K iterations, then a resume
+// to N, to the last bit of every network, normaliser and environment (one thread). Without the
+// checkpoint's training state the continuation differs, which is what makes the test bite.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/log.h"
+#include "formats/artifact.h"
+#include "rl/checkpoint.h"
+#include "rl/train.h"
+#include "rl/train_state.h"
+#include "skills/label.h"
+#include "test_util.h"
+
+namespace csi::rl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Resume : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() {
+    core::SetLogLevel(core::LogLevel::kError);
+    skills::Options label;
+    label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
+    label.output = (*dir_) / "demo.npz";
+    formats::Artifact dataset = skills::BuildDataset(label);
+    formats::WriteArtifact(label.output, dataset);
+  }
+
+  TrainOptions Options(const std::string& run, int iterations) const {
+    TrainOptions o;
+    o.dataset = (*dir_) / "demo.npz";
+    o.robot = csi::testing::SourcePath("data/robots/bruce/bruce.yaml");
+    o.run_dir = (*dir_) / (GetParam() + "_" + run);
+    o.method = GetParam();
+    o.iterations = iterations;
+    o.num_envs = 8;
+    o.horizon = 8;
+    o.threads = 1;
+    o.minibatch_size = 32;
+    o.discriminator_batch = 64;
+    o.discriminator_updates = 2;
+    o.replay_size = 100;      // wraps within the run
+    o.max_episode_steps = 6;  // episodes end and restart within the run
+    o.checkpoint_every = 2;
+    return o;
+  }
+
+  static inline std::unique_ptr<csi::testing::TempDir> dir_ = std::make_unique<csi::testing::TempDir>();
+};
+
+bool SameModule(const torch::nn::Module& a, const torch::nn::Module& b) {
+  auto pb = b.named_parameters();
+  for (const auto& p : a.named_parameters()) {
+    if (!torch::equal(p.value(), pb[p.key()])) return false;
+  }
+  return true;
+}
+
+bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) {
+  const std::string name = "/checkpoint_" + std::to_string(iteration) + ".pt";
+  Checkpoint a = LoadCheckpoint(a_dir + name), b = LoadCheckpoint(b_dir + name);
+  bool same = SameModule(*a.model, *b.model) && SameModule(*a.discriminator, *b.discriminator) &&
+              torch::equal(a.observations.mean, b.observations.mean) && torch::equal(a.states.var, b.states.var) &&
+              a.observations.count == b.observations.count;
+  if (a.motion_encoder) same = same && SameModule(*a.motion_encoder, *b.motion_encoder);
+  TrainState sa = LoadTrainState(TrainStatePath(a_dir, iteration, 0, 1));
+  TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
+  same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator);
+  for (size_t i = 0; i < sa.envs.size(); ++i) {
+    same = same && sa.envs[i].robot.q == sb.envs[i].robot.q && sa.envs[i].rng == sb.envs[i].rng &&
+           sa.envs[i].steps == sb.envs[i].steps;
+  }
+  return same;
+}
+
+TEST_P(Resume, StraightEqualsCheckpointThenResume) {
+  RunTraining(Options("straight", 4));
+  RunTraining(Options("broken", 2));
+  TrainOptions more = Options("broken", 4);
+  more.resume = true;
+  RunTraining(more);
+  EXPECT_TRUE(SameRun(Options("straight", 4).run_dir, more.run_dir, 4));
+  // Only the latest training state is kept (the replay buffer can be large).
+  EXPECT_FALSE(fs::exists(TrainStatePath(more.run_dir, 2, 0, 1)));
+}
+
+TEST_P(Resume, WithoutTheTrainingStateItIsOnlyClose) {
+  RunTraining(Options("lost", 2));
+  fs::remove(TrainStatePath(Options("lost", 2).run_dir, 2, 0, 1));
+  TrainOptions more = Options("lost", 4);
+  more.resume = true;
+  RunTraining(more);
+  RunTraining(Options("reference", 4));
+  EXPECT_FALSE(SameRun(Options("reference", 4).run_dir, more.run_dir, 4));
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("csi", "calm"));
+
+}  // namespace
+}  // namespace csi::rl
