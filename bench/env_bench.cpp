@@ -60,5 +60,16 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("goals: env/raw >= 85%%, 2-thread scaling >= 1.8x\n");
+  // What csi-train pays at each checkpoint for an exact --resume: snapshot every environment
+  // and rebuild its Bullet world from the snapshot (the paper's count of H1 environments on
+  // one machine is not fixed; 256 is the train bench's).
+  {
+    robot::Robot robot = robot::LoadRobot(root + "/data/robots/h1/h1.yaml", {}, false);
+    rl::VecEnv vec(robot, nullptr, 1, 256, 2, rl::EnvOptions{}, 1);
+    std::vector<float> zero(256 * vec.action_size(), 0.0f);
+    for (int k = 0; k < 10; ++k) vec.Step(zero.data());
+    double round_trip = Seconds([&] { vec.Restore(vec.Snapshot()); });
+    std::printf("checkpoint round trip (snapshot + rebuild) of 256 H1 worlds, 2 threads: %.2f s\n", round_trip);
+  }
   return 0;
 }

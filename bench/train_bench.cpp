@@ -10,6 +10,7 @@
 
 #include <torch/torch.h>
 
+#include "core/allocator.h"
 #include "formats/artifact.h"
 #include "rl/env/features.h"
 #include "rl/train.h"
@@ -18,6 +19,7 @@
 using namespace csi;
 
 int main(int argc, char** argv) {
+  core::RetainFreedMemory();  // as every tool does (RunTool)
   std::string root = argc > 1 ? argv[1] : ".";
   std::filesystem::current_path(root);
   std::string dir = (std::filesystem::temp_directory_path() / "csi_train_bench").string();
@@ -80,6 +82,13 @@ int main(int argc, char** argv) {
   double gemm_rate = 2.0 * 8192 * 512 * 256 / gemm_s;
   std::printf("PPO update %.1f GFLOP/s vs GEMM %.1f GFLOP/s: %.0f %% (goal >= 60 %%)\n", update_rate / 1e9,
               gemm_rate / 1e9, 100 * update_rate / gemm_rate);
+  // The training state beside the last checkpoint (exact --resume): its replay rows are what
+  // grows, to --replay_size (1e6 in the paper) transitions of two discriminator states each.
+  const std::string state = options.run_dir + "/checkpoint_4.state.pt";
+  const double replay_row_bytes = 2.0 * rl::DiscriminatorStateSize(robot) * sizeof(float);
+  std::printf("training state %.1f MB with %.0f replay rows; %.0f MB with a full replay buffer of 1e6\n",
+              std::filesystem::file_size(state) / 1e6, steps / measured * 4,
+              (std::filesystem::file_size(state) + (1e6 - steps / measured * 4) * replay_row_bytes) / 1e6);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <new>
 
+#include "core/allocator.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
@@ -21,6 +22,7 @@ int ReportError(const std::string& message, const std::string& hint, int exit_co
 int RunTool(int argc, char** argv, const ToolSpec& spec, const std::function<void(CLI::App&)>& register_options,
             const std::function<void()>& run) {
   SetToolName(spec.name);
+  RetainFreedMemory();
   InstallInterruptHandler();
   auto start = std::chrono::steady_clock::now();
   try {
