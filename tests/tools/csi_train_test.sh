@@ -7,8 +7,9 @@ label=$3
 source "$(dirname "$0")/common.sh" csi-train
 cd "$src" || exit 1
 "$label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
-small=(--num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
-       --checkpoint_every 1 --threads 2 --log_level warning)
+base=(--num_envs 8 --horizon 8 --minibatch_size 32 --discriminator_batch 64 --discriminator_updates 2
+      --threads 2 --log_level warning)
+small=("${base[@]}" --checkpoint_every 1)
 for method in csi baseline-i baseline-ii camp calm; do
   run 0 "smoke training: $method" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_$method" --method "$method" --iterations 2 "${small[@]}"
   [ -s "$tmp/run_$method/checkpoint_2.pt" ] && [ -s "$tmp/run_$method/checkpoint_2.pt.json" ] || fail "$method: no checkpoint"
@@ -43,6 +44,41 @@ grep -q "checkpoint_4.state.pt" "$tmp/stderr" || fail "damaged state: the error 
 rm "$tmp/run_csi/checkpoint_4.state.pt"
 run 0 "resume without a training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 grep -q "resuming approximately" "$tmp/stderr" || fail "no state: no warning that the continuation is approximate"
+# SIGINT: a checkpoint of the last finished iteration, exit 130, and the run resumes from it.
+rows() { [ -f "$1/log.csv" ] && echo $(($(wc -l < "$1/log.csv") - 1)) || echo 0; }
+wait_rows() {  # DIR N PID: until log.csv holds N rows (at most 120 s, while PID lives)
+  for _ in $(seq 1200); do
+    [ "$(rows "$1")" -ge "$2" ] && return 0
+    kill -0 "$3" 2>/dev/null || break
+    sleep 0.1
+  done
+  fail "no $2 log rows in $1"
+}
+long=("$tool" "${base[@]}" --iterations 100000 --dataset "$tmp/demo.npz")
+"${long[@]}" -o "$tmp/run_int" --checkpoint_every 1000 >/dev/null 2>"$tmp/int.log" &
+pid=$!
+wait_rows "$tmp/run_int" 2 $pid
+kill -INT $pid
+wait $pid
+code=$?
+[ $code -eq 130 ] && echo "ok: SIGINT (exit 130)" || { fail "SIGINT: exit $code, expected 130"; cat "$tmp/int.log"; }
+done_int=$(rows "$tmp/run_int")
+[ -s "$tmp/run_int/checkpoint_$done_int.pt" ] || fail "SIGINT: no checkpoint_$done_int.pt for its $done_int logged iterations"
+[ -s "$tmp/run_int/checkpoint_$done_int.state.pt" ] || fail "SIGINT: no training state beside its checkpoint"
+run 0 "resume after SIGINT" - -- "$tool" "${small[@]}" --iterations $((done_int + 1)) --dataset "$tmp/demo.npz" -o "$tmp/run_int" --resume
+grep -q "resuming approximately" "$tmp/stderr" && fail "resume after SIGINT: not exact"
+# SIGKILL: no checkpoint is written at the kill, and resume loses at most one checkpoint interval.
+"${long[@]}" -o "$tmp/run_kill" --checkpoint_every 2 >/dev/null 2>&1 &
+pid=$!
+wait_rows "$tmp/run_kill" 5 $pid
+kill -KILL $pid
+wait $pid 2>/dev/null
+logged=$(rows "$tmp/run_kill")
+latest=$(ls "$tmp/run_kill" | sed -n 's/^checkpoint_\([0-9]*\)\.pt$/\1/p' | sort -n | tail -1)
+[ -n "$latest" ] && [ "$latest" -ge $((logged - 2)) ] || fail "SIGKILL: latest checkpoint ${latest:-none} after $logged iterations (interval 2)"
+run 0 "resume after SIGKILL" - -- "$tool" "${small[@]}" --iterations $((logged + 1)) --dataset "$tmp/demo.npz" -o "$tmp/run_kill" --resume
+grep -q "resuming approximately" "$tmp/stderr" && fail "resume after SIGKILL: not exact"
+[ "$(rows "$tmp/run_kill")" -eq $((logged + 1)) ] || fail "resume after SIGKILL: log.csv holds $(rows "$tmp/run_kill") rows, expected $((logged + 1))"
 run 2 "unknown method" "$tmp/run_x" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_x" --method gail "${small[@]}"
 run 2 "existing run directory" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_csi" "${small[@]}"
 run 3 "missing dataset" "$tmp/run_y" -- "$tool" --dataset "$tmp/none.npz" -o "$tmp/run_y" "${small[@]}"
