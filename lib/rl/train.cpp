@@ -24,6 +24,7 @@
 #include "rl/losses.h"
 #include "rl/ppo.h"
 #include "rl/train_state.h"
+#include "rl/training_health.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -614,19 +615,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     }
     for (double d : skill_d) line += "," + std::to_string(d);
     if (ranks.is_root()) log << line << "\n" << std::flush;
-    if (labels >= 2 && method != Method::kCamp) {
-      // Mode collapse shows early as one skill fooling D while the others do not.
-      std::vector<double> sorted = skill_d;
-      std::sort(sorted.rbegin(), sorted.rend());
-      if (sorted[0] > 0.3 && sorted[0] - sorted[1] > 0.25) {
-        size_t best = std::max_element(skill_d.begin(), skill_d.end()) - skill_d.begin();
-        core::LogWarning("iteration ", it + 1, ": policy samples fool the discriminator only for skill '",
-                         refs.label_names()[best], "' (D ", sorted[0], " vs ", sorted[1], " next): mode collapse?");
+    if (method != Method::kCamp) {  // CAMP's least-squares D is not a probability
+      if (auto w = ModeCollapseWarning(skill_d, refs.label_names())) core::LogWarning("iteration ", it + 1, ": ", *w);
+      if (auto w = DiscriminatorWinsWarning(sigmoid_mean(last.real_logit), sigmoid_mean(last.fake_logit))) {
+        core::LogWarning("iteration ", it + 1, ": ", *w);
       }
-    }
-    if (sigmoid_mean(last.real_logit) > 0.99 && sigmoid_mean(last.fake_logit) < 0.01 && method != Method::kCamp) {
-      core::LogWarning("iteration ", it + 1, ": the discriminator wins completely (D real ", sigmoid_mean(last.real_logit),
-                       ", fake ", sigmoid_mean(last.fake_logit), ")");
     }
     if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) checkpoint(it + 1);
     completed = it + 1;
