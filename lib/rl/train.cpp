@@ -451,7 +451,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   core::LogHeading("training");
   const int first = resume_from.second;
   const long first_env_steps = env_steps;
-  core::Progress progress("train", options.iterations - first, "it");
+  // Counted in env steps (all ranks), so the line shows steps/s beside the ETA.
+  core::Progress progress("train", long(options.iterations - first) * options.horizon * n * ranks.size(), "env steps");
   long episodes = 0;  // ended in this iteration: the mean episode length is steps / episodes
   auto start = std::chrono::steady_clock::now();
   int completed = first;
@@ -623,7 +624,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     }
     if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) checkpoint(it + 1);
     completed = it + 1;
-    progress.Update(it + 1 - first);
+    progress.Update(env_steps - first_env_steps);
   }
   progress.Finish();
   core::LogInfo(env_steps, " env steps, ", envs.blow_ups(), " blow-ups (rank 0), run in ", options.run_dir);
