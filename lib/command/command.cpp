@@ -15,6 +15,7 @@
 #include "language/lexical_entailment.h"
 #include "language/nli_entailment.h"
 #include "language/skill_selector.h"
+#include "rl/checkpoint.h"
 #include "rl/rollout.h"
 #include "sim/simulation.h"
 
@@ -89,16 +90,6 @@ std::vector<ScriptLine> ParseScript(const std::string& path) {
 
 namespace {
 
-// The checkpoint's sidecar (NAME.pt.json): dataset, robot and label names without the weights.
-nlohmann::json CheckpointHeader(const std::string& checkpoint) {
-  const std::string sidecar = checkpoint + ".json";
-  if (!core::FileExists(checkpoint)) throw core::InputError("checkpoint '" + checkpoint + "' not found");
-  if (!core::FileExists(sidecar)) throw core::InputError("checkpoint sidecar '" + sidecar + "' not found", "copy it with the .pt");
-  nlohmann::json header = nlohmann::json::parse(core::ReadFile(sidecar), nullptr, false);
-  if (header.is_discarded() || !header.contains("label_names")) throw core::FormatError(sidecar + ": not a checkpoint sidecar");
-  return header;
-}
-
 int SkillIndex(const std::vector<language::SkillCaptions>& skills, const std::string& name, const char* option) {
   auto lower = [](std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -125,7 +116,7 @@ std::shared_ptr<language::EntailmentScorer> MakeScorer(const CommandOptions& opt
 void RunCommand(const CommandOptions& options) {
   options.Check();
   nlohmann::json header;
-  if (!options.checkpoint.empty()) header = CheckpointHeader(options.checkpoint);
+  if (!options.checkpoint.empty()) header = rl::LoadCheckpointHeader(options.checkpoint);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
   std::vector<language::SkillCaptions> skills = language::SkillsOfDataset(dataset);

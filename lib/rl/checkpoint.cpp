@@ -33,22 +33,30 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   core::WriteFileAtomically(path + ".json", c.header.dump(2) + "\n");
 }
 
-Checkpoint LoadCheckpoint(const std::string& path) {
+nlohmann::json LoadCheckpointHeader(const std::string& path) {
   if (!core::FileExists(path)) throw core::InputError("no such checkpoint: '" + path + "'");
-  Checkpoint c;
+  const std::string sidecar = path + ".json";
+  if (!core::FileExists(sidecar)) throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "copy it with the .pt");
+  nlohmann::json header;
   try {
-    c.header = nlohmann::json::parse(core::ReadFile(path + ".json"));
+    header = nlohmann::json::parse(core::ReadFile(sidecar));
   } catch (const nlohmann::json::exception& e) {
-    throw core::FormatError(path + ".json: not valid JSON (" + e.what() + ")");
+    throw core::FormatError(sidecar + ": not valid JSON (" + e.what() + ")");
   }
-  if (c.header.value("format", std::string()) != "checkpoint") {
-    throw core::FormatError(path + ".json: not a checkpoint header");
+  if (!header.is_object() || header.value("format", std::string()) != "checkpoint" || !header.contains("label_names")) {
+    throw core::FormatError(sidecar + ": not a checkpoint header");
   }
-  if (c.header.value("format_version", 0) > 1) {
-    throw core::FormatError(path + ": checkpoint format_version " + std::to_string(c.header.value("format_version", 0)) +
+  if (header.value("format_version", 0) > 1) {
+    throw core::FormatError(path + ": checkpoint format_version " + std::to_string(header.value("format_version", 0)) +
                                 " is newer than this build reads (1)",
                             "update csi");
   }
+  return header;
+}
+
+Checkpoint LoadCheckpoint(const std::string& path) {
+  Checkpoint c;
+  c.header = LoadCheckpointHeader(path);
   const int64_t no = c.header["observation_size"];
   int64_t ds = 0;
   for (const auto& segment : c.header["state_layout"]) ds += segment["size"].get<int64_t>();

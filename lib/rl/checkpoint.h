@@ -28,6 +28,9 @@ struct Checkpoint {
 void SaveCheckpoint(const std::string& path, const Checkpoint& checkpoint);
 // Reads both; InputError when missing, FormatError when the sidecar is broken or newer.
 Checkpoint LoadCheckpoint(const std::string& path);
+// The sidecar alone (dataset, robot, label names, sizes) without loading the weights; the
+// same checks and errors as LoadCheckpoint.
+nlohmann::json LoadCheckpointHeader(const std::string& path);
 // Copies a loaded checkpoint's weights into networks of the same shape, and the Adam states
 // saved with it into the optimisers (over those networks' parameters). Returns false when the
 // checkpoint holds no optimiser states (the optimisers are then left fresh).

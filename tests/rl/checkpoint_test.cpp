@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "rl/checkpoint.h"
 
 namespace csi::rl {
@@ -90,6 +92,25 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
   EXPECT_TRUE(SameParameters(*original.discriminator, *restored.discriminator));
   EXPECT_FALSE(SameParameters(*original.model, *fresh.model));
   for (const std::string& p : {path, path + ".json", plain, plain + ".json"}) std::remove(p.c_str());
+}
+
+// The sidecar alone, as csi-command reads it: a missing file or sidecar is an input error
+// (exit 3), a broken, foreign or too-new sidecar a format error (exit 4).
+TEST(CheckpointHeader, MissingBrokenForeignAndNewerSidecarsAreRefused) {
+  const std::string path = (std::filesystem::temp_directory_path() / "csi_header_test.pt").string();
+  core::WriteFileAtomically(path, "weights");
+  EXPECT_THROW(LoadCheckpointHeader(path + ".none"), core::InputError);
+  EXPECT_THROW(LoadCheckpointHeader(path), core::InputError);  // no sidecar
+  const nlohmann::json good = {{"format", "checkpoint"}, {"format_version", 1}, {"label_names", {"a"}}};
+  core::WriteFileAtomically(path + ".json", good.dump());
+  EXPECT_EQ(LoadCheckpointHeader(path)["label_names"][0], "a");
+  for (const std::string& text : {std::string("{not json"), std::string("[1, 2]"),
+                                  nlohmann::json{{"format", "dataset"}, {"label_names", {"a"}}}.dump(),
+                                  nlohmann::json{{"format", "checkpoint"}, {"format_version", 2}, {"label_names", {"a"}}}.dump()}) {
+    core::WriteFileAtomically(path + ".json", text);
+    EXPECT_THROW(LoadCheckpointHeader(path), core::FormatError) << text;
+  }
+  for (const std::string& p : {path, path + ".json"}) std::remove(p.c_str());
 }
 
 }  // namespace
