@@ -326,10 +326,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     auto [ends, clips] = windows->RandomEnds(static_cast<int64_t>(which.size()), -1, latent_rng);
     torch::NoGradGuard no_grad;
     torch::Tensor z = encoder->forward(windows->Windows(ends, state_norm));
+    const int64_t* clip = clips.data_ptr<int64_t>();  // RandomEnds' own contiguous tensor
     for (size_t k = 0; k < which.size(); ++k) {
       latents[which[k]].copy_(z[k]);
       hold[which[k]] = std::uniform_int_distribution<int>(calm_options.hold_min, calm_options.hold_max)(latent_rng);
-      latent_label[which[k]] = windows->label_of_clip(static_cast<int>(clips[k].item<int64_t>()));
+      latent_label[which[k]] = windows->label_of_clip(static_cast<int>(clip[k]));
     }
   };
   if (calm) {
@@ -577,8 +578,9 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         real_cond = encoder->forward(windows->Windows(ends, state_norm));
         torch::Tensor shifts = torch::randint(1, calm_options.window / 2, {disc_batch}, generator, torch::kLong);
         torch::Tensor overlap = encoder->forward(windows->Windows(windows->Shifted(ends, shifts), state_norm));
-        std::vector<int64_t> clip_ids;
-        for (int64_t k = 0; k < disc_batch; ++k) clip_ids.push_back(windows->clip_of(ends[k].item<int64_t>()));
+        std::vector<int64_t> clip_ids(disc_batch);
+        const int64_t* end = ends.data_ptr<int64_t>();  // a fresh contiguous tensor
+        for (int64_t k = 0; k < disc_batch; ++k) clip_ids[k] = windows->clip_of(end[k]);
         encoder_loss = EncoderRegularization(real_cond, overlap, torch::tensor(clip_ids, torch::kLong));
         fake_cond = fake.slice(1, 2 * ds);
       } else {
