@@ -2,7 +2,9 @@
 // and the breakdown (environments, inference, PPO update, discriminator update) from log.csv;
 // and the PPO update's FLOP rate against a plain GEMM of the same width. Goals: >= 3k env
 // steps/s; update >= 60 % of the GEMM rate.
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,14 @@ using namespace csi;
 
 int main(int argc, char** argv) {
   core::RetainFreedMemory();  // as every tool does (RunTool)
+  // train_bench [ROOT] [NUM_ENVS]: 256 environments by default (a minute); the paper's 4096
+  // take about four.
   std::string root = argc > 1 ? argv[1] : ".";
+  const int num_envs = argc > 2 ? std::atoi(argv[2]) : 256;
+  if (num_envs < 1) {
+    std::fprintf(stderr, "train_bench: NUM_ENVS '%s' is not a positive count\n", argv[2]);
+    return 2;
+  }
   std::filesystem::current_path(root);
   std::string dir = (std::filesystem::temp_directory_path() / "csi_train_bench").string();
   std::filesystem::remove_all(dir);
@@ -35,7 +44,7 @@ int main(int argc, char** argv) {
   options.dataset = label.output;
   options.run_dir = dir + "/run";
   options.iterations = 4;
-  options.num_envs = 256;
+  options.num_envs = num_envs;
   options.horizon = 32;
   options.threads = 2;
   options.checkpoint_every = 1000;
@@ -74,12 +83,14 @@ int main(int argc, char** argv) {
   const double update_flops = 6 * weights * samples;
   const double update_rate = update_flops / (t_ppo / measured);
   torch::set_num_threads(options.threads);
-  torch::Tensor a = torch::randn({8192, 512}), b = torch::randn({512, 256});
+  // The reference GEMM has the update's shape: one minibatch through the 512 -> 256 layer.
+  const int64_t gemm_rows = std::min<int64_t>(options.minibatch_size, int64_t(options.num_envs) * options.horizon);
+  torch::Tensor a = torch::randn({gemm_rows, 512}), b = torch::randn({512, 256});
   torch::mm(a, b);
   auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < 20; ++k) torch::mm(a, b);
   double gemm_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 20;
-  double gemm_rate = 2.0 * 8192 * 512 * 256 / gemm_s;
+  double gemm_rate = 2.0 * gemm_rows * 512 * 256 / gemm_s;
   std::printf("PPO update %.1f GFLOP/s vs GEMM %.1f GFLOP/s: %.0f %% (goal >= 60 %%)\n", update_rate / 1e9,
               gemm_rate / 1e9, 100 * update_rate / gemm_rate);
   // The training state beside the last checkpoint (exact --resume): its replay rows are what
