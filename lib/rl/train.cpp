@@ -58,7 +58,9 @@ void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& ref
 
 // A ring buffer of policy transitions for the discriminator's fake samples.
 struct Replay {
-  Replay(int64_t capacity, int64_t width) : data(torch::zeros({capacity, width})), labels(torch::zeros({capacity}, torch::kLong)) {}
+  // Uninitialised: only the first `size` rows are ever read, and 1e6 rows of zeros would fault
+  // in half a GB for H1 before the first iteration.
+  Replay(int64_t capacity, int64_t width) : data(torch::empty({capacity, width})), labels(torch::empty({capacity}, torch::kLong)) {}
   // Whole slices, wrapping at the end (a copy per row cost a tensor index per transition).
   void Add(const torch::Tensor& transitions, const torch::Tensor& transition_labels) {
     torch::NoGradGuard no_grad;
