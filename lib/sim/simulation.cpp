@@ -59,10 +59,21 @@ btCollisionShape* MakeShape(const robot::Geometry& g, std::vector<std::unique_pt
   return shape;
 }
 
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms per world,
+// about 5 MB written at construction: 20 GB for the paper's 4096 environments (measured: maxrss
+// 5.5 GB at 1024 H1 environments, and most of csi-train's page faults). One robot on a plane
+// has a few dozen overlapping pairs; past the pool Bullet falls back to the heap.
+btDefaultCollisionConstructionInfo SmallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 128;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 128;
+  return info;
+}
+
 }  // namespace
 
 struct Simulation::Impl {
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{SmallPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
