@@ -15,6 +15,7 @@
 #include "core/log.h"
 #include "core/options.h"
 #include "core/progress.h"
+#include "core/random_state.h"
 #include "core/run_tool.h"
 #include "formats/artifact.h"
 #include "rl/calm.h"
@@ -359,21 +360,20 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       st.latents = latents.clone();
       st.hold.assign(hold.begin(), hold.end());
       st.latent_labels.assign(latent_label.begin(), latent_label.end());
-      std::ostringstream text;
-      text << latent_rng;
-      st.latent_rng = text.str();
+      st.latent_rng = core::RandomStateText(latent_rng);
     }
     return st;
   };
   // Why a state file cannot continue this run exactly ("" when it can).
   auto mismatch = [&](const TrainState& st) -> std::string {
-    for (const char* key : {"num_envs", "ranks", "replay_size"}) {
-      const int64_t want = key == std::string("num_envs") ? n : key == std::string("ranks") ? ranks.size() : options.replay_size;
+    const std::pair<const char*, int64_t> now[] = {{"num_envs", n}, {"ranks", ranks.size()}, {"replay_size", options.replay_size}};
+    for (const auto& [key, want] : now) {
       if (st.header.value(key, int64_t{-1}) != want) {
         return std::string(key) + " was " + st.header.value(key, nlohmann::json()).dump() + ", now " + std::to_string(want);
       }
     }
-    if (st.replay.size(0) > options.replay_size || st.replay.size(1) != replay.data.size(1)) return "the replay width differs";
+    if (st.replay.size(1) != replay.data.size(1)) return "the replay width differs";
+    if (st.replay.size(0) > options.replay_size) return "it holds more replay rows than --replay_size";
     if (calm != st.latents.defined()) return "the method differs";
     return "";
   };
@@ -393,8 +393,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         hold[i] = static_cast<int>(st.hold.at(i));
         latent_label[i] = static_cast<int>(st.latent_labels.at(i));
       }
-      std::istringstream text(st.latent_rng);
-      if (!(text >> latent_rng)) throw core::FormatError("the training state's latent random stream is unreadable");
+      latent_rng = core::RandomStateFromText(st.latent_rng, "the training state's latent stream");
     }
   };
 

@@ -21,9 +21,10 @@ torch::Tensor PackEnvs(const std::vector<EnvSnapshot>& envs, torch::Tensor* coun
   const int64_t nq = n ? envs[0].robot.q.size() : 0;
   torch::Tensor rows = torch::zeros({n, EnvRowWidth(nq)}, torch::kDouble);
   *counters = torch::zeros({n, 2}, torch::kLong);
+  int64_t* count = counters->data_ptr<int64_t>();
   for (int64_t i = 0; i < n; ++i) {
     const EnvSnapshot& e = envs[i];
-    double* r = rows[i].data_ptr<double>();
+    double* r = rows.data_ptr<double>() + i * rows.size(1);
     const Eigen::Matrix4d pose = e.robot.world_from_root.matrix();
     for (int a = 0; a < 4; ++a) {
       for (int b = 0; b < 4; ++b) *r++ = pose(a, b);
@@ -33,8 +34,8 @@ torch::Tensor PackEnvs(const std::vector<EnvSnapshot>& envs, torch::Tensor* coun
     for (const Eigen::VectorXd* v : {&e.robot.q, &e.robot.qd, &e.previous_action}) {
       for (int64_t k = 0; k < nq; ++k) *r++ = (*v)[k];
     }
-    (*counters)[i][0] = e.label;
-    (*counters)[i][1] = e.steps;
+    count[2 * i] = e.label;
+    count[2 * i + 1] = e.steps;
   }
   return rows;
 }
@@ -42,13 +43,17 @@ torch::Tensor PackEnvs(const std::vector<EnvSnapshot>& envs, torch::Tensor* coun
 std::vector<EnvSnapshot> UnpackEnvs(const torch::Tensor& rows, const torch::Tensor& counters,
                                     const std::vector<std::string>& rngs) {
   const int64_t n = rows.size(0), nq = (rows.size(1) - 22) / 3;
-  if (rows.size(1) != EnvRowWidth(nq) || counters.size(0) != n || static_cast<int64_t>(rngs.size()) != n) {
+  if (rows.dim() != 2 || rows.scalar_type() != torch::kDouble || rows.size(1) != EnvRowWidth(nq) ||
+      counters.sizes() != torch::IntArrayRef{n, 2} || counters.scalar_type() != torch::kLong ||
+      static_cast<int64_t>(rngs.size()) != n) {
     throw core::FormatError("environment rows, counters and random streams do not agree");
   }
+  const torch::Tensor dense_rows = rows.contiguous(), dense_counters = counters.contiguous();
+  const int64_t* count = dense_counters.data_ptr<int64_t>();
   std::vector<EnvSnapshot> envs(n);
   for (int64_t i = 0; i < n; ++i) {
     EnvSnapshot& e = envs[i];
-    const double* r = rows[i].data_ptr<double>();
+    const double* r = dense_rows.data_ptr<double>() + i * rows.size(1);
     Eigen::Matrix4d pose;
     for (int a = 0; a < 4; ++a) {
       for (int b = 0; b < 4; ++b) pose(a, b) = *r++;
@@ -60,8 +65,8 @@ std::vector<EnvSnapshot> UnpackEnvs(const torch::Tensor& rows, const torch::Tens
       v->resize(nq);
       for (int64_t k = 0; k < nq; ++k) (*v)[k] = *r++;
     }
-    e.label = static_cast<int>(counters[i][0].item<int64_t>());
-    e.steps = static_cast<int>(counters[i][1].item<int64_t>());
+    e.label = static_cast<int>(count[2 * i]);
+    e.steps = static_cast<int>(count[2 * i + 1]);
     e.rng = rngs[i];
   }
   return envs;

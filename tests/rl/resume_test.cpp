@@ -68,7 +68,8 @@ bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) 
   if (a.motion_encoder) same = same && SameModule(*a.motion_encoder, *b.motion_encoder);
   TrainState sa = LoadTrainState(TrainStatePath(a_dir, iteration, 0, 1));
   TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
-  same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator);
+  same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator) &&
+         sa.envs.size() == 8 && sb.envs.size() == 8;
   for (size_t i = 0; i < sa.envs.size(); ++i) {
     same = same && sa.envs[i].robot.q == sb.envs[i].robot.q && sa.envs[i].rng == sb.envs[i].rng &&
            sa.envs[i].steps == sb.envs[i].steps;

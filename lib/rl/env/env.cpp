@@ -1,8 +1,7 @@
 #include "rl/env/env.h"
 
-#include <sstream>
-
 #include "core/error.h"
+#include "core/random_state.h"
 
 namespace csi::rl {
 
@@ -71,22 +70,9 @@ EnvSnapshot Env::Snapshot() const {
   s.previous_action = previous_action_;
   s.label = label_;
   s.steps = steps_;
-  std::ostringstream rng;
-  rng << rng_;
-  s.rng = rng.str();
+  s.rng = core::RandomStateText(rng_);
   return s;
 }
-
-namespace {
-
-std::mt19937_64 ParseRng(const std::string& text) {
-  std::istringstream in(text);
-  std::mt19937_64 rng;
-  if (!(in >> rng)) throw core::FormatError("environment snapshot: unreadable random-generator state");
-  return rng;
-}
-
-}  // namespace
 
 void Env::CheckSnapshot(const EnvSnapshot& s) const {
   const int nq = robot_.model.nq();
@@ -95,14 +81,14 @@ void Env::CheckSnapshot(const EnvSnapshot& s) const {
                                 std::to_string(nq),
                             "the snapshot is from another robot");
   }
-  ParseRng(s.rng);
+  core::RandomStateFromText(s.rng, "environment snapshot");
 }
 
 void Env::Restore(const EnvSnapshot& s) {
   CheckSnapshot(s);
   sim_ = std::make_unique<sim::Simulation>(robot_, options_.sim);
   sim_->SetState(s.robot);
-  rng_ = ParseRng(s.rng);
+  rng_ = core::RandomStateFromText(s.rng, "environment snapshot");
   previous_action_ = s.previous_action;
   label_ = s.label;
   steps_ = s.steps;
