@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
   }
   std::printf("goals: env/raw >= 85%%, 2-thread scaling >= 1.8x\n");
   // What csi-train pays at each checkpoint for an exact --resume: snapshot every environment
-  // and rebuild its Bullet world from the snapshot (the paper's count of H1 environments on
-  // one machine is not fixed; 256 is the train bench's).
+  // and rebuild its Bullet world from the snapshot; 256 environments, as train_bench's default
+  // (the cost grows linearly, so the paper's 4096 pay 16 times this).
   {
     robot::Robot robot = robot::LoadRobot(root + "/data/robots/h1/h1.yaml", {}, false);
     rl::VecEnv vec(robot, nullptr, 1, 256, 2, rl::EnvOptions{}, 1);

@@ -22,8 +22,8 @@ using namespace csi;
 
 int main(int argc, char** argv) {
   core::RetainFreedMemory();  // as every tool does (RunTool)
-  // train_bench [ROOT] [NUM_ENVS]: 256 environments by default (a minute); the paper's 4096
-  // take about four.
+  // train_bench [ROOT] [NUM_ENVS]: 256 environments by default (under a minute); the paper's
+  // 4096 take about two minutes and 3 GB.
   std::string root = argc > 1 ? argv[1] : ".";
   const int num_envs = argc > 2 ? std::atoi(argv[2]) : 256;
   if (num_envs < 1) {
