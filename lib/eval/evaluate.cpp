@@ -90,10 +90,27 @@ void MatchOptions::Register(CLI::App& app) {
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
   app.add_option("-o,--output", output, "metrics .json to write")->required();
   app.add_option("--plots", plots, "PNG prefix for the coverage, confusion and transition plots");
-  app.add_flag("--standardize", standardize, "standardise each feature before matching");
+  app.add_option("--distance", distance,
+                 "standardized (default: each feature over its reference standard deviation) or raw (the paper's "
+                 "squared distance)");
+  app.add_option("--speed_tolerance", motion.relative, "relative tolerance of each skill's root rates");
+  app.add_option("--settle_s", motion.settle_s, "seconds after a start, reset or switch left out of the root rates");
+  app.add_option("--stand_radius", motion.stand_radius, "largest mean drift of a stationary skill, m");
 }
 
+Distance ParseDistance(const std::string& name) {
+  if (name == "standardized") return Distance::kStandardized;
+  if (name == "raw") return Distance::kRaw;
+  throw core::UsageError("--distance '" + name + "' is neither standardized nor raw");
+}
+
+std::string DistanceName(Distance distance) { return distance == Distance::kRaw ? "raw" : "standardized"; }
+
 void MatchOptions::Check() const {
+  ParseDistance(distance);
+  if (!(motion.relative >= 0) || !(motion.settle_s >= 0) || !(motion.stand_radius > 0)) {
+    throw core::UsageError("--speed_tolerance and --settle_s must be >= 0 and --stand_radius > 0");
+  }
   if (output.size() < 5 || output.substr(output.size() - 5) != ".json") throw core::UsageError("output must end in .json");
 }
 
@@ -111,7 +128,7 @@ void ApdOptions::Check() const {
 }
 
 nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats::Artifact& dataset,
-                            const std::string& robot_path, bool standardize) {
+                            const std::string& robot_path, const MatchProtocol& protocol) {
   if (trajectories.meta().value("robot", std::string()) != dataset.meta().value("robot", std::string())) {
     throw core::FormatError("trajectories are of robot '" + trajectories.meta().value("robot", std::string()) +
                                 "', the dataset of '" + dataset.meta().value("robot", std::string()) + "'",
@@ -159,7 +176,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     }
   }
   Matrix queries = Eigen::Map<Matrix>(query.data(), static_cast<Eigen::Index>(owner.size()), 2 * ds);
-  if (standardize) Standardize(references, &queries, &references);
+  if (protocol.distance == Distance::kStandardized) Standardize(references, &queries, &references);
   std::vector<int> nearest = NearestRows(queries, references);
   auto label_of_clip = [&](int c) { return refs.clips()[c].label; };
   // Whole trajectories and halves: the clip with most matches.
@@ -196,7 +213,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   out["trajectories"] = n;
   out["transitions_matched"] = nearest.size();
   out["reference_transitions"] = clip_of.size();
-  out["standardized"] = standardize;
+  out["distance"] = DistanceName(protocol.distance);
   out["coverage"] = {{"counts", counts}, {"fractions", fractions}, {"normalized_entropy", NormalizedEntropy(fractions)}};
   for (auto& row : confusion) {
     double total = 0;
@@ -218,6 +235,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     }
     out["transitions"] = {{"matrix", switches}, {"occurring", occurring}, {"possible", labels * (labels - 1)}};
   }
+  out["motion"] = SkillMotionMetrics(trajectories, robot, refs, protocol.motion);
   return out;
 }
 
@@ -261,9 +279,17 @@ void RunMatch(const MatchOptions& options) {
     std::string name = dataset.meta().value("robot", std::string());
     robot = "data/robots/" + name + "/" + name + ".yaml";
   }
-  nlohmann::json metrics = MatchMetrics(trajectories, dataset, robot, options.standardize);
+  nlohmann::json metrics = MatchMetrics(trajectories, dataset, robot, {ParseDistance(options.distance), options.motion});
   core::LogInfo("coverage entropy ", metrics["coverage"]["normalized_entropy"].get<double>(), ", accuracy ",
-                metrics["accuracy"].get<double>());
+                metrics["accuracy"].get<double>(), " (", options.distance, " distance), fall rate ",
+                metrics["motion"]["fall_rate"].get<double>());
+  for (const auto& skill : metrics["motion"]["skills"]) {
+    const auto &p = skill["policy"], &r = skill["reference"];
+    core::LogInfo(skill["name"].get<std::string>(), ": forward ", p["forward"].get<double>(), " (ref ",
+                  r["forward"].get<double>(), ") m/s, lateral ", p["lateral"].get<double>(), " (",
+                  r["lateral"].get<double>(), "), yaw ", p["yaw_rate"].get<double>(), " (", r["yaw_rate"].get<double>(),
+                  ") rad/s", skill["passed"].get<bool>() ? "" : "  <- off");
+  }
   if (!options.plots.empty()) {
     std::vector<std::string> names = metrics["label_names"];
     WritePng(options.plots + "_coverage.png", BarChart(names, metrics["coverage"]["fractions"], "skill coverage"));

@@ -7,15 +7,30 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eval/skill_motion.h"
 #include "formats/artifact.h"
 
 namespace csi::eval {
 
+// How transitions are compared. Standardised: every feature divided by its standard deviation
+// over the reference transitions, so that each counts alike; raw: the paper's squared distance,
+// where the widest-ranging features (joint velocities, in rad/s) decide and a low-velocity
+// clip such as standing becomes every slow trajectory's neighbour.
+enum class Distance { kStandardized, kRaw };
+Distance ParseDistance(const std::string& name);  // "standardized" or "raw"; UsageError otherwise
+std::string DistanceName(Distance distance);
+
+struct MatchProtocol {
+  Distance distance = Distance::kStandardized;
+  MotionTolerance motion;
+};
+
 struct MatchOptions {
   std::string trajectories, dataset, robot;
-  std::string output;        // metrics .json
-  std::string plots;         // PNG prefix: PREFIX_coverage.png, PREFIX_confusion.png, PREFIX_transitions.png
-  bool standardize = false;  // per-feature standardised distances instead of the paper's raw ones
+  std::string output;         // metrics .json
+  std::string plots;          // PNG prefix: PREFIX_coverage.png, PREFIX_confusion.png, PREFIX_transitions.png
+  std::string distance = "standardized";
+  MotionTolerance motion;
   void Register(CLI::App& app);
   void Check() const;
 };
@@ -29,9 +44,11 @@ struct ApdOptions {
   void Check() const;
 };
 
-// The metrics (everything csi-match writes); tests call it on hand-built artifacts.
+// The metrics (everything csi-match writes: coverage, confusion, accuracy, transitions, the
+// protocol, and each skill's motion against its references); tests call it on hand-built
+// artifacts.
 nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats::Artifact& dataset,
-                            const std::string& robot_path, bool standardize);
+                            const std::string& robot_path, const MatchProtocol& protocol = {});
 // APD of trajectories [N, T, ds]: mean over i != j of ||tau_i - tau_j||, over `samplings` random
 // subsets of `sample_size`; {mean, std, samplings}.
 nlohmann::json ApdMetrics(const formats::Artifact& trajectories, int samplings, int sample_size, uint64_t seed);

@@ -106,7 +106,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
 
-  EnvOptions env_options;
+  EnvOptions env_options = EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   const int batch = std::min(options.batch, options.num_trajectories);
   VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
@@ -114,6 +114,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   const int64_t n_traj = options.num_trajectories;
   int64_t steps = options.steps;
   std::vector<float> states(static_cast<size_t>(n_traj) * steps * ds);
+  std::vector<float> root_pos(static_cast<size_t>(n_traj) * steps * 3);  // the heading-free states lose it
   std::vector<int32_t> commanded(static_cast<size_t>(n_traj) * steps);
   std::vector<bool> terminated(static_cast<size_t>(n_traj) * steps, false);
   std::vector<uint64_t> seeds(n_traj);
@@ -140,6 +141,8 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
       for (int64_t i = 0; i < count; ++i) {
         std::copy(&envs.states()[i * ds], &envs.states()[(i + 1) * ds], &states[((begin + i) * options.steps + t) * ds]);
         commanded[(begin + i) * options.steps + t] = now[i];
+        const Eigen::Vector3d p = envs.env(static_cast<int>(i)).state().world_from_root.translation();
+        for (int k = 0; k < 3; ++k) root_pos[((begin + i) * options.steps + t) * 3 + k] = static_cast<float>(p[k]);
       }
       torch::Tensor obs = checkpoint.observations.Normalize(
           torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone());
@@ -166,16 +169,18 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   }
   progress.Finish();
   if (steps < options.steps) {  // ended early: keep the steps taken (one batch, rows of options.steps)
-    std::vector<float> kept_states;
+    std::vector<float> kept_states, kept_root;
     std::vector<int32_t> kept_labels;
     std::vector<bool> kept_terminated;
     for (int64_t k = 0; k < n_traj; ++k) {
       const size_t row = static_cast<size_t>(k) * options.steps;
       kept_states.insert(kept_states.end(), states.begin() + row * ds, states.begin() + (row + steps) * ds);
+      kept_root.insert(kept_root.end(), root_pos.begin() + row * 3, root_pos.begin() + (row + steps) * 3);
       kept_labels.insert(kept_labels.end(), commanded.begin() + row, commanded.begin() + row + steps);
       kept_terminated.insert(kept_terminated.end(), terminated.begin() + row, terminated.begin() + row + steps);
     }
     states.swap(kept_states);
+    root_pos.swap(kept_root);
     commanded.swap(kept_labels);
     terminated.swap(kept_terminated);
   }
@@ -189,6 +194,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   out.meta()["schedule"] = options.schedule;
   out.meta()["deterministic"] = !options.stochastic;
   out.Set("states", formats::Array::From<float>({n_traj, steps, ds}, states));
+  out.Set("root_pos", formats::Array::From<float>({n_traj, steps, 3}, root_pos));
   out.Set("labels", formats::Array::From<int32_t>({n_traj, steps}, commanded));
   out.Set("terminated", formats::Array::From<bool>({n_traj, steps}, terminated));
   out.Set("seeds", formats::Array::From<uint64_t>({n_traj}, seeds));

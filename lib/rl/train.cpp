@@ -25,6 +25,7 @@
 #include "rl/losses.h"
 #include "rl/ppo.h"
 #include "rl/train_state.h"
+#include "rl/training_eval.h"
 #include "rl/training_health.h"
 
 namespace csi::rl {
@@ -113,6 +114,16 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--w_torque", w_torque, "torque penalty weight");
   app.add_option("--checkpoint_every", checkpoint_every, "iterations between checkpoints");
   app.add_option("--max_episode_steps", max_episode_steps, "episode time limit in steps");
+  app.add_option("--penalty_ramp_start", penalty_ramp_start, "iteration before which the four penalties are off");
+  app.add_option("--penalty_ramp_iterations", penalty_ramp_iterations,
+                 "iterations over which the penalties then rise linearly to their weights (0: at once)");
+  app.add_option("--action_scale", action_scale, "PD target = default pose + action_scale * action");
+  app.add_option("--reference_start_probability", reference_start_probability,
+                 "share of episodes starting from a reference state (else the default pose)");
+  app.add_option("--gain_scale", gain_scale, "multiplies every PD gain of the robot yaml");
+  app.add_option("--eval_trajectories", eval_trajectories,
+                 "rollouts measured at every checkpoint into eval.csv (0: none)");
+  app.add_option("--eval_steps", eval_steps, "steps of each evaluation rollout");
   app.add_option("--device", device, "cpu or cuda");
   app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
 }
@@ -137,7 +148,20 @@ void TrainOptions::Check() const {
   if (!(learning_rate > 0) || !(gamma > 0 && gamma <= 1) || !(lambda >= 0 && lambda <= 1) || !(clip > 0)) {
     throw core::UsageError("learning_rate, gamma, lambda or clip out of range");
   }
+  if (eval_trajectories < 0 || eval_steps < 2) throw core::UsageError("--eval_trajectories must be >= 0, --eval_steps >= 2");
+  if (penalty_ramp_start < 0 || penalty_ramp_iterations < 0) {
+    throw core::UsageError("--penalty_ramp_start and --penalty_ramp_iterations must be >= 0");
+  }
+  if (!(action_scale > 0) || !(gain_scale > 0) || !(reference_start_probability >= 0 && reference_start_probability <= 1)) {
+    throw core::UsageError("--action_scale and --gain_scale must be positive, --reference_start_probability in [0, 1]");
+  }
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
+}
+
+double PenaltyScale(const TrainOptions& options, int iteration) {
+  if (iteration < options.penalty_ramp_start) return 0.0;
+  if (options.penalty_ramp_iterations == 0) return 1.0;
+  return std::min(1.0, double(iteration - options.penalty_ramp_start + 1) / options.penalty_ramp_iterations);
 }
 
 namespace {
@@ -228,13 +252,17 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.max_episode_steps;
+  env_options.action_scale = options.action_scale;
+  env_options.reference_start_probability = options.reference_start_probability;
+  env_options.sim.gain_scale = options.gain_scale;
   VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs / ranks.size(), options.threads, env_options, seed);
   const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
 
   // What policy, value and discriminator are conditioned on: a label (one-hot for CAMP, through
   // the encoder for CSI and its baselines) or, for CALM, a motion latent.
   nlohmann::json sizes = {{"observation_size", no}, {"action_size", na}, {"label_names", refs.label_names()},
-                          {"state_layout", StateLayout(robot)}, {"method", options.method}};
+                          {"state_layout", StateLayout(robot)}, {"method", options.method},
+                          {"env", EnvOptionsToJson(env_options)}};
   if (calm) {
     sizes["latent_size"] = calm_options.latent;
     sizes["window"] = calm_options.window;
@@ -304,11 +332,14 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   if (options.resume) TruncateLog(log_path, resume_from.second);
   log.open(log_path, options.resume ? std::ios::app : std::ios::trunc);
   }
+  TrainingEvaluator evaluator({options.eval_trajectories, options.eval_steps, options.threads, 7}, options.run_dir,
+                              options.dataset, robot_path, refs.label_names());
+  if (ranks.is_root()) evaluator.Start(options.resume, resume_from.second);
   if (ranks.is_root() && !options.resume) {
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
          "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-         "seconds_discriminator,seconds_allreduce";
+         "seconds_discriminator,seconds_allreduce,penalty_scale";
   for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
   log << "\n";
   }
@@ -544,9 +575,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       skill_d[l] = mask.any().item<bool>() ? policy_d.masked_select(mask).mean().item<double>() : 0.0;
     }
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
-    torch::Tensor rewards = options.w_style * style + options.w_joint_velocity * reg.select(2, 0) +
-                            options.w_energy * reg.select(2, 1) + options.w_action_rate * reg.select(2, 2) +
-                            options.w_torque * reg.select(2, 3) + torch::stack(timeout_v);
+    const double penalty = PenaltyScale(options, it);
+    torch::Tensor rewards = options.w_style * style +
+                            penalty * (options.w_joint_velocity * reg.select(2, 0) + options.w_energy * reg.select(2, 1) +
+                                       options.w_action_rate * reg.select(2, 2) + options.w_torque * reg.select(2, 3)) +
+                            torch::stack(timeout_v);
     torch::Tensor values = torch::stack(val_t), dones = torch::stack(done_t);
     torch::Tensor last_values;
     {
@@ -614,7 +647,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                   last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
     std::string line = row;
     line.pop_back();  // the newline: timings and per-skill columns follow
-    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before}) {
+    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before, penalty}) {
       line += "," + std::to_string(t);
     }
     for (double d : skill_d) line += "," + std::to_string(d);
@@ -625,7 +658,13 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         core::LogWarning("iteration ", it + 1, ": ", *w);
       }
     }
-    if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) checkpoint(it + 1);
+    if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) {
+      checkpoint(it + 1);
+      if (evaluator.enabled() && ranks.is_root()) {
+        evaluator.Evaluate(options.run_dir + "/checkpoint_" + std::to_string(it + 1) + ".pt", it + 1, env_steps);
+      }
+      ranks.Barrier();
+    }
     completed = it + 1;
     progress.Update(env_steps - first_env_steps);
   }

@@ -29,6 +29,17 @@ struct TrainOptions {
   double w_style = 1.0, w_joint_velocity = -1e-4, w_energy = -2e-5, w_action_rate = -1e-2, w_torque = -1e-4;
   int checkpoint_every = 50;
   int max_episode_steps = 300;
+  // Ours, not the paper's. The penalty ramp: the four regularisers' weights are multiplied by 0
+  // before iteration penalty_ramp_start and rise linearly to 1 over penalty_ramp_iterations
+  // (0: at once), so that the style reward shapes the motion before the penalties, whose
+  // early cost would otherwise make standing still optimal. Both 0: full weights throughout.
+  int penalty_ramp_start = 0, penalty_ramp_iterations = 0;
+  // The environment: PD target = default pose + action_scale * action; the share of episodes
+  // that start from a reference state; PD gains times gain_scale.
+  double action_scale = 1.0, reference_start_probability = 0.7, gain_scale = 1.0;
+  // Learning curves (rl/training_eval.h): at every checkpoint this many rollouts of eval_steps,
+  // measured into eval.csv; 0: none.
+  int eval_trajectories = 0, eval_steps = 150;
   std::string device = "cpu";     // cpu or cuda (a CUDA build of libtorch)
   // Continue the run in run_dir from its latest checkpoint up to `iterations` in all: networks,
   // Adam states, normalisers and counters from the checkpoint, environments, random streams,
@@ -46,6 +57,9 @@ struct TrainOptions {
  private:
   const CLI::App* app_ = nullptr;  // which options the command line set
 };
+
+// The factor of the penalty weights in iteration `iteration` (0-based) under the ramp.
+double PenaltyScale(const TrainOptions& options, int iteration);
 
 void RunTraining(const TrainOptions& options);
 

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "mocap/mocap_io.h"
+#include "motion/interop.h"
 #include "motion/quadruped_ik.h"
 #include "motion/robot_motion.h"
 #include "motion/spacetime_ik.h"
@@ -39,6 +42,16 @@ motion::RobotMotion CropMotion(const motion::RobotMotion& m, int first, int last
   return out;
 }
 
+// Whether a source is a framework's JSON motion ({"Frames": ...}) rather than mocap: it opens
+// with '{' (motion_imitation's keypoint text and BVH never do).
+bool IsFramesJson(const std::string& path) {
+  std::ifstream in(path);
+  char c = 0;
+  while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
+  }
+  return in && c == '{';
+}
+
 // The source's frame range for an entry at rate `fps`.
 std::pair<int, int> CropRange(const ManifestEntry& e, double fps, int frames) {
   if (e.start_frame >= 0 || e.end_frame >= 0) {
@@ -67,8 +80,16 @@ motion::RobotMotion LoadEntry(const Manifest& manifest, const ManifestEntry& e, 
     auto [first, last] = CropRange(e, m.fps, m.num_frames());
     return motion::ResampleMotion(CropMotion(m, first, last, where), manifest.fps);
   }
+  if (e.map.empty() && IsFramesJson(e.source)) {
+    // A robot motion of AMP_for_hardware or motion_imitation, in the robot yaml's joint order.
+    motion::RobotMotion m = motion::MotionFromFramesJson(robot, motion::ReadFramesJson(e.source), e.source);
+    auto [first, last] = CropRange(e, m.fps, m.num_frames());
+    return motion::ResampleMotion(CropMotion(m, first, last, where), manifest.fps);
+  }
   if (e.map.empty()) {
-    throw core::FormatError(where + ": mocap source '" + e.source + "' needs a 'map'", "name a skeleton map from data/maps/");
+    throw core::FormatError(where + ": mocap source '" + e.source + "' needs a 'map'",
+                            "name a skeleton map from data/maps/ (robot motions in AMP_for_hardware or motion_imitation "
+                            "JSON need none)");
   }
   motion::SkeletonMap map = motion::LoadSkeletonMap(e.map);
   mocap::ImportOptions import = map.import;

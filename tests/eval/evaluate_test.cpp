@@ -1,6 +1,8 @@
 // csi-match and csi-apd on hand-built trajectories with known answers.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "core/error.h"
 #include "eval/evaluate.h"
 #include "rl/env/reference.h"
@@ -23,8 +25,9 @@ formats::Artifact Dataset() {
 }
 
 // Trajectories whose states are reference frames: `plan[i]` lists (clip, commanded label) per half.
+// `edit` may change each state (ds floats) before it is stored.
 formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, const std::vector<std::pair<int, int>>& second,
-                               int steps = 40) {
+                               int steps = 40, const std::function<void(float*)>& edit = nullptr) {
   robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
   rl::ReferenceMotions refs(robot, Dataset());
   const int ds = rl::DiscriminatorStateSize(robot);
@@ -37,6 +40,7 @@ formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, co
       const auto& c = refs.clips()[clip];
       int frame = c.start + (t % (c.length - 1));
       rl::DiscriminatorState(robot, refs.frames()[frame], &states[(i * steps + t) * ds]);
+      if (edit) edit(&states[(i * steps + t) * ds]);
       labels[i * steps + t] = label;
     }
   }
@@ -55,21 +59,21 @@ formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, co
 TEST(Match, ATrajectoryCopiedFromClipKMatchesClipK) {
   // demo_bruce: clips 0..3 with labels 0..3 (walk, march, stand, turn).
   std::vector<std::pair<int, int>> plan = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {1, 1}};
-  nlohmann::json m = MatchMetrics(Trajectories(plan, plan), Dataset(), kRobot, false);
+  nlohmann::json m = MatchMetrics(Trajectories(plan, plan), Dataset(), kRobot, {Distance::kRaw});
   EXPECT_EQ(m["accuracy"], 1.0);
   EXPECT_EQ(m["coverage"]["counts"], nlohmann::json::array({1.0, 2.0, 1.0, 1.0}));
   EXPECT_NEAR(m["coverage"]["normalized_entropy"].get<double>(), 0.9609, 1e-3);  // fractions .2 .4 .2 .2
   EXPECT_FALSE(m.contains("transitions"));
   // Commanded wrongly: the confusion matrix says so.
   std::vector<std::pair<int, int>> wrong = {{0, 1}, {0, 1}};
-  nlohmann::json w = MatchMetrics(Trajectories(wrong, wrong), Dataset(), kRobot, true);
+  nlohmann::json w = MatchMetrics(Trajectories(wrong, wrong), Dataset(), kRobot);
   EXPECT_EQ(w["accuracy"], 0.0);
   EXPECT_EQ(w["confusion"][1][0], 1.0);
 }
 
 TEST(Match, SwitchesGiveTheConstructedTransitionMatrix) {
   std::vector<std::pair<int, int>> first = {{0, 0}, {0, 0}, {1, 1}, {2, 2}}, second = {{1, 1}, {2, 2}, {0, 0}, {3, 3}};
-  nlohmann::json m = MatchMetrics(Trajectories(first, second), Dataset(), kRobot, false);
+  nlohmann::json m = MatchMetrics(Trajectories(first, second), Dataset(), kRobot);
   ASSERT_TRUE(m.contains("transitions"));
   const auto& t = m["transitions"]["matrix"];
   EXPECT_EQ(t[0][1], 0.5);
@@ -84,14 +88,105 @@ TEST(Match, BadInputsAreFormatErrors) {
   std::vector<std::pair<int, int>> plan = {{0, 0}};
   formats::Artifact t = Trajectories(plan, plan);
   t.meta()["robot"] = "h1";
-  EXPECT_THROW(MatchMetrics(t, Dataset(), kRobot, false), core::FormatError);  // dataset of another robot
+  EXPECT_THROW(MatchMetrics(t, Dataset(), kRobot), core::FormatError);  // dataset of another robot
   formats::Artifact narrow("trajectories");
   narrow.meta() = Trajectories(plan, plan).meta();
   narrow.Set("states", formats::Array::From<float>({1, 2, 3}, std::vector<float>(6, 0.f)));
   narrow.Set("labels", formats::Array::From<int32_t>({1, 2}, {0, 0}));
   narrow.Set("terminated", formats::Array::From<bool>({1, 2}, {false, false}));
   narrow.Set("seeds", formats::Array::From<uint64_t>({1}, {1}));
-  EXPECT_THROW(MatchMetrics(narrow, Dataset(), kRobot, false), core::FormatError);  // mismatched state layout
+  EXPECT_THROW(MatchMetrics(narrow, Dataset(), kRobot), core::FormatError);  // mismatched state layout
+}
+
+// The probe's failure, built by hand: a walk whose joints move at a fifth of the clip's speed
+// (a policy that walks, slowly) stays nearest the walk in every feature but the joint
+// velocities, whose raw range outweighs the rest. Raw distance calls it Stand Still; the
+// standardised default calls it Walk.
+TEST(Match, StandardizedDistanceKnowsASlowWalkThatRawDistanceTakesForStanding) {
+  robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
+  const nlohmann::json layout = rl::StateLayout(robot);
+  int qd = 0, size = 0;
+  for (const auto& segment : layout) {
+    if (segment["name"] == "qd") {
+      qd = segment["offset"];
+      size = segment["size"];
+    }
+  }
+  auto slow = [&](float* s) {
+    for (int k = qd; k < qd + size; ++k) s[k] *= 0.2f;
+  };
+  std::vector<std::pair<int, int>> plan = {{0, 0}, {0, 0}, {0, 0}};
+  formats::Artifact walks = Trajectories(plan, plan, 40, slow);
+  nlohmann::json raw = MatchMetrics(walks, Dataset(), kRobot, {Distance::kRaw});
+  nlohmann::json standardized = MatchMetrics(walks, Dataset(), kRobot);
+  const auto names = raw["label_names"].get<std::vector<std::string>>();
+  EXPECT_EQ(names[2], "Stand Still");
+  EXPECT_EQ(raw["confusion"][0][2], 1.0) << "raw distance should take the slow walk for Stand Still";
+  EXPECT_EQ(standardized["confusion"][0][0], 1.0);
+  EXPECT_EQ(standardized["distance"], "standardized");
+  EXPECT_EQ(raw["distance"], "raw");
+}
+
+TEST(SkillMotion, ReferenceCopiesMatchTheirClipsRatesAndReversedOnesFail) {
+  // One trajectory per skill, each a copy of its clip: the policy's rates are the reference's.
+  std::vector<std::pair<int, int>> plan = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  nlohmann::json m = MatchMetrics(Trajectories(plan, plan, 60), Dataset(), kRobot)["motion"];
+  ASSERT_EQ(m["skills"].size(), 4u);
+  const auto& walk = m["skills"][0];
+  EXPECT_GT(walk["reference"]["forward"].get<double>(), 0.2);  // the demo walk goes forward
+  EXPECT_TRUE(walk["passed"].get<bool>()) << walk.dump();
+  EXPECT_TRUE(m["skills"][2]["stationary"].get<bool>()) << m["skills"][2].dump();  // Stand Still
+  EXPECT_TRUE(m["skills"][3]["reference"]["yaw_rate"].get<double>() > 0.1);       // Turn Left turns left
+  EXPECT_EQ(m["fall_rate"], 0.0);
+  // Walking backwards and turning the other way: the wrong direction fails.
+  robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
+  int v = 0, w = 0;
+  for (const auto& segment : rl::StateLayout(robot)) {
+    if (segment["name"] == "v_r") v = segment["offset"];
+    if (segment["name"] == "w_r") w = segment["offset"];
+  }
+  auto reversed = [&](float* s) {
+    s[v] = -s[v];
+    s[w + 2] = -s[w + 2];
+  };
+  nlohmann::json bad = MatchMetrics(Trajectories(plan, plan, 60, reversed), Dataset(), kRobot)["motion"];
+  EXPECT_FALSE(bad["skills"][0]["ok"]["forward"].get<bool>());
+  EXPECT_FALSE(bad["skills"][3]["ok"]["yaw_rate"].get<bool>());
+  EXPECT_FALSE(bad["passed"].get<bool>());
+}
+
+TEST(SkillMotion, FallsAndDriftAreCounted) {
+  std::vector<std::pair<int, int>> plan = {{2, 2}, {2, 2}, {2, 2}, {2, 2}};
+  formats::Artifact t = Trajectories(plan, plan, 50);
+  // One of four falls; of the three upright ones two drift 0.2 m and one 0.5 m.
+  std::vector<bool> terminated(4 * 50, false);
+  terminated[1 * 50 + 30] = true;
+  t.Set("terminated", formats::Array::From<bool>({4, 50}, terminated));
+  std::vector<float> root(4 * 50 * 3, 0.f);
+  for (int t_ = 0; t_ < 50; ++t_) {
+    root[(0 * 50 + t_) * 3] = 0.2f * t_ / 49;      // 0.2 m in x
+    root[(2 * 50 + t_) * 3 + 1] = 0.2f * t_ / 49;  // 0.2 m in y
+    root[(3 * 50 + t_) * 3] = 0.5f * t_ / 49;      // 0.5 m: mean (0.2 + 0.2 + 0.5) / 3 = 0.3
+  }
+  t.Set("root_pos", formats::Array::From<float>({4, 50, 3}, root));
+  MatchProtocol protocol;
+  nlohmann::json m = MatchMetrics(t, Dataset(), kRobot, protocol)["motion"];
+  EXPECT_EQ(m["falls"], 1);
+  EXPECT_EQ(m["fall_rate"], 0.25);
+  const auto& stand = m["skills"][2];
+  EXPECT_EQ(stand["trajectories"], 4);
+  EXPECT_NEAR(stand["drift_m"].get<double>(), 0.3, 1e-5);
+  protocol.motion.stand_radius = 0.29;
+  EXPECT_FALSE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
+  protocol.motion.stand_radius = 0.31;
+  EXPECT_TRUE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
+}
+
+TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {
+  EXPECT_TRUE(WithinTolerance(0.8, 1.0, 0.25, 0.1));
+  EXPECT_FALSE(WithinTolerance(0.7, 1.0, 0.25, 0.1));
+  EXPECT_TRUE(WithinTolerance(0.05, -0.02, 0.25, 0.1));  // near zero: the floor
+  EXPECT_FALSE(WithinTolerance(-0.01, 0.2, 0.25, 0.1));  // the wrong way
 }
 
 TEST(Apd, IdenticalTrajectoriesGiveZeroAndTwoKnownOnesTheirDistance) {

@@ -13,6 +13,44 @@ Env::Env(const robot::Robot& robot, const ReferenceMotions* references, int num_
   Reset();
 }
 
+nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
+  return {{"reference_start_probability", o.reference_start_probability},
+          {"max_episode_steps", o.max_episode_steps},
+          {"min_height_fraction", o.min_height_fraction},
+          {"action_scale", o.action_scale},
+          {"physics_dt", o.sim.physics_dt},
+          {"physics_steps_per_control", o.sim.physics_steps_per_control},
+          {"friction", o.sim.friction},
+          {"self_collision", o.sim.self_collision},
+          {"armature", o.sim.armature},
+          {"gain_scale", o.sim.gain_scale},
+          {"max_joint_speed", o.sim.max_joint_speed}};
+}
+
+EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
+  EnvOptions o;
+  if (!json.is_object()) return o;
+  try {
+    o.reference_start_probability = json.value("reference_start_probability", o.reference_start_probability);
+    o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
+    o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
+    o.action_scale = json.value("action_scale", o.action_scale);
+    o.sim.physics_dt = json.value("physics_dt", o.sim.physics_dt);
+    o.sim.physics_steps_per_control = json.value("physics_steps_per_control", o.sim.physics_steps_per_control);
+    o.sim.friction = json.value("friction", o.sim.friction);
+    o.sim.self_collision = json.value("self_collision", o.sim.self_collision);
+    o.sim.armature = json.value("armature", o.sim.armature);
+    o.sim.gain_scale = json.value("gain_scale", o.sim.gain_scale);
+    o.sim.max_joint_speed = json.value("max_joint_speed", o.sim.max_joint_speed);
+  } catch (const nlohmann::json::exception& e) {
+    throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
+  }
+  if (!(o.action_scale > 0) || !(o.sim.physics_dt > 0) || o.sim.physics_steps_per_control < 1 || !(o.sim.gain_scale >= 0)) {
+    throw core::FormatError("checkpoint 'env' options out of range: " + json.dump(), "the checkpoint's sidecar is damaged");
+  }
+  return o;
+}
+
 KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
   sim::RobotState s = simulation.GetState();
   KinematicState state;

@@ -7,6 +7,8 @@
 #include <random>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "rl/env/reference.h"
 #include "sim/simulation.h"
 
@@ -19,6 +21,11 @@ struct EnvOptions {
   double min_height_fraction = 0.4;          // terminate when the root drops below this x base_height
   double action_scale = 1.0;                 // PD target = default pose + action_scale * action
 };
+
+// The options as a checkpoint header records them ("env"), so that rollouts simulate what the
+// policy was trained in; keys a header lacks keep their defaults (checkpoints before them).
+nlohmann::json EnvOptionsToJson(const EnvOptions& options);
+EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
 
 struct StepResult {
   bool terminated = false;  // fell: no bootstrapping

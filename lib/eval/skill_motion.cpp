@@ -1,0 +1,139 @@
+#include "eval/skill_motion.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace csi::eval {
+namespace {
+
+int SegmentOffset(const nlohmann::json& layout, const std::string& name) {
+  for (const auto& segment : layout) {
+    if (segment.value("name", std::string()) == name) return segment["offset"].get<int>();
+  }
+  throw core::FormatError("the state layout has no '" + name + "' segment", "roll out with this csi version");
+}
+
+nlohmann::json RatesJson(const RootRates& r) {
+  return {{"forward", r.forward}, {"lateral", r.lateral}, {"yaw_rate", r.yaw_rate}, {"samples", r.samples}};
+}
+
+}  // namespace
+
+RootRates MeanRootRates(const std::vector<float>& states, int ds, const nlohmann::json& layout,
+                        const std::vector<uint8_t>& use) {
+  const int v = SegmentOffset(layout, "v_r"), w = SegmentOffset(layout, "w_r");
+  RootRates r;
+  double f = 0, l = 0, y = 0;
+  for (size_t row = 0; row < use.size(); ++row) {
+    if (!use[row]) continue;
+    const float* s = &states[row * ds];
+    f += s[v];
+    l += s[v + 1];
+    y += s[w + 2];
+    ++r.samples;
+  }
+  if (r.samples > 0) {
+    r.forward = f / r.samples;
+    r.lateral = l / r.samples;
+    r.yaw_rate = y / r.samples;
+  }
+  return r;
+}
+
+bool WithinTolerance(double policy, double reference, double relative, double floor) {
+  return std::abs(policy - reference) <= std::max(relative * std::abs(reference), floor);
+}
+
+nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
+                                  const rl::ReferenceMotions& references, const MotionTolerance& tol) {
+  const nlohmann::json layout = rl::StateLayout(robot);
+  const int ds = rl::DiscriminatorStateSize(robot);
+  const int labels = static_cast<int>(references.label_names().size());
+  const auto& shape = trajectories.Get("states").shape;
+  const int64_t n = shape[0], steps = shape[1];
+  const std::vector<float> states = trajectories.Get("states").Values<float>();
+  const auto commanded = trajectories.Get("labels").Values<int32_t>();
+  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  const bool has_root = trajectories.Has("root_pos");
+  const std::vector<float> root = has_root ? trajectories.Get("root_pos").Values<float>() : std::vector<float>();
+  const double fps = trajectories.meta().value("fps", 50.0);
+  const int settle = static_cast<int>(std::lround(tol.settle_s * fps));
+
+  // Reference rates of each skill over every frame of its clips.
+  std::vector<float> ref_states(references.frames().size() * ds);
+  for (size_t f = 0; f < references.frames().size(); ++f) {
+    rl::DiscriminatorState(robot, references.frames()[f], &ref_states[f * ds]);
+  }
+  nlohmann::json skills = nlohmann::json::array();
+  // A policy step counts for its commanded skill once `settle` steps have passed since the
+  // trajectory's start, its last label change or its last reset (after a fall).
+  std::vector<uint8_t> settled(static_cast<size_t>(n * steps), 0);
+  std::vector<uint8_t> fell(n, 0);
+  for (int64_t i = 0; i < n; ++i) {
+    int64_t segment_start = 0;
+    for (int64_t t = 0; t < steps; ++t) {
+      const int64_t k = i * steps + t;
+      if (t > 0 && (commanded[k] != commanded[k - 1] || terminated[k - 1])) segment_start = t;
+      settled[k] = !terminated[k] && t - segment_start >= settle;
+      fell[i] = fell[i] || terminated[k];
+    }
+  }
+  long falls = 0;
+  for (uint8_t f : fell) falls += f;
+  bool all_passed = true;
+  for (int l = 0; l < labels; ++l) {
+    std::vector<uint8_t> ref_use(references.frames().size(), 0);
+    for (const auto& clip : references.clips()) {
+      if (clip.label != l) continue;
+      for (int f = clip.start; f < clip.start + clip.length; ++f) ref_use[f] = 1;
+    }
+    const RootRates reference = MeanRootRates(ref_states, ds, layout, ref_use);
+    std::vector<uint8_t> use(settled.size(), 0);
+    for (size_t k = 0; k < use.size(); ++k) use[k] = settled[k] && commanded[k] == l;
+    const RootRates policy = MeanRootRates(states, ds, layout, use);
+    // Trajectories commanded this skill throughout: their falls and, for a stationary skill,
+    // the largest horizontal distance of the root from where it started.
+    long count = 0, skill_falls = 0, measured = 0;
+    double drift = 0;
+    for (int64_t i = 0; i < n; ++i) {
+      bool constant = true;
+      for (int64_t t = 0; t < steps && constant; ++t) constant = commanded[i * steps + t] == l;
+      if (!constant) continue;
+      ++count;
+      skill_falls += fell[i];
+      if (!has_root || fell[i]) continue;
+      const float* start = &root[i * steps * 3];
+      double largest = 0;
+      for (int64_t t = 0; t < steps; ++t) {
+        const float* p = &root[(i * steps + t) * 3];
+        largest = std::max(largest, std::hypot(double(p[0] - start[0]), double(p[1] - start[1])));
+      }
+      drift += largest;
+      ++measured;
+    }
+    const bool stationary = std::abs(reference.forward) < tol.speed && std::abs(reference.lateral) < tol.speed &&
+                            std::abs(reference.yaw_rate) < tol.yaw_rate;
+    nlohmann::json ok = {
+        {"forward", WithinTolerance(policy.forward, reference.forward, tol.relative, tol.speed)},
+        {"lateral", WithinTolerance(policy.lateral, reference.lateral, tol.relative, tol.speed)},
+        {"yaw_rate", WithinTolerance(policy.yaw_rate, reference.yaw_rate, tol.relative, tol.yaw_rate)},
+    };
+    nlohmann::json drift_json = measured ? nlohmann::json(drift / measured) : nlohmann::json();
+    if (stationary && measured) ok["drift"] = drift / measured <= tol.stand_radius;
+    bool passed = policy.samples > 0;
+    for (const auto& [key, value] : ok.items()) passed = passed && value.get<bool>();
+    all_passed = all_passed && passed;
+    skills.push_back({{"name", references.label_names()[l]}, {"policy", RatesJson(policy)},
+                      {"reference", RatesJson(reference)}, {"stationary", stationary}, {"trajectories", count},
+                      {"fall_rate", count ? double(skill_falls) / count : 0.0}, {"drift_m", drift_json}, {"ok", ok},
+                      {"passed", passed}});
+  }
+  return {{"tolerance",
+           {{"relative", tol.relative}, {"speed_m_s", tol.speed}, {"yaw_rate_rad_s", tol.yaw_rate},
+            {"stand_radius_m", tol.stand_radius}, {"settle_s", tol.settle_s}}},
+          {"trajectories", n}, {"falls", falls}, {"fall_rate", n ? double(falls) / n : 0.0}, {"skills", skills},
+          {"passed", all_passed}};
+}
+
+}  // namespace csi::eval

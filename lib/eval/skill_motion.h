@@ -1,0 +1,44 @@
+// Whether each skill moves as its label says: the mean root velocity in the heading frame
+// (forward, lateral) and yaw rate of the policy under each commanded skill against the same
+// means over that skill's reference clips, the fall rate, and how far stationary skills drift.
+// Motion matching says which clip a trajectory resembles; this says whether it goes where the
+// clip goes, at the clip's speed.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "formats/artifact.h"
+#include "rl/env/reference.h"
+
+namespace csi::eval {
+
+struct MotionTolerance {
+  double relative = 0.25;     // |policy - reference| <= relative |reference| ...
+  double speed = 0.1;         // ... or this many m/s where that is larger (references near zero)
+  double yaw_rate = 0.1;      // the same floor for the yaw rate, rad/s
+  double stand_radius = 0.3;  // stationary skills: mean largest distance from the start, m
+  double settle_s = 0.5;      // steps this soon after a start, a reset or a label change are left out
+};
+
+// One mean of the three root rates over a set of discriminator states.
+struct RootRates {
+  double forward = 0, lateral = 0, yaw_rate = 0;
+  long samples = 0;
+};
+
+// The means of v_r (x, y) and w_r (z) over the rows of `states` (ds floats each) that `use`
+// selects, with the layout's offsets.
+RootRates MeanRootRates(const std::vector<float>& states, int ds, const nlohmann::json& layout,
+                        const std::vector<uint8_t>& use);
+
+// Whether a policy value is within tolerance of its reference: |p - r| <= max(relative |r|,
+// floor). For |r| >= floor that also means the same sign.
+bool WithinTolerance(double policy, double reference, double relative, double floor);
+
+// {tolerance, fall_rate, falls, trajectories, skills: [{name, policy, reference, stationary,
+// trajectories, fall_rate, drift_m (null without root_pos), ok: {forward, lateral, yaw_rate,
+// drift}, passed}], passed}. A trajectory falls when any of its steps terminated.
+nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
+                                  const rl::ReferenceMotions& references, const MotionTolerance& tolerance);
+
+}  // namespace csi::eval

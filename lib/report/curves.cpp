@@ -1,0 +1,199 @@
+#include "report/curves.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+
+namespace csi::report {
+namespace fs = std::filesystem;
+namespace {
+
+std::vector<std::string> SplitCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+};
+
+const cv::Scalar kColors[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148},
+                              {75, 86, 140},  {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};
+
+// One panel: every series against env steps, a shared y range, a legend.
+cv::Mat Panel(const std::string& title, const std::vector<Series>& series, int width = 640, int height = 360) {
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int left = 64, right = 16, top = 30, bottom = 40;
+  cv::putText(img, title, {left, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const Series& s : series) {
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]);
+      y1 = std::max(y1, s.y[i]);
+    }
+  }
+  if (!std::isfinite(x0)) {
+    cv::putText(img, "no data", {left + 10, height / 2}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+    return img;
+  }
+  if (x1 <= x0) x1 = x0 + 1;
+  if (y1 - y0 < 1e-9) {
+    y0 -= 0.5;
+    y1 += 0.5;
+  }
+  const double pad = 0.05 * (y1 - y0);
+  y0 -= pad;
+  y1 += pad;
+  auto px = [&](double x, double y) {
+    return cv::Point(left + static_cast<int>((x - x0) / (x1 - x0) * (width - left - right)),
+                     top + static_cast<int>((y1 - y) / (y1 - y0) * (height - top - bottom)));
+  };
+  cv::rectangle(img, {left, top}, {width - right, height - bottom}, {200, 200, 200});
+  for (int k = 0; k <= 4; ++k) {
+    const double y = y0 + (y1 - y0) * k / 4, x = x0 + (x1 - x0) * k / 4;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", y);
+    cv::putText(img, text, {4, px(x0, y).y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {80, 80, 80}, 1, cv::LINE_AA);
+    std::snprintf(text, sizeof text, "%.2gM", x / 1e6);
+    cv::putText(img, text, {px(x, y0).x - 12, height - bottom + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {80, 80, 80}, 1,
+                cv::LINE_AA);
+  }
+  cv::putText(img, "env steps", {width / 2 - 30, height - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {80, 80, 80}, 1,
+              cv::LINE_AA);
+  for (size_t k = 0; k < series.size(); ++k) {
+    const Series& s = series[k];
+    const cv::Scalar color = kColors[k % 10];
+    for (size_t i = 1; i < s.x.size(); ++i) {
+      if (std::isfinite(s.y[i - 1]) && std::isfinite(s.y[i])) {
+        cv::line(img, px(s.x[i - 1], s.y[i - 1]), px(s.x[i], s.y[i]), color, 2, cv::LINE_AA);
+      }
+    }
+    if (s.x.size() == 1 && std::isfinite(s.y[0])) cv::circle(img, px(s.x[0], s.y[0]), 3, color, cv::FILLED);
+    const cv::Point legend(left + 8 + static_cast<int>(k / 6) * 180, top + 14 + static_cast<int>(k % 6) * 14);
+    cv::line(img, legend + cv::Point(0, -4), legend + cv::Point(14, -4), color, 2);
+    cv::putText(img, s.name.substr(0, 26), legend + cv::Point(18, 0), cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1,
+                cv::LINE_AA);
+  }
+  return img;
+}
+
+// The series of `names` (those the table has) against its env_steps column.
+std::vector<Series> Pick(const CsvTable& table, const std::vector<std::pair<std::string, std::string>>& names) {
+  std::vector<Series> out;
+  auto x = table.values.find("env_steps");
+  if (x == table.values.end()) return out;
+  for (const auto& [column, label] : names) {
+    auto y = table.values.find(column);
+    if (y != table.values.end()) out.push_back({label, x->second, y->second});
+  }
+  return out;
+}
+
+}  // namespace
+
+CsvTable ReadCsvTable(const std::string& path) {
+  std::istringstream in(core::ReadFile(path));
+  CsvTable table;
+  std::string line;
+  if (!std::getline(in, line)) throw core::FormatError(path + " is empty", "a run writes its header at the start");
+  table.columns = SplitCells(line);
+  for (const auto& c : table.columns) table.values[c];
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<std::string> cells = SplitCells(line);
+    if (cells.size() != table.columns.size()) {
+      throw core::FormatError(path + ":" + std::to_string(number) + " has " + std::to_string(cells.size()) +
+                                  " cells, the header " + std::to_string(table.columns.size()),
+                              "the file was cut or edited; delete the broken line");
+    }
+    for (size_t c = 0; c < cells.size(); ++c) {
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (!cells[c].empty()) {
+        char* end = nullptr;
+        v = std::strtod(cells[c].c_str(), &end);
+        if (end == cells[c].c_str() || *end != '\0') {
+          throw core::FormatError(path + ":" + std::to_string(number) + ": '" + cells[c] + "' in column '" +
+                                      table.columns[c] + "' is not a number",
+                                  "the file was cut or edited; delete the broken line");
+        }
+      }
+      table.values[table.columns[c]].push_back(v);
+    }
+  }
+  return table;
+}
+
+void CurvesOptions::Register(CLI::App& app) {
+  app.add_option("run_dir", run_dir, "csi-train run directory (log.csv, eval.csv)")->required();
+  app.add_option("-o,--output", output, "PNG to write")->required();
+}
+
+void CurvesOptions::Check() const {
+  if (output.size() < 5 || output.substr(output.size() - 4) != ".png") throw core::UsageError("output must end in .png");
+  if (!core::FileExists(run_dir + "/log.csv")) {
+    throw core::InputError("'" + run_dir + "' holds no log.csv", "give a csi-train run directory");
+  }
+}
+
+void RunCurves(const CurvesOptions& options) {
+  options.Check();
+  const CsvTable log = ReadCsvTable(options.run_dir + "/log.csv");
+  std::vector<cv::Mat> panels;
+  const bool evaluated = core::FileExists(options.run_dir + "/eval.csv");
+  if (evaluated) {
+    const CsvTable eval = ReadCsvTable(options.run_dir + "/eval.csv");
+    panels.push_back(Panel("evaluation rollouts: accuracy, falls, coverage",
+                           Pick(eval, {{"accuracy", "accuracy"}, {"fall_rate", "fall rate"},
+                                       {"coverage_entropy", "coverage entropy"}, {"motion_passed", "motion passed"}})));
+    std::vector<std::pair<std::string, std::string>> matched;
+    for (const auto& c : eval.columns) {
+      if (c.rfind("matched_", 0) == 0) matched.push_back({c, "skill " + c.substr(8)});
+    }
+    panels.push_back(Panel("per skill: share matched to the commanded skill", Pick(eval, matched)));
+  }
+  panels.push_back(Panel("rewards per step", Pick(log, {{"reward_style", "style"}})));
+  panels.push_back(Panel("penalty terms (unweighted) and penalty scale",
+                         Pick(log, {{"reward_action_rate", "action rate"}, {"reward_joint_velocity", "joint vel change"},
+                                    {"penalty_scale", "penalty scale"}})));
+  std::vector<std::pair<std::string, std::string>> d = {{"d_real", "D real"}, {"d_fake", "D fake"},
+                                                        {"d_mismatched", "D mismatched"}};
+  for (const auto& c : log.columns) {
+    if (c.rfind("d_policy_skill_", 0) == 0) d.push_back({c, "D policy, skill " + c.substr(15)});
+  }
+  panels.push_back(Panel("discriminator outputs", Pick(log, d)));
+  panels.push_back(Panel("episode length (steps)", Pick(log, {{"episode_length", "episode length"}})));
+  if (panels.size() % 2) panels.push_back(cv::Mat(panels[0].rows, panels[0].cols, CV_8UC3, cv::Scalar(255, 255, 255)));
+  std::vector<cv::Mat> rows;
+  for (size_t i = 0; i < panels.size(); i += 2) {
+    cv::Mat row;
+    cv::hconcat(panels[i], panels[i + 1], row);
+    rows.push_back(row);
+  }
+  cv::Mat image;
+  cv::vconcat(rows, image);
+  const std::string tmp = options.output + ".tmp.png";
+  if (!cv::imwrite(tmp, image)) throw core::FailureError("cannot write '" + options.output + "'");
+  fs::rename(tmp, options.output);
+  core::LogInfo(log.rows(), " iterations", evaluated ? " and the evaluation rows" : "", " plotted");
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace csi::report

@@ -1,0 +1,33 @@
+// csi-curves: a run directory's learning curves as one PNG, from log.csv (per iteration: the
+// reward terms, D outputs, episode length, penalty scale) and, when the run evaluated itself
+// (csi-train --eval_trajectories), eval.csv (per checkpoint: accuracy, fall rate, per-skill
+// matched share). Curves are drawn against env steps.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace csi::report {
+
+// A CSV of numbers with a header row: columns by name, in file order. Empty cells are NaN.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::map<std::string, std::vector<double>> values;
+  size_t rows() const { return values.empty() ? 0 : values.begin()->second.size(); }
+};
+// FormatError naming the file and line on a ragged row or a cell that is no number.
+CsvTable ReadCsvTable(const std::string& path);
+
+struct CurvesOptions {
+  std::string run_dir;
+  std::string output;  // .png
+  void Register(CLI::App& app);
+  void Check() const;
+};
+
+void RunCurves(const CurvesOptions& options);
+
+}  // namespace csi::report

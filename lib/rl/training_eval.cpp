@@ -1,0 +1,83 @@
+#include "rl/training_eval.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/log.h"
+#include "eval/evaluate.h"
+#include "rl/rollout.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/torch.h>
+
+namespace csi::rl {
+
+TrainingEvaluator::TrainingEvaluator(const TrainingEvalOptions& options, std::string run_dir, std::string dataset_path,
+                                     std::string robot_path, std::vector<std::string> label_names)
+    : options_(options), run_dir_(std::move(run_dir)), dataset_path_(std::move(dataset_path)),
+      robot_path_(std::move(robot_path)), label_names_(std::move(label_names)) {}
+
+void TrainingEvaluator::Start(bool resume, int iteration) const {
+  if (!enabled()) return;
+  const std::string path = run_dir_ + "/eval.csv";
+  if (resume && core::FileExists(path)) {
+    std::string kept, line;
+    std::istringstream in(core::ReadFile(path));
+    bool header = true;
+    while (std::getline(in, line)) {
+      if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
+      header = false;
+    }
+    core::WriteFileAtomically(path, kept);
+    return;
+  }
+  std::string header = "iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed";
+  for (size_t l = 0; l < label_names_.size(); ++l) {
+    for (const char* column : {"matched", "forward", "lateral", "yaw_rate"}) {
+      header += "," + std::string(column) + "_" + std::to_string(l);
+    }
+  }
+  core::WriteFileAtomically(path, header + "\n");
+}
+
+std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int iteration, long env_steps) const {
+  RolloutOptions rollout;
+  rollout.checkpoint = checkpoint;
+  rollout.dataset = dataset_path_;
+  rollout.robot = robot_path_;
+  rollout.output = "unused.npz";
+  rollout.num_trajectories = options_.trajectories;
+  rollout.steps = options_.steps;
+  rollout.threads = options_.threads;
+  rollout.seed = options_.seed;
+  const core::LogLevel level = core::GetLogLevel();
+  core::SetLogLevel(std::max(level, core::LogLevel::kWarning));  // no progress lines of the inner rollout
+  // Rollout seeds torch's global generator: training's own state of it (saved in the checkpoint
+  // just written) must continue as if no evaluation had run, or a resumed run would differ.
+  at::Generator global = at::detail::getDefaultCPUGenerator();
+  const at::Tensor saved_state = global.get_state();
+  formats::Artifact trajectories = Rollout(rollout);
+  global.set_state(saved_state);
+  nlohmann::json m = eval::MatchMetrics(trajectories, formats::ReadArtifact(dataset_path_, "dataset"), robot_path_);
+  core::SetLogLevel(level);
+  char head[256];
+  std::snprintf(head, sizeof head, "%d,%ld,%.4f,%.4f,%.4f,%d", iteration, env_steps, m["accuracy"].get<double>(),
+                m["motion"]["fall_rate"].get<double>(), m["coverage"]["normalized_entropy"].get<double>(),
+                m["motion"]["passed"].get<bool>() ? 1 : 0);
+  std::string row = head;
+  for (size_t l = 0; l < label_names_.size(); ++l) {
+    const auto& p = m["motion"]["skills"][l]["policy"];
+    char cells[128];
+    std::snprintf(cells, sizeof cells, ",%.3f,%.3f,%.3f,%.3f", m["confusion"][l][l].get<double>(),
+                  p["forward"].get<double>(), p["lateral"].get<double>(), p["yaw_rate"].get<double>());
+    row += cells;
+  }
+  std::ofstream(run_dir_ + "/eval.csv", std::ios::app) << row << "\n" << std::flush;
+  core::LogInfo("iteration ", iteration, ": accuracy ", m["accuracy"].get<double>(), ", fall rate ",
+                m["motion"]["fall_rate"].get<double>());
+  return row;
+}
+
+}  // namespace csi::rl
