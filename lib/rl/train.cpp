@@ -24,6 +24,7 @@
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/ppo.h"
+#include "rl/skill_velocity.h"
 #include "rl/train_state.h"
 #include "rl/training_eval.h"
 #include "rl/training_health.h"
@@ -117,6 +118,12 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--penalty_ramp_start", penalty_ramp_start, "iteration before which the four penalties are off");
   app.add_option("--penalty_ramp_iterations", penalty_ramp_iterations,
                  "iterations over which the penalties then rise linearly to their weights (0: at once)");
+  app.add_option("--w_skill_velocity", w_skill_velocity,
+                 "weight of the skill-velocity warm-start reward (0: off, the paper's objective)");
+  app.add_option("--skill_velocity_fade_start", skill_velocity_fade_start,
+                 "iteration from which the skill-velocity reward fades");
+  app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
+                 "iterations over which it fades to 0 (0: it never fades)");
   app.add_option("--action_scale", action_scale, "PD target = default pose + action_scale * action");
   app.add_option("--reference_start_probability", reference_start_probability,
                  "share of episodes starting from a reference state (else the default pose)");
@@ -149,6 +156,9 @@ void TrainOptions::Check() const {
     throw core::UsageError("learning_rate, gamma, lambda or clip out of range");
   }
   if (eval_trajectories < 0 || eval_steps < 2) throw core::UsageError("--eval_trajectories must be >= 0, --eval_steps >= 2");
+  if (!(w_skill_velocity >= 0) || skill_velocity_fade_start < 0 || skill_velocity_fade_iterations < 0) {
+    throw core::UsageError("--w_skill_velocity and the fade iterations must be >= 0");
+  }
   if (penalty_ramp_start < 0 || penalty_ramp_iterations < 0) {
     throw core::UsageError("--penalty_ramp_start and --penalty_ramp_iterations must be >= 0");
   }
@@ -162,6 +172,14 @@ double PenaltyScale(const TrainOptions& options, int iteration) {
   if (iteration < options.penalty_ramp_start) return 0.0;
   if (options.penalty_ramp_iterations == 0) return 1.0;
   return std::min(1.0, double(iteration - options.penalty_ramp_start + 1) / options.penalty_ramp_iterations);
+}
+
+double SkillVelocityWeight(const TrainOptions& options, int iteration) {
+  if (options.skill_velocity_fade_iterations == 0 || iteration < options.skill_velocity_fade_start) {
+    return options.w_skill_velocity;
+  }
+  const double left = 1.0 - double(iteration - options.skill_velocity_fade_start + 1) / options.skill_velocity_fade_iterations;
+  return options.w_skill_velocity * std::max(0.0, left);
 }
 
 namespace {
@@ -248,6 +266,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());
   torch::Tensor real, real_labels, real_frames;
   ReferenceTransitions(robot, refs, &real, &real_labels, &real_frames);
+  const torch::Tensor skill_rates = SkillRootRates(robot, refs, labels);
   core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference transitions");
 
   EnvOptions env_options;
@@ -339,7 +358,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
          "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-         "seconds_discriminator,seconds_allreduce,penalty_scale";
+         "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity";
   for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
   log << "\n";
   }
@@ -575,8 +594,10 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       skill_d[l] = mask.any().item<bool>() ? policy_d.masked_select(mask).mean().item<double>() : 0.0;
     }
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
-    const double penalty = PenaltyScale(options, it);
-    torch::Tensor rewards = options.w_style * style +
+    const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);
+    torch::Tensor velocity_reward =
+        SkillVelocityReward(robot, transitions, transition_labels, skill_rates).view({options.horizon, n});
+    torch::Tensor rewards = options.w_style * style + w_velocity * velocity_reward +
                             penalty * (options.w_joint_velocity * reg.select(2, 0) + options.w_energy * reg.select(2, 1) +
                                        options.w_action_rate * reg.select(2, 2) + options.w_torque * reg.select(2, 3)) +
                             torch::stack(timeout_v);
@@ -647,7 +668,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                   last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
     std::string line = row;
     line.pop_back();  // the newline: timings and per-skill columns follow
-    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before, penalty}) {
+    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before, penalty,
+                     velocity_reward.mean().item<double>(), w_velocity}) {
       line += "," + std::to_string(t);
     }
     for (double d : skill_d) line += "," + std::to_string(d);

@@ -34,6 +34,14 @@ struct TrainOptions {
   // (0: at once), so that the style reward shapes the motion before the penalties, whose
   // early cost would otherwise make standing still optimal. Both 0: full weights throughout.
   int penalty_ramp_start = 0, penalty_ramp_iterations = 0;
+  // Ours, not the paper's, and off by default: the skill-velocity reward, a warm start.
+  // w_skill_velocity * (exp(-|v_xy - v_c|^2 / 0.25) + exp(-(w_z - w_c)^2 / 0.25)) / 2 with v_r,
+  // w_r of s_t+1 in the heading frame and v_c, w_c the means over the commanded skill's
+  // reference clips: it tells the policy how fast each skill goes, which the discriminator
+  // teaches only slowly. Full until skill_velocity_fade_start, then down linearly to 0 over
+  // skill_velocity_fade_iterations (0 there: it never fades).
+  double w_skill_velocity = 0.0;
+  int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
   // The environment: PD target = default pose + action_scale * action; the share of episodes
   // that start from a reference state; PD gains times gain_scale.
   double action_scale = 1.0, reference_start_probability = 0.7, gain_scale = 1.0;
@@ -60,6 +68,8 @@ struct TrainOptions {
 
 // The factor of the penalty weights in iteration `iteration` (0-based) under the ramp.
 double PenaltyScale(const TrainOptions& options, int iteration);
+// The weight of the skill-velocity reward in iteration `iteration` (0-based).
+double SkillVelocityWeight(const TrainOptions& options, int iteration);
 
 void RunTraining(const TrainOptions& options);
 

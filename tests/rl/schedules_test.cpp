@@ -1,0 +1,91 @@
+// csi-train's additions to the paper's objective: the penalty ramp, the skill-velocity reward
+// and its fade, and the environment options a checkpoint records for rollouts.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "rl/env/env.h"
+#include "rl/skill_velocity.h"
+#include "rl/train.h"
+#include "skills/label.h"
+#include "test_util.h"
+
+namespace csi::rl {
+namespace {
+
+TEST(PenaltyRamp, OffBeforeTheStartThenLinearToFull) {
+  TrainOptions o;
+  EXPECT_EQ(PenaltyScale(o, 0), 1.0);  // no ramp: the paper's weights throughout
+  o.penalty_ramp_start = 10;
+  EXPECT_EQ(PenaltyScale(o, 9), 0.0);
+  EXPECT_EQ(PenaltyScale(o, 10), 1.0);  // a step when the ramp has no length
+  o.penalty_ramp_iterations = 4;
+  EXPECT_EQ(PenaltyScale(o, 9), 0.0);
+  EXPECT_DOUBLE_EQ(PenaltyScale(o, 10), 0.25);
+  EXPECT_DOUBLE_EQ(PenaltyScale(o, 11), 0.5);
+  EXPECT_DOUBLE_EQ(PenaltyScale(o, 13), 1.0);
+  EXPECT_DOUBLE_EQ(PenaltyScale(o, 1000), 1.0);
+}
+
+TEST(SkillVelocity, WeightHoldsThenFadesToZero) {
+  TrainOptions o;
+  EXPECT_EQ(SkillVelocityWeight(o, 5), 0.0);  // off by default
+  o.w_skill_velocity = 0.5;
+  EXPECT_EQ(SkillVelocityWeight(o, 100000), 0.5);  // no fade: forever
+  o.skill_velocity_fade_start = 100;
+  o.skill_velocity_fade_iterations = 10;
+  EXPECT_EQ(SkillVelocityWeight(o, 99), 0.5);
+  EXPECT_DOUBLE_EQ(SkillVelocityWeight(o, 100), 0.45);
+  EXPECT_NEAR(SkillVelocityWeight(o, 104), 0.25, 1e-12);
+  EXPECT_EQ(SkillVelocityWeight(o, 109), 0.0);
+  EXPECT_EQ(SkillVelocityWeight(o, 500), 0.0);
+}
+
+TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
+  skills::Options label;
+  label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
+  label.output = "unused.npz";
+  formats::Artifact dataset = skills::BuildDataset(label);
+  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
+  ReferenceMotions refs(robot, dataset);
+  const int64_t labels = static_cast<int64_t>(refs.label_names().size());
+  torch::Tensor rates = SkillRootRates(robot, refs, labels);
+  ASSERT_EQ(rates.size(0), labels);
+  ASSERT_EQ(refs.label_names()[0], "Walk Forward");
+  ASSERT_EQ(refs.label_names()[2], "Stand Still");
+  ASSERT_EQ(refs.label_names()[3], "Turn Left in Place");
+  EXPECT_GT(rates[0][0].item<double>(), 0.2);            // the walk goes forward
+  EXPECT_LT(std::abs(rates[2][0].item<double>()), 0.1);  // standing does not
+  EXPECT_GT(rates[3][2].item<double>(), 0.2);            // the left turn turns left
+  // A transition moving exactly at the walk's rates earns 1; 0.5 m/s slower, (e^-1 + 1) / 2.
+  const int64_t ds = DiscriminatorStateSize(robot);
+  torch::Tensor t = torch::zeros({2, 2 * ds});
+  for (int64_t row = 0; row < 2; ++row) {
+    t[row][ds + 7] = rates[0][0] - (row == 1 ? 0.5 : 0.0);
+    t[row][ds + 8] = rates[0][1];
+    t[row][ds + 12] = rates[0][2];
+  }
+  torch::Tensor r = SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates);
+  EXPECT_NEAR(r[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(r[1].item<double>(), 0.5 * (std::exp(-1.0) + 1.0), 1e-5);
+  // The same motion commanded as Stand Still earns less.
+  EXPECT_LT(SkillVelocityReward(robot, t, torch::tensor({2, 2}), rates)[0].item<double>(), 0.9);
+}
+
+TEST(EnvOptionsJson, RoundTripsAndOldHeadersKeepTheDefaults) {
+  EnvOptions o;
+  o.action_scale = 0.5;
+  o.reference_start_probability = 0.9;
+  o.sim.gain_scale = 0.75;
+  o.max_episode_steps = 500;
+  EnvOptions back = EnvOptionsFromJson(EnvOptionsToJson(o));
+  EXPECT_EQ(back.action_scale, 0.5);
+  EXPECT_EQ(back.reference_start_probability, 0.9);
+  EXPECT_EQ(back.sim.gain_scale, 0.75);
+  EXPECT_EQ(back.max_episode_steps, 500);
+  EXPECT_EQ(EnvOptionsFromJson(nlohmann::json()).action_scale, EnvOptions().action_scale);  // no "env" key
+  EXPECT_THROW(EnvOptionsFromJson({{"action_scale", "big"}}), core::FormatError);
+  EXPECT_THROW(EnvOptionsFromJson({{"action_scale", -1}}), core::FormatError);
+}
+
+}  // namespace
+}  // namespace csi::rl
