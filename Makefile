@@ -52,3 +52,4 @@ include pipelines/task.mk
 include pipelines/demo.mk
 include pipelines/experiments.mk
 include pipelines/comparisons.mk
+include pipelines/locomotion.mk

@@ -12,6 +12,8 @@
 #include "core/error.h"
 #include "core/log.h"
 
+#include <nlohmann/json.hpp>
+
 namespace csi::report {
 namespace fs = std::filesystem;
 namespace {
@@ -105,6 +107,35 @@ std::vector<Series> Pick(const CsvTable& table, const std::vector<std::pair<std:
   return out;
 }
 
+// The skill names of a run (any checkpoint sidecar has them); empty when none is there yet.
+std::vector<std::string> SkillNames(const std::string& run_dir) {
+  for (const auto& entry : fs::directory_iterator(run_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("checkpoint_", 0) != 0 || entry.path().extension() != ".json") continue;
+    try {
+      return nlohmann::json::parse(core::ReadFile(entry.path().string())).at("label_names").get<std::vector<std::string>>();
+    } catch (const std::exception&) {
+      continue;  // a damaged sidecar: try the next, else plot indices
+    }
+  }
+  return {};
+}
+
+// The run's reward weights (config.json), csi-train's defaults where it has none.
+std::map<std::string, double> RewardWeights(const std::string& run_dir) {
+  std::map<std::string, double> w = {{"w_style", 1.0}, {"w_joint_velocity", -1e-4}, {"w_energy", -2e-5},
+                                     {"w_action_rate", -1e-2}, {"w_torque", -1e-4}};
+  const std::string path = run_dir + "/config.json";
+  if (!core::FileExists(path)) return w;
+  try {
+    const nlohmann::json options = nlohmann::json::parse(core::ReadFile(path)).at("options");
+    for (auto& [key, value] : w) value = options.value(key, value);
+  } catch (const std::exception&) {
+    core::LogWarning(path, " is unreadable; plotting csi-train's default reward weights");
+  }
+  return w;
+}
+
 }  // namespace
 
 CsvTable ReadCsvTable(const std::string& path) {
@@ -155,7 +186,38 @@ void CurvesOptions::Check() const {
 
 void RunCurves(const CurvesOptions& options) {
   options.Check();
-  const CsvTable log = ReadCsvTable(options.run_dir + "/log.csv");
+  CsvTable log = ReadCsvTable(options.run_dir + "/log.csv");
+  const std::vector<std::string> skills = SkillNames(options.run_dir);
+  auto skill = [&](const std::string& index) {
+    const size_t i = std::strtoul(index.c_str(), nullptr, 10);
+    return i < skills.size() ? skills[i] : "skill " + index;
+  };
+  // What each term adds to the per-step reward: its weight, times the ramp for the penalties.
+  const std::map<std::string, double> weights = RewardWeights(options.run_dir);
+  std::vector<std::pair<std::string, std::string>> contributions = {{"weighted_style", "style"}};
+  if (log.values.count("reward_style")) {
+    const size_t rows = log.rows();
+    auto column = [&](const std::string& c, double fallback) {
+      auto it = log.values.find(c);
+      return it != log.values.end() ? it->second : std::vector<double>(rows, fallback);
+    };
+    const std::vector<double> scale = column("penalty_scale", 1.0);
+    log.values["weighted_style"] = column("reward_style", 0.0);
+    for (double& v : log.values["weighted_style"]) v *= weights.at("w_style");
+    for (const char* term : {"joint_velocity", "energy", "action_rate", "torque"}) {
+      const std::vector<double> raw = column(std::string("reward_") + term, 0.0);
+      std::vector<double>& out = log.values[std::string("weighted_") + term];
+      out.resize(rows);
+      for (size_t r = 0; r < rows; ++r) out[r] = weights.at(std::string("w_") + term) * scale[r] * raw[r];
+      contributions.push_back({std::string("weighted_") + term, term});
+    }
+    if (log.values.count("reward_skill_velocity") && log.values.count("w_skill_velocity")) {
+      std::vector<double>& out = log.values["weighted_skill_velocity"];
+      out.resize(rows);
+      for (size_t r = 0; r < rows; ++r) out[r] = log.values["reward_skill_velocity"][r] * log.values["w_skill_velocity"][r];
+      contributions.push_back({"weighted_skill_velocity", "skill velocity"});
+    }
+  }
   std::vector<cv::Mat> panels;
   const bool evaluated = core::FileExists(options.run_dir + "/eval.csv");
   if (evaluated) {
@@ -165,18 +227,17 @@ void RunCurves(const CurvesOptions& options) {
                                        {"coverage_entropy", "coverage entropy"}, {"motion_passed", "motion passed"}})));
     std::vector<std::pair<std::string, std::string>> matched;
     for (const auto& c : eval.columns) {
-      if (c.rfind("matched_", 0) == 0) matched.push_back({c, "skill " + c.substr(8)});
+      if (c.rfind("matched_", 0) == 0) matched.push_back({c, skill(c.substr(8))});
     }
     panels.push_back(Panel("per skill: share matched to the commanded skill", Pick(eval, matched)));
   }
-  panels.push_back(Panel("rewards per step", Pick(log, {{"reward_style", "style"}})));
-  panels.push_back(Panel("penalty terms (unweighted) and penalty scale",
-                         Pick(log, {{"reward_action_rate", "action rate"}, {"reward_joint_velocity", "joint vel change"},
-                                    {"penalty_scale", "penalty scale"}})));
+  panels.push_back(Panel("reward per step, by term (weighted, ramp applied)", Pick(log, contributions)));
+  panels.push_back(Panel("penalty ramp and skill-velocity weight",
+                         Pick(log, {{"penalty_scale", "penalty scale"}, {"w_skill_velocity", "skill-velocity weight"}})));
   std::vector<std::pair<std::string, std::string>> d = {{"d_real", "D real"}, {"d_fake", "D fake"},
                                                         {"d_mismatched", "D mismatched"}};
   for (const auto& c : log.columns) {
-    if (c.rfind("d_policy_skill_", 0) == 0) d.push_back({c, "D policy, skill " + c.substr(15)});
+    if (c.rfind("d_policy_skill_", 0) == 0) d.push_back({c, "D policy: " + skill(c.substr(15))});
   }
   panels.push_back(Panel("discriminator outputs", Pick(log, d)));
   panels.push_back(Panel("episode length (steps)", Pick(log, {{"episode_length", "episode length"}})));

@@ -19,7 +19,7 @@ void RolloutOptions::Register(CLI::App& app) {
   app.add_option("-o,--output", output, "trajectories .npz to write")->required();
   app.add_option("--num_trajectories", num_trajectories, "trajectories");
   app.add_option("--steps", steps, "steps per trajectory (50 Hz)");
-  app.add_option("--schedule", schedule, "random, switch or list");
+  app.add_option("--schedule", schedule, "random, switch, list or each (trajectory k: skill k mod the skill count)");
   app.add_option("--labels", labels, "label indices for --schedule list");
   app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
   app.add_option("--batch", batch, "environments stepped together");
@@ -31,8 +31,8 @@ void RolloutOptions::Check() const {
   if (num_trajectories < 1 || steps < 2 || batch < 1 || threads < 1) {
     throw core::UsageError("num_trajectories, steps (>= 2), batch and threads must be positive");
   }
-  if (schedule != "random" && schedule != "switch" && schedule != "list") {
-    throw core::UsageError("--schedule '" + schedule + "' is not random, switch or list");
+  if (schedule != "random" && schedule != "switch" && schedule != "list" && schedule != "each") {
+    throw core::UsageError("--schedule '" + schedule + "' is not random, switch, list or each");
   }
   if (schedule == "list" && labels.empty()) throw core::UsageError("--schedule list needs --labels");
   if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") throw core::UsageError("output must end in .npz");
@@ -75,6 +75,8 @@ formats::Artifact Rollout(const RolloutOptions& options) {
           first[k] = second[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
         } else if (options.schedule == "switch") {
           std::tie(first[k], second[k]) = pairs[k % pairs.size()];
+        } else if (options.schedule == "each") {
+          first[k] = second[k] = static_cast<int>(k % labels);
         } else {
           first[k] = second[k] = options.labels[k % options.labels.size()];
         }

@@ -19,7 +19,7 @@ struct RolloutOptions {
   int num_trajectories = 2000;
   int steps = 200;
   // random: one uniform label per trajectory; switch: label c1 for the first half, c2 after, all
-  // ordered pairs evenly; list: --labels in turn.
+  // ordered pairs evenly; list: --labels in turn; each: every skill in turn (trajectory k: k mod L).
   std::string schedule = "random";
   std::vector<int> labels;
   bool stochastic = false;       // sample actions instead of the mean

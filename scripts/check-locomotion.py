@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""The locomotion learning check's verdict from csi-match's JSON of a random-label rollout.
+
+  check-locomotion.py coverage.json -o summary.json [--enforce]
+
+Criteria (the issue "Locomotion learns"): commanded-skill accuracy >= 0.95; every skill >= 0.85
+on its own row of the confusion; fewer than 5 % of trajectories fall; every skill's forward and
+lateral root velocity and yaw rate within csi-match's tolerance of its references, and a
+stationary skill's drift within its radius. Prints one line per criterion and per skill;
+writes the summary; with --enforce exits 1 when a criterion fails (0 otherwise), 2 on bad input.
+"""
+import argparse
+import json
+import os
+import sys
+
+ACCURACY, ROW, FALLS = 0.95, 0.85, 0.05
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("coverage")
+    parser.add_argument("-o", "--output", required=True)
+    parser.add_argument("--enforce", action="store_true")
+    args = parser.parse_args()
+    try:
+        with open(args.coverage) as f:
+            m = json.load(f)
+        names, confusion, motion = m["label_names"], m["confusion"], m["motion"]
+    except (OSError, ValueError, KeyError) as e:
+        print(f"check-locomotion: error: cannot read csi-match metrics from '{args.coverage}': {e}", file=sys.stderr)
+        print("hint: give the coverage.json that csi-match wrote for a random-label rollout", file=sys.stderr)
+        return 2
+    skills = []
+    for i, name in enumerate(names):
+        s = motion["skills"][i]
+        skills.append({"name": name, "matched": confusion[i][i], "row_passed": confusion[i][i] >= ROW,
+                       "policy": s["policy"], "reference": s["reference"], "motion_ok": s["ok"],
+                       "motion_passed": s["passed"], "drift_m": s["drift_m"], "fall_rate": s["fall_rate"]})
+    criteria = {
+        "accuracy": {"value": m["accuracy"], "threshold": ACCURACY, "passed": m["accuracy"] >= ACCURACY},
+        "every_row": {"value": min(s["matched"] for s in skills), "threshold": ROW,
+                      "passed": all(s["row_passed"] for s in skills)},
+        "fall_rate": {"value": motion["fall_rate"], "threshold": FALLS, "passed": motion["fall_rate"] < FALLS},
+        "motion": {"passed": motion["passed"]},
+    }
+    passed = all(c["passed"] for c in criteria.values())
+    summary = {"coverage": os.path.abspath(args.coverage), "distance": m.get("distance", "?"), "passed": passed,
+               "criteria": criteria, "skills": skills, "tolerance": motion["tolerance"]}
+    tmp = args.output + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(summary, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, args.output)
+    print(f"accuracy {m['accuracy']:.3f} (>= {ACCURACY}), fall rate {motion['fall_rate']:.3f} (< {FALLS}), "
+          f"{m.get('distance', '?')} distance")
+    for s in skills:
+        p, r = s["policy"], s["reference"]
+        drift = "" if s["drift_m"] is None else f", drift {s['drift_m']:.2f} m"
+        print(f"  {s['name']:<16} matched {s['matched']:.2f}  forward {p['forward']:+.2f} ({r['forward']:+.2f})  "
+              f"lateral {p['lateral']:+.2f} ({r['lateral']:+.2f})  yaw {p['yaw_rate']:+.2f} ({r['yaw_rate']:+.2f})"
+              f"{drift}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")
+    print("learning check " + ("passed" if passed else "FAILED"))
+    return 1 if args.enforce and not passed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
