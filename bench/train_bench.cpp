@@ -1,4 +1,4 @@
-// Training throughput for H1 with the paper's settings on this machine: env steps/s end to end
+// Training throughput for one robot (H1, BRUCE or AlienGo) with the paper's settings on this machine: env steps/s end to end
 // and the breakdown (environments, inference, PPO update, discriminator update) from log.csv;
 // and the PPO update's FLOP rate against a plain GEMM of the same width. Goals: >= 3k env
 // steps/s; update >= 60 % of the GEMM rate.
@@ -22,12 +22,18 @@ using namespace csi;
 
 int main(int argc, char** argv) {
   core::RetainFreedMemory();  // as every tool does (RunTool)
-  // train_bench [ROOT] [NUM_ENVS]: 256 environments by default (under a minute); the paper's
-  // 4096 take about two minutes and 3 GB.
+  // train_bench [ROOT] [NUM_ENVS] [ROBOT]: 256 environments by default (under a minute); the
+  // paper's 4096 take about two minutes and 3 GB. ROBOT: h1 (default, the demo clips), bruce
+  // (the demo clips) or aliengo (the six gaits of check_aliengo, from ../shared/data).
   std::string root = argc > 1 ? argv[1] : ".";
   const int num_envs = argc > 2 ? std::atoi(argv[2]) : 256;
+  const std::string robot_name = argc > 3 ? argv[3] : "h1";
   if (num_envs < 1) {
     std::fprintf(stderr, "train_bench: NUM_ENVS '%s' is not a positive count\n", argv[2]);
+    return 2;
+  }
+  if (robot_name != "h1" && robot_name != "bruce" && robot_name != "aliengo") {
+    std::fprintf(stderr, "train_bench: ROBOT '%s' is not h1, bruce or aliengo\n", robot_name.c_str());
     return 2;
   }
   std::filesystem::current_path(root);
@@ -35,8 +41,16 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   skills::Options label;
-  label.manifest = "data/skills/demo_h1.yaml";
-  label.output = dir + "/demo_h1.npz";
+  label.manifest = "data/skills/demo_" + robot_name + ".yaml";
+  if (robot_name == "aliengo") {
+    label.manifest = "data/skills/check_aliengo.yaml";
+    label.data_dir = std::filesystem::absolute("../shared/data").string();
+    if (!std::filesystem::is_directory(label.data_dir + "/reference/amp_for_hardware_aliengo")) {
+      std::printf("train_bench: skipped aliengo: ../shared/data/reference/amp_for_hardware_aliengo is absent\n");
+      return 0;
+    }
+  }
+  label.output = dir + "/dataset.npz";
   formats::Artifact dataset = skills::BuildDataset(label);
   formats::WriteArtifact(label.output, dataset);
 
@@ -69,14 +83,14 @@ int main(int argc, char** argv) {
   const int measured = rows - 1;
   const double steps = double(options.num_envs) * options.horizon * measured;
   const double total = t_env + t_inf + t_ppo + t_disc;
-  std::printf("H1, %d envs x %d steps, %d threads, %d measured iterations\n", options.num_envs, options.horizon,
-              options.threads, measured);
+  std::printf("%s, %d envs x %d steps, %d threads, %d measured iterations\n", robot_name.c_str(), options.num_envs,
+              options.horizon, options.threads, measured);
   std::printf("env steps/s %.0f (goal >= 3000)\n", steps / total);
   std::printf("breakdown: environments %.0f %%, inference %.0f %%, PPO update %.0f %%, discriminator %.0f %%\n",
               100 * t_env / total, 100 * t_inf / total, 100 * t_ppo / total, 100 * t_disc / total);
 
   // PPO FLOPs: forward + backward ~ 6 flops per weight per sample, policy and value MLPs.
-  robot::Robot robot = robot::LoadRobot("data/robots/h1/h1.yaml", {}, false);
+  robot::Robot robot = robot::LoadRobot("data/robots/" + robot_name + "/" + robot_name + ".yaml", {}, false);
   const double in = rl::ObservationSize(robot) + 8, na = robot.model.nq();
   const double weights = 2 * (in * 512 + 512 * 256) + 256 * na + 256;
   const double samples = double(options.num_envs) * options.horizon * options.epochs;

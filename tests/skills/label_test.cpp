@@ -145,6 +145,35 @@ TEST_F(ManifestErrors, MotionOfAnotherRobotIsRejected) {
   EXPECT_NEAR(backwards[19 * 3], original[10 * 3], 1e-9);
 }
 
+// A manifest source in motion_imitation's JSON layout (root pos, root quat x y z w, 12 joints a
+// frame) needs no map: it is the robot's motion already, resampled to the manifest's rate.
+TEST(Label, FrameworkJsonMotionsAreSourcesWithoutAMap) {
+  csi::testing::TempDir dir;
+  std::string frames;
+  for (int f = 0; f < 31; ++f) {  // 1 s at 30 fps, walking forward at 0.6 m/s
+    frames += std::string(f ? "," : "") + "[" + std::to_string(0.02 * f) + ", 0, 0.39, 0, 0, 0, 1";
+    for (int j = 0; j < 12; ++j) frames += j % 3 == 1 ? ", 0.8" : j % 3 == 2 ? ", -1.5" : ", 0";
+    frames += "]";
+  }
+  core::WriteFileAtomically(dir.path() + "/walk.txt",
+                            "{\"LoopMode\": \"Wrap\", \"FrameDuration\": " + std::to_string(1.0 / 30) +
+                                ", \"Frames\": [" + frames + "]}");
+  core::WriteFileAtomically(dir.path() + "/m.yaml", "robot: " + Repo("data/robots/aliengo/aliengo.yaml") +
+                                                        "\nfps: 50\nclips:\n  - {name: walk, source: walk.txt, "
+                                                        "loop: true, label: Walk, captions: [walk]}\n");
+  formats::Artifact d = Build(dir.path() + "/m.yaml");
+  EXPECT_TRUE(formats::ValidateArtifact(d).empty());
+  ASSERT_NEAR(d.Get("clip_length").Values<int64_t>()[0], 50, 1);  // 1 s at 50 fps
+  auto v = d.Get("root_lin_vel").Values<double>();
+  EXPECT_NEAR(v[25 * 3], 0.6, 1e-4);  // FrameDuration is written to 6 digits
+  // Without a map, a BVH is still refused with the hint.
+  core::WriteFileAtomically(dir.path() + "/bad.yaml", "robot: " + Repo("data/robots/aliengo/aliengo.yaml") +
+                                                          "\nfps: 50\nclips:\n  - {name: w, source: " +
+                                                          Repo("data/mocap/demo/walk.bvh") +
+                                                          ", label: W, captions: [w]}\n");
+  EXPECT_THROW(Build(dir.path() + "/bad.yaml"), core::FormatError);
+}
+
 // Every shipped manifest parses, names existing maps and robots, and its maps are for its robot.
 TEST(Manifests, ShippedManifestsAreConsistent) {
   int manifests = 0;
@@ -155,12 +184,16 @@ TEST(Manifests, ShippedManifestsAreConsistent) {
     robot::RobotConfig robot = robot::LoadRobotConfig(m.robot);
     EXPECT_FALSE(m.clips.empty()) << file.path();
     for (const ManifestEntry& e : m.clips) {
-      ASSERT_FALSE(e.map.empty()) << file.path() << " " << e.name;
+      if (e.map.empty()) {  // a robot motion (framework JSON) needs none
+        EXPECT_EQ(std::filesystem::path(e.source).extension(), ".txt") << file.path() << " " << e.name;
+        EXPECT_FALSE(e.captions.empty()) << file.path() << " " << e.name << " has no caption";
+        continue;
+      }
       EXPECT_EQ(motion::LoadSkeletonMap(e.map).robot, robot.name) << file.path() << " " << e.name;
       EXPECT_FALSE(e.captions.empty()) << file.path() << " " << e.name << " has no caption";
     }
   }
-  EXPECT_EQ(manifests, 8);  // demo_h1, demo_bruce, check_h1 and the paper's five
+  EXPECT_EQ(manifests, 9);  // demo_h1, demo_bruce, check_h1, check_aliengo and the paper's five
   Manifest scalability = LoadManifest(Repo("data/skills/scalability_h1.yaml"), "/data");
   int mirrored = 0;
   for (const auto& e : scalability.clips) mirrored += !e.mirror_label.empty();
