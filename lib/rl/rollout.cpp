@@ -104,6 +104,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   // CALM has no label input: a skill is commanded by encoding a random reference window of a
   // clip of that skill, held until the schedule commands another skill.
   const bool calm = header.value("method", std::string()) == "calm";
+  const bool blind = header.value("blind_policy", false);  // the control of csi-train --blind_policy
   std::unique_ptr<ReferenceWindows> windows;
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
@@ -160,6 +161,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
       } else {
         cond = torch::one_hot(torch::tensor(now, torch::kLong), labels).to(torch::kFloat);
       }
+      if (blind) cond = torch::zeros_like(cond);
       torch::Tensor action = checkpoint.model->Mean(obs, cond);
       if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
       action = action.contiguous();

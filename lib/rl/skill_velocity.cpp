@@ -46,9 +46,13 @@ torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor
   torch::Tensor target = rates.index_select(0, labels.to(torch::kLong));
   torch::Tensor v = next.slice(1, columns[0], columns[0] + 2);
   torch::Tensor w = next.select(1, columns[2]);
-  torch::Tensor velocity_error = (v - target.slice(1, 0, 2)).pow(2).sum(-1);
-  torch::Tensor yaw_error = (w - target.select(1, 2)).pow(2);
-  return 0.5 * (torch::exp(-velocity_error / 0.25) + torch::exp(-yaw_error / 0.25));
+  torch::Tensor target_v = target.slice(1, 0, 2), target_w = target.select(1, 2);
+  torch::Tensor velocity_error = (v - target_v).pow(2).sum(-1);
+  torch::Tensor yaw_error = (w - target_w).pow(2);
+  // The kernel widens with the target: with legged_gym's fixed 0.25 a 3 m/s canter earns
+  // exp(-36) standing still and nothing guides the policy towards it.
+  torch::Tensor velocity_width = 0.25 * (1 + target_v.pow(2).sum(-1)), yaw_width = 0.25 * (1 + target_w.pow(2));
+  return 0.5 * (torch::exp(-velocity_error / velocity_width) + torch::exp(-yaw_error / yaw_width));
 }
 
 }  // namespace csi::rl

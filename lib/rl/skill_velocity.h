@@ -14,8 +14,8 @@ namespace csi::rl {
 // in the heading frame as s has them: [labels, 3].
 torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& refs, int64_t labels);
 
-// (exp(-|v_xy - v_c|^2 / 0.25) + exp(-(w_z - w_c)^2 / 0.25)) / 2 of each transition row
-// [s_t, s_t+1] (v_r, w_r of s_t+1) under its label c; in [0, 1].
+// (exp(-|v_xy - v_c|^2 / (0.25 (1 + |v_c|^2))) + exp(-(w_z - w_c)^2 / (0.25 (1 + w_c^2)))) / 2
+// of each transition row [s_t, s_t+1] (v_r, w_r of s_t+1) under its label c; in [0, 1].
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
                                   const torch::Tensor& rates);
 

@@ -124,6 +124,8 @@ void TrainOptions::Register(CLI::App& app) {
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
                  "iterations over which it fades to 0 (0: it never fades)");
+  app.add_flag("--blind_policy", blind_policy,
+               "a control: policy and value get a zero skill input (the discriminator keeps the label)");
   app.add_option("--action_scale", action_scale, "PD target = default pose + action_scale * action");
   app.add_option("--reference_start_probability", reference_start_probability,
                  "share of episodes starting from a reference state (else the default pose)");
@@ -281,7 +283,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   // the encoder for CSI and its baselines) or, for CALM, a motion latent.
   nlohmann::json sizes = {{"observation_size", no}, {"action_size", na}, {"label_names", refs.label_names()},
                           {"state_layout", StateLayout(robot)}, {"method", options.method},
-                          {"env", EnvOptionsToJson(env_options)}};
+                          {"env", EnvOptionsToJson(env_options)}, {"blind_policy", options.blind_policy}};
   if (calm) {
     sizes["latent_size"] = calm_options.latent;
     sizes["window"] = calm_options.window;
@@ -525,22 +527,23 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     auto since = [](std::chrono::steady_clock::time_point t0) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    std::vector<torch::Tensor> obs_t, cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
+    std::vector<torch::Tensor> obs_t, cond_t, policy_cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
     for (int step = 0; step < options.horizon; ++step) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
       obs_norm.Update(obs, ranks);
       torch::Tensor obs_n = obs_norm.Normalize(obs);
       torch::Tensor label = calm ? torch::tensor(latent_label, torch::kLong) : torch::tensor(envs.labels(), torch::kLong);
       torch::Tensor cond = calm ? latents.clone() : one_hot(label);
+      torch::Tensor policy_cond = options.blind_policy ? torch::zeros_like(cond) : cond;
       torch::Tensor state = FromVector(envs.states(), n, ds);
       torch::Tensor action, log_prob, value;
       auto t0 = clock();
       {
         torch::NoGradGuard no_grad;
-        torch::Tensor mean = model->Mean(obs_n, cond);
+        torch::Tensor mean = model->Mean(obs_n, policy_cond);
         action = mean + model->policy->log_std.exp() * torch::randn(mean.sizes(), generator);
         log_prob = model->policy->LogProb(mean, action);
-        value = model->Value(obs_n, cond);
+        value = model->Value(obs_n, policy_cond);
       }
       t_inference += since(t0);
       std::vector<float> actions(action.data_ptr<float>(), action.data_ptr<float>() + n * na);
@@ -556,7 +559,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       if (timed_out.sum().item<float>() > 0) {
         torch::NoGradGuard no_grad;
         torch::Tensor next_obs = obs_norm.Normalize(FromVector(envs.next_observations(), n, no));
-        bootstrap = options.gamma * model->Value(next_obs, cond) * timed_out;
+        bootstrap = options.gamma * model->Value(next_obs, policy_cond) * timed_out;
       }
       for (int i = 0; i < n; ++i) episodes += envs.terminated()[i] || envs.timed_out()[i];
       if (calm) {
@@ -568,6 +571,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       }
       obs_t.push_back(obs_n);
       cond_t.push_back(cond);
+      policy_cond_t.push_back(policy_cond);
       act_t.push_back(action);
       logp_t.push_back(log_prob);
       val_t.push_back(value);
@@ -605,12 +609,13 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     torch::Tensor last_values;
     {
       torch::NoGradGuard no_grad;
-      last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)),
-                                 calm ? latents : one_hot(torch::tensor(envs.labels(), torch::kLong)));
+      torch::Tensor last_cond = calm ? latents : one_hot(torch::tensor(envs.labels(), torch::kLong));
+      if (options.blind_policy) last_cond = torch::zeros_like(last_cond);
+      last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)), last_cond);
     }
     auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
     auto t_update = clock();
-    PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(cond_t), torch::cat(act_t), torch::cat(logp_t),
+    PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(policy_cond_t), torch::cat(act_t), torch::cat(logp_t),
                                  advantages.flatten(), returns.flatten()},
                                 generator);
 

@@ -35,13 +35,16 @@ struct TrainOptions {
   // early cost would otherwise make standing still optimal. Both 0: full weights throughout.
   int penalty_ramp_start = 0, penalty_ramp_iterations = 0;
   // Ours, not the paper's, and off by default: the skill-velocity reward, a warm start.
-  // w_skill_velocity * (exp(-|v_xy - v_c|^2 / 0.25) + exp(-(w_z - w_c)^2 / 0.25)) / 2 with v_r,
-  // w_r of s_t+1 in the heading frame and v_c, w_c the means over the commanded skill's
-  // reference clips: it tells the policy how fast each skill goes, which the discriminator
+  // w_skill_velocity * (exp(-|v_xy - v_c|^2 / s_v) + exp(-(w_z - w_c)^2 / s_w)) / 2 with v_r,
+  // w_r of s_t+1 in the heading frame, v_c, w_c the means over the commanded skill's reference
+  // clips and widths s_v = 0.25 (1 + |v_c|^2), s_w = 0.25 (1 + w_c^2) (rl/skill_velocity.h): it tells the policy how fast each skill goes, which the discriminator
   // teaches only slowly. Full until skill_velocity_fade_start, then down linearly to 0 over
   // skill_velocity_fade_iterations (0 there: it never fades).
   double w_skill_velocity = 0.0;
   int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
+  // A control experiment: policy and value see a zero skill input (rollouts too, from the
+  // checkpoint header), so a run that still scores above chance measures something else.
+  bool blind_policy = false;
   // The environment: PD target = default pose + action_scale * action; the share of episodes
   // that start from a reference state; PD gains times gain_scale.
   double action_scale = 1.0, reference_start_probability = 0.7, gain_scale = 1.0;

@@ -56,7 +56,8 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   EXPECT_GT(rates[0][0].item<double>(), 0.2);            // the walk goes forward
   EXPECT_LT(std::abs(rates[2][0].item<double>()), 0.1);  // standing does not
   EXPECT_GT(rates[3][2].item<double>(), 0.2);            // the left turn turns left
-  // A transition moving exactly at the walk's rates earns 1; 0.5 m/s slower, (e^-1 + 1) / 2.
+  // A transition moving exactly at the walk's rates earns 1; 0.5 m/s slower,
+  // (exp(-0.25 / (0.25 (1 + |v_c|^2))) + 1) / 2.
   const int64_t ds = DiscriminatorStateSize(robot);
   torch::Tensor t = torch::zeros({2, 2 * ds});
   for (int64_t row = 0; row < 2; ++row) {
@@ -66,7 +67,8 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   }
   torch::Tensor r = SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates);
   EXPECT_NEAR(r[0].item<double>(), 1.0, 1e-6);
-  EXPECT_NEAR(r[1].item<double>(), 0.5 * (std::exp(-1.0) + 1.0), 1e-5);
+  const double speed2 = std::pow(rates[0][0].item<double>(), 2) + std::pow(rates[0][1].item<double>(), 2);
+  EXPECT_NEAR(r[1].item<double>(), 0.5 * (std::exp(-1.0 / (1.0 + speed2)) + 1.0), 1e-5);
   // The same motion commanded as Stand Still earns less.
   EXPECT_LT(SkillVelocityReward(robot, t, torch::tensor({2, 2}), rates)[0].item<double>(), 0.9);
 }

@@ -1,0 +1,32 @@
+# The AlienGo locomotion check's training settings (make learning-check-aliengo), for
+# data/skills/check_aliengo.yaml: 256 environments x 32 steps x 1200 iterations = 9.8M env
+# steps, about 35 minutes on 2 idle cores. docs/learning.md has the curves and what was tried.
+# Against the paper's table (data/train/paper.yaml):
+#   - a 4x learning rate, minibatches of 1024, one discriminator step per iteration (as the
+#     H1 learning check), for a budget 200x smaller than the paper's 2e9 steps;
+#   - the skill-velocity warm start (ours): full weight 0.5 to iteration 500, faded to 0 by
+#     iteration 900, pure CSI style + penalties for the last 300. With style alone the robot
+#     stood still at 1.2M steps (accuracy 0.17);
+#   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations, so
+#     they are at full weight for the last half of training.
+num_envs: 256
+horizon: 32
+iterations: 1200
+minibatch_size: 1024
+learning_rate: 2.0e-4
+discriminator_updates: 1
+w_style: 1.0
+w_joint_velocity: -1.0e-4
+w_energy: -2.0e-5
+w_action_rate: -1.0e-2
+w_torque: -1.0e-4
+penalty_ramp_start: 300
+penalty_ramp_iterations: 300
+w_skill_velocity: 0.5
+skill_velocity_fade_start: 500
+skill_velocity_fade_iterations: 400
+checkpoint_every: 50
+eval_trajectories: 30
+eval_steps: 150
+threads: 2
+seed: 1
