@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -93,17 +94,35 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
   md << "Written by csi-report " << core::kVersion << ". Accuracy: share of trajectories whose matched skill (csi-match) is "
         "the commanded one; coverage entropy: normalised entropy of the matched skills (1 = every skill equally often); "
         "transitions: ordered skill pairs (c1 -> c2) that a switch rollout performs, of all L(L-1); APD: average pairwise "
-        "distance of trajectories (csi-apd), mean +- std over samplings.\n\n";
-  md << "| method | accuracy | coverage entropy | skills covered | transitions | APD |" << (paper.empty() ? "" : " paper APD |") << "\n";
-  md << "|---|---|---|---|---|---|" << (paper.empty() ? "" : "---|") << "\n";
+        "distance of trajectories (csi-apd), mean +- std over samplings; falls: share of trajectories that "
+        "terminated.\n\n";
+  // The matching protocol behind the accuracies: csi-match's distance (files before it say
+  // "standardized": true/false).
+  std::set<std::string> protocols;
+  for (const auto& [method, dir] : runs) {
+    if (!metrics[method].contains("coverage")) continue;
+    const auto& c = metrics[method]["coverage"];
+    protocols.insert(c.contains("distance")  ? c["distance"].get<std::string>()
+                     : c.value("standardized", false) ? "standardized"
+                                                       : "raw");
+  }
+  if (!protocols.empty()) {
+    md << "Matching protocol: ";
+    for (auto it = protocols.begin(); it != protocols.end(); ++it) md << (it == protocols.begin() ? "" : " and ") << *it;
+    md << " distance (csi-match --distance)" << (protocols.size() > 1 ? "; the runs differ, so their accuracies do not compare" : "")
+       << ".\n\n";
+  }
+  md << "| method | accuracy | falls | coverage entropy | skills covered | transitions | APD |" << (paper.empty() ? "" : " paper APD |") << "\n";
+  md << "|---|---|---|---|---|---|---|" << (paper.empty() ? "" : "---|") << "\n";
   auto dash = std::string("-");
   for (const auto& [method, dir] : runs) {
     const nlohmann::json& m = metrics[method];
-    std::string accuracy = dash, entropy = dash, covered = dash, transitions = dash, apd = dash;
+    std::string accuracy = dash, falls = dash, entropy = dash, covered = dash, transitions = dash, apd = dash;
     if (m.contains("coverage")) {
       const auto& c = m["coverage"];
       if (c.contains("accuracy") && c["accuracy"].is_number()) accuracy = Fixed(100.0 * c["accuracy"].get<double>(), 1) + " %";
       entropy = Fixed(c["coverage"].value("normalized_entropy", 0.0), 3);
+      if (c.contains("motion")) falls = Fixed(100.0 * c["motion"].value("fall_rate", 0.0), 1) + " %";
       int n = 0, total = 0;
       for (const auto& f : c["coverage"]["fractions"]) {
         n += f.get<double>() > 0 ? 1 : 0;
@@ -116,7 +135,7 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
       transitions = std::to_string(t.value("occurring", 0)) + " / " + std::to_string(t.value("possible", 0));
     }
     if (m.contains("apd")) apd = Fixed(m["apd"]["apd_mean"].get<double>(), 2) + " +- " + Fixed(m["apd"].value("apd_std", 0.0), 2);
-    md << "| " << method << " | " << accuracy << " | " << entropy << " | " << covered << " | " << transitions << " | " << apd << " |";
+    md << "| " << method << " | " << accuracy << " | " << falls << " | " << entropy << " | " << covered << " | " << transitions << " | " << apd << " |";
     if (!paper.empty()) md << " " << (paper.count(method) ? Fixed(paper.at(method), 2) : dash) << " |";
     md << "\n";
   }
@@ -150,6 +169,32 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
         }
       }
       md << "\n";
+    }
+  }
+  // Whether each skill moves as its references do (csi-match's motion check).
+  for (const auto& [method, dir] : runs) {
+    const nlohmann::json& m = metrics[method];
+    if (!m.contains("coverage") || !m["coverage"].contains("motion")) continue;
+    const auto& motion = m["coverage"]["motion"];
+    md << "\n## Motion by skill: " << method << "\n\nMean root velocity in the heading frame (forward, lateral, m/s) "
+       << "and yaw rate (rad/s) under each commanded skill, policy against its reference clips; within "
+       << Fixed(100.0 * motion["tolerance"].value("relative", 0.25), 0) << " % or "
+       << Fixed(motion["tolerance"].value("speed_m_s", 0.1), 2) << " m/s / "
+       << Fixed(motion["tolerance"].value("yaw_rate_rad_s", 0.1), 2) << " rad/s; drift: a stationary skill's mean "
+       << "largest distance from its start (at most " << Fixed(motion["tolerance"].value("stand_radius_m", 0.3), 2)
+       << " m). Fall rate " << Fixed(100.0 * motion.value("fall_rate", 0.0), 1) << " %.\n\n";
+    md << "| skill | forward | lateral | yaw rate | drift | falls | passed |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& skill : motion["skills"]) {
+      const auto &p = skill["policy"], &r = skill["reference"];
+      auto cell = [&](const char* key, const char* ok) {
+        return Fixed(p[key].get<double>(), 2) + " (" + Fixed(r[key].get<double>(), 2) + ")" +
+               (skill["ok"].value(ok, true) ? "" : " !");
+      };
+      const std::string drift = skill["drift_m"].is_number() ? Fixed(skill["drift_m"].get<double>(), 2) + " m" : dash;
+      md << "| " << skill.value("name", std::string()) << " | " << cell("forward", "forward") << " | "
+         << cell("lateral", "lateral") << " | " << cell("yaw_rate", "yaw_rate") << " | " << drift
+         << (skill["ok"].value("drift", true) ? "" : " !") << " | " << Fixed(100.0 * skill.value("fall_rate", 0.0), 1)
+         << " % | " << (skill.value("passed", false) ? "yes" : "no") << " |\n";
     }
   }
   for (const char* kind : {"coverage", "transitions"}) {

@@ -6,11 +6,19 @@ src=$2
 source "$(dirname "$0")/common.sh" csi-rollout
 cd "$src" || exit 1
 "$bin/csi-label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
-"$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run" --iterations 1 --num_envs 8 --horizon 8 --minibatch_size 32 \
-  --discriminator_batch 32 --discriminator_updates 1 --log_level quiet >/dev/null || fail "csi-train"
-ck="$tmp/run/checkpoint_1.pt"
+"$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run" --iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 \
+  --discriminator_batch 32 --discriminator_updates 1 --checkpoint_every 1 --eval_trajectories 4 --eval_steps 6 \
+  --log_level quiet >/dev/null || fail "csi-train"
+# Evaluation rollouts at each checkpoint: a header and one row per checkpoint.
+[ "$(wc -l < "$tmp/run/eval.csv")" -eq 3 ] || fail "eval.csv does not hold a header and 2 rows"
+head -1 "$tmp/run/eval.csv" | grep -q "^iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed,matched_0" ||
+  fail "eval.csv header: $(head -1 "$tmp/run/eval.csv")"
+head -1 "$tmp/run/log.csv" | grep -q "penalty_scale,reward_skill_velocity,w_skill_velocity" || fail "log.csv lacks the schedule columns"
+ck="$tmp/run/checkpoint_2.pt"
 run 0 "rollout, random labels" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/random.npz" --num_trajectories 12 --steps 20
 run 0 "rollout, label switches" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/switch.npz" --num_trajectories 12 --steps 20 --schedule switch
+run 0 "rollout, each skill in turn" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/each.npz" --num_trajectories 4 --steps 10 --schedule each
+"$bin/csi-inspect" "$tmp/each.npz" --log_level quiet | grep -q "root_pos *float32 *(4, 10, 3)" || fail "trajectories lack root_pos (4, 10, 3)"
 run 2 "bad schedule" "$tmp/out.npz" -- "$bin/csi-rollout" --checkpoint "$ck" -o "$tmp/out.npz" --schedule sometimes
 run 2 "label out of range" "$tmp/out.npz" -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/out.npz" --schedule list --labels 9
 run 3 "missing checkpoint" "$tmp/out.npz" -- "$bin/csi-rollout" --checkpoint "$tmp/none.pt" -o "$tmp/out.npz"
@@ -19,11 +27,26 @@ tool_name=csi-match
 run 0 "match" - -- "$bin/csi-match" --trajectories "$tmp/switch.npz" --dataset "$tmp/demo.npz" -o "$tmp/m.json" --plots "$tmp/m"
 for f in m.json m_coverage.png m_confusion.png m_transitions.png; do [ -s "$tmp/$f" ] || fail "match did not write $f"; done
 grep -q '"transitions"' "$tmp/m.json" || fail "no transition matrix for a switch schedule"
+grep -q '"distance": "standardized"' "$tmp/m.json" || fail "the default distance is not standardized"
+grep -q '"fall_rate"' "$tmp/m.json" && grep -q '"motion"' "$tmp/m.json" || fail "no motion check in the metrics"
+run 0 "match, raw distance" - -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/raw.json" --distance raw
+grep -q '"distance": "raw"' "$tmp/raw.json" || fail "--distance raw is not recorded"
+run 2 "unknown distance" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/out.json" --distance cosine
+run 2 "negative tolerance" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/out.json" --speed_tolerance -1
 "$bin/csi-label" data/skills/demo_h1.yaml -o "$tmp/h1.npz" --log_level quiet >/dev/null || fail "csi-label h1"
 run 4 "dataset of another robot" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/h1.npz" -o "$tmp/out.json"
 : > "$tmp/empty.npz"
 run 4 "empty trajectories file" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/empty.npz" --dataset "$tmp/demo.npz" -o "$tmp/out.json"
 run 4 "a dataset given as trajectories" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/demo.npz" --dataset "$tmp/demo.npz" -o "$tmp/out.json"
+
+tool_name=csi-curves
+run 0 "curves" - -- "$bin/csi-curves" "$tmp/run" -o "$tmp/curves.png"
+[ -s "$tmp/curves.png" ] || fail "csi-curves wrote no PNG"
+run 3 "curves of a directory without log.csv" "$tmp/out.png" -- "$bin/csi-curves" "$tmp" -o "$tmp/out.png"
+run 2 "curves to a non-PNG name" - -- "$bin/csi-curves" "$tmp/run" -o "$tmp/curves.jpg"
+cp -r "$tmp/run" "$tmp/cut"
+echo "3,1,oops" >> "$tmp/cut/eval.csv"
+run 4 "curves of a damaged eval.csv" "$tmp/out.png" -- "$bin/csi-curves" "$tmp/cut" -o "$tmp/out.png"
 
 tool_name=csi-apd
 run 0 "apd" - -- "$bin/csi-apd" --trajectories "$tmp/random.npz" -o "$tmp/a.json" --sample_size 6
