@@ -19,10 +19,11 @@ EXP_TRAJ := $(SMOKE_TRAJ)
 EXP_STEPS := $(SMOKE_STEPS)
 EXP_APD := $(SMOKE_APD)
 else
-# 2e9 steps = 15259 iterations of 4096 environments x 32 steps; the rest are csi-train's
-# defaults, the paper's table. Checkpoints every 100 iterations: an interrupted run resumes.
+# 2e9 steps = 15259 iterations of 4096 environments x 32 steps; the rest from
+# data/train/paper.yaml: the paper's table plus our penalty ramp (its comments say why).
+# Checkpoints every 100 iterations: an interrupted run resumes.
 EXP_ITERATIONS := 15259
-EXP_TRAIN := --num_envs 4096 --horizon 32 --checkpoint_every 100 --threads $(JOBS)
+EXP_TRAIN := --num_envs 4096 --horizon 32 --checkpoint_every 100 --threads $(JOBS) --config data/train/paper.yaml
 EXP_TRAJ := 2000
 EXP_STEPS := 200
 EXP_APD := --samplings 10 --sample_size 1000

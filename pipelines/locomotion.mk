@@ -56,6 +56,12 @@ endef
 loco_aliengo_SKILLS := 6
 $(eval $(call locomotion_extras,loco_aliengo))
 
+# The demo of locomotion: the AlienGo check's pipeline (about 40 minutes on 2 cores: training
+# 35, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
+.PHONY: demo-locomotion
+demo-locomotion: learning-check-aliengo
+	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/csi/rollout.mp4"
+
 .PHONY: learning-check-aliengo
 learning-check-aliengo: build
 	$(MAKE) --no-print-directory $(loco_aliengo_DIR)/report.md $(loco_aliengo_DIR)/curves.png \

@@ -22,3 +22,11 @@ w_torque: -1.0e-4
 max_episode_steps: 300
 checkpoint_every: 100
 seed: 1
+# Ours, not the paper's table: the penalty ramp. With the paper's weights the energy and
+# torque penalties cost about 0.13 a step against a style reward of about 0.01 in the first
+# iterations, and standing still wins (the H1 learning check's probes); off for the first
+# 1000 iterations (134M steps at 4096 x 32) and rising to full weight over the next 2000, the
+# style reward shapes the motion first and the penalties hold for the remaining 80 % of the
+# 15259 iterations. No skill-velocity warm start (w_skill_velocity 0): the paper's objective.
+penalty_ramp_start: 1000
+penalty_ramp_iterations: 2000
