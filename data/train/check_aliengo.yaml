@@ -9,6 +9,7 @@
 #     stood still at 1.2M steps (accuracy 0.17);
 #   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations, so
 #     they are at full weight for the last half of training.
+# Tuned on seed 1 (docs/learning.md); the check reports seed 2, which tuning never used.
 num_envs: 256
 horizon: 32
 iterations: 1200
@@ -29,4 +30,4 @@ checkpoint_every: 50
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 1
+seed: 2
