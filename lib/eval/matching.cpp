@@ -45,9 +45,23 @@ int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_o
   return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
 }
 
+Eigen::RowVectorXf FeatureScales(const Matrix& references) {
+  const Eigen::RowVectorXf mean = references.colwise().mean();
+  Eigen::RowVectorXf std = (references.rowwise() - mean).array().square().colwise().mean().sqrt();
+  // A feature the references hardly vary (a mounted root, a joint no clip moves) must not
+  // weigh a million times the others: no scale below a tenth of the median one (nor 1e-3).
+  std::vector<float> sorted(std.data(), std.data() + std.size());
+  float floor = 1e-3f;
+  if (!sorted.empty()) {
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    floor = std::max(floor, 0.1f * sorted[sorted.size() / 2]);
+  }
+  return std.array().max(floor);
+}
+
 void Standardize(const Matrix& references, Matrix* a, Matrix* b) {
   Eigen::RowVectorXf mean = references.colwise().mean();
-  Eigen::RowVectorXf std = ((references.rowwise() - mean).array().square().colwise().mean()).sqrt().max(1e-6f);
+  Eigen::RowVectorXf std = FeatureScales(references);
   for (Matrix* m : {a, b}) {
     if (!m) continue;
     *m = ((m->rowwise() - mean).array().rowwise() / std.array()).matrix();

@@ -19,8 +19,10 @@ std::vector<int> NearestRows(const Matrix& queries, const Matrix& references, in
 // reference rows to clips. Ties go to the lower clip index.
 int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_of_reference, int num_clips);
 
-// Per-feature mean and standard deviation of the reference rows, and the in-place standardisation
-// (x - mean) / std applied to both sides when --standardize is asked.
+// Per-feature standard deviation of the reference rows, floored at a tenth of the median
+// feature's (and 1e-3), so that a feature the references keep constant cannot dominate.
+Eigen::RowVectorXf FeatureScales(const Matrix& references);
+// The in-place standardisation (x - mean) / scale of both sides (csi-match's default distance).
 void Standardize(const Matrix& references, Matrix* a, Matrix* b);
 
 }  // namespace csi::eval

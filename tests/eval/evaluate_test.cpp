@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "eval/evaluate.h"
+#include "eval/matching.h"
 #include "rl/env/reference.h"
 #include "skills/label.h"
 #include "test_util.h"
@@ -125,6 +126,22 @@ TEST(Match, StandardizedDistanceKnowsASlowWalkThatRawDistanceTakesForStanding) {
   EXPECT_EQ(standardized["confusion"][0][0], 1.0);
   EXPECT_EQ(standardized["distance"], "standardized");
   EXPECT_EQ(raw["distance"], "raw");
+}
+
+TEST(Match, AFeatureTheReferencesKeepConstantDoesNotDominate) {
+  // Column 0 varies (std 1); column 1 is constant in the references: its scale is floored at
+  // a tenth of the median scale, not 1e-6.
+  Matrix refs(4, 2);
+  refs << -1, 5, 1, 5, -1, 5, 1, 5;
+  const Eigen::RowVectorXf scales = FeatureScales(refs);
+  EXPECT_NEAR(scales[0], 1.0f, 1e-6);
+  EXPECT_NEAR(scales[1], 0.1f, 1e-6);
+  // A query off by 0.01 in the constant feature still matches by the varying one.
+  Matrix q(1, 2);
+  q << 0.9f, 5.01f;
+  Matrix r = refs;
+  Standardize(refs, &q, &r);
+  EXPECT_EQ(NearestRows(q, r)[0], 1);
 }
 
 TEST(SkillMotion, ReferenceCopiesMatchTheirClipsRatesAndReversedOnesFail) {
