@@ -4,12 +4,13 @@
 # Against the paper's table (data/train/paper.yaml):
 #   - a 4x learning rate, minibatches of 1024, one discriminator step per iteration (as the
 #     H1 learning check), for a budget 200x smaller than the paper's 2e9 steps;
-#   - the skill-velocity warm start (ours): full weight 0.5 to iteration 500, faded to 0 by
-#     iteration 900, pure CSI style + penalties for the last 300. With style alone the robot
-#     stood still at 1.2M steps (accuracy 0.17);
+#   - the skill-velocity reward (ours) at weight 0.5 throughout. With style alone the robot
+#     stood still at 1.2M steps (accuracy 0.17). Faded out (full to iteration 500, 0 by 900,
+#     seed 2) the skills stayed recognisable (accuracy 1.00 at 850) but slowed below their
+#     references under the penalties: pace 0.50 m/s against 1.01, canter 1.98 against 3.21;
 #   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations, so
 #     they are at full weight for the last half of training.
-# Tuned on seed 1 (docs/learning.md); the check reports seed 2, which tuning never used.
+# Tuned on seeds 1 and 2 (docs/learning.md); the check reports seed 3, which tuning never used.
 num_envs: 256
 horizon: 32
 iterations: 1200
@@ -24,10 +25,8 @@ w_torque: -1.0e-4
 penalty_ramp_start: 300
 penalty_ramp_iterations: 300
 w_skill_velocity: 0.5
-skill_velocity_fade_start: 500
-skill_velocity_fade_iterations: 400
 checkpoint_every: 50
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 2
+seed: 3
