@@ -10,7 +10,7 @@ CMAKE_FLAGS ?=
 CTEST_FLAGS ?=
 BIN := $(BUILD)/bin
 
-.PHONY: all deps configure build test test-slow demo clean
+.PHONY: all deps configure build test test-slow test-locomotion demo clean
 all: build
 
 deps:
@@ -23,11 +23,15 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow $(CTEST_FLAGS)
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE 'slow|locomotion' $(CTEST_FLAGS)
 
 # The learning check (about 12 minutes on 2 cores): CSI must perform the commanded skill.
 test-slow: build
 	cd $(BUILD) && ctest --output-on-failure -L slow $(CTEST_FLAGS)
+
+# The AlienGo locomotion check (about 40 minutes; needs ../shared/data): docs/learning.md.
+test-locomotion: build
+	cd $(BUILD) && ctest --output-on-failure -L locomotion $(CTEST_FLAGS)
 
 clean:
 	rm -rf $(BUILD) $(OUT)
