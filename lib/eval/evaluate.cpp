@@ -91,20 +91,23 @@ void MatchOptions::Register(CLI::App& app) {
   app.add_option("-o,--output", output, "metrics .json to write")->required();
   app.add_option("--plots", plots, "PNG prefix for the coverage, confusion and transition plots");
   app.add_option("--distance", distance,
-                 "standardized (default: each feature over its reference standard deviation) or raw (the paper's "
-                 "squared distance)");
+                 "grouped (default: each feature group of s over its reference spread), standardized (each "
+                 "feature over its own) or raw (the paper's squared distance)");
   app.add_option("--speed_tolerance", motion.relative, "relative tolerance of each skill's root rates");
   app.add_option("--settle_s", motion.settle_s, "seconds after a start, reset or switch left out of the root rates");
   app.add_option("--stand_radius", motion.stand_radius, "largest mean drift of a stationary skill, m");
 }
 
 Distance ParseDistance(const std::string& name) {
+  if (name == "grouped") return Distance::kGrouped;
   if (name == "standardized") return Distance::kStandardized;
   if (name == "raw") return Distance::kRaw;
-  throw core::UsageError("--distance '" + name + "' is neither standardized nor raw");
+  throw core::UsageError("--distance '" + name + "' is not grouped, standardized or raw");
 }
 
-std::string DistanceName(Distance distance) { return distance == Distance::kRaw ? "raw" : "standardized"; }
+std::string DistanceName(Distance distance) {
+  return distance == Distance::kRaw ? "raw" : distance == Distance::kGrouped ? "grouped" : "standardized";
+}
 
 void MatchOptions::Check() const {
   ParseDistance(distance);
@@ -177,6 +180,18 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   }
   Matrix queries = Eigen::Map<Matrix>(query.data(), static_cast<Eigen::Index>(owner.size()), 2 * ds);
   if (protocol.distance == Distance::kStandardized) Standardize(references, &queries, &references);
+  if (protocol.distance == Distance::kGrouped) {
+    std::vector<int> group(2 * ds, 0);  // [s_t, s_t+1]: the same groups in both halves
+    int g = 0;
+    for (const auto& segment : rl::StateLayout(robot)) {
+      for (int k = 0; k < segment["size"].get<int>(); ++k) {
+        group[segment["offset"].get<int>() + k] = g;
+        group[ds + segment["offset"].get<int>() + k] = g;
+      }
+      ++g;
+    }
+    Standardize(references, GroupScales(references, group), &queries, &references);
+  }
   std::vector<int> nearest = NearestRows(queries, references);
   auto label_of_clip = [&](int c) { return refs.clips()[c].label; };
   // Whole trajectories and halves: the clip with most matches.

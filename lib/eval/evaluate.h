@@ -16,12 +16,15 @@ namespace csi::eval {
 // over the reference transitions, so that each counts alike; raw: the paper's squared distance,
 // where the widest-ranging features (joint velocities, in rad/s) decide and a low-velocity
 // clip such as standing becomes every slow trajectory's neighbour.
-enum class Distance { kStandardized, kRaw };
-Distance ParseDistance(const std::string& name);  // "standardized" or "raw"; UsageError otherwise
+// Grouped (the default): each feature group of s (h, R_r, v_r, w_r, q, qd, p_ee) over the root
+// mean square of its features' standard deviations, so that no group outweighs another by its
+// units while within a group the features that vary most lead.
+enum class Distance { kGrouped, kStandardized, kRaw };
+Distance ParseDistance(const std::string& name);  // "grouped", "standardized" or "raw"; UsageError otherwise
 std::string DistanceName(Distance distance);
 
 struct MatchProtocol {
-  Distance distance = Distance::kStandardized;
+  Distance distance = Distance::kGrouped;
   MotionTolerance motion;
 };
 
@@ -29,7 +32,7 @@ struct MatchOptions {
   std::string trajectories, dataset, robot;
   std::string output;         // metrics .json
   std::string plots;          // PNG prefix: PREFIX_coverage.png, PREFIX_confusion.png, PREFIX_transitions.png
-  std::string distance = "standardized";
+  std::string distance = "grouped";
   MotionTolerance motion;
   void Register(CLI::App& app);
   void Check() const;

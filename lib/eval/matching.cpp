@@ -3,6 +3,7 @@
 #include "core/thread_pool.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace csi::eval {
@@ -59,9 +60,27 @@ Eigen::RowVectorXf FeatureScales(const Matrix& references) {
   return std.array().max(floor);
 }
 
-void Standardize(const Matrix& references, Matrix* a, Matrix* b) {
+Eigen::RowVectorXf GroupScales(const Matrix& references, const std::vector<int>& group) {
+  const Eigen::RowVectorXf mean = references.colwise().mean();
+  const Eigen::RowVectorXf var = (references.rowwise() - mean).array().square().colwise().mean();
+  const int groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+  std::vector<double> sum(groups, 0.0), count(groups, 0.0);
+  for (Eigen::Index c = 0; c < var.size(); ++c) {
+    sum[group[c]] += var[c];
+    count[group[c]] += 1;
+  }
+  Eigen::RowVectorXf scales(var.size());
+  for (Eigen::Index c = 0; c < var.size(); ++c) {
+    scales[c] = std::max(1e-3f, static_cast<float>(std::sqrt(sum[group[c]] / count[group[c]])));
+  }
+  return scales;
+}
+
+void Standardize(const Matrix& references, Matrix* a, Matrix* b) { Standardize(references, FeatureScales(references), a, b); }
+
+void Standardize(const Matrix& references, const Eigen::RowVectorXf& scales, Matrix* a, Matrix* b) {
   Eigen::RowVectorXf mean = references.colwise().mean();
-  Eigen::RowVectorXf std = FeatureScales(references);
+  const Eigen::RowVectorXf& std = scales;
   for (Matrix* m : {a, b}) {
     if (!m) continue;
     *m = ((m->rowwise() - mean).array().rowwise() / std.array()).matrix();

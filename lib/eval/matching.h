@@ -22,7 +22,13 @@ int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_o
 // Per-feature standard deviation of the reference rows, floored at a tenth of the median
 // feature's (and 1e-3), so that a feature the references keep constant cannot dominate.
 Eigen::RowVectorXf FeatureScales(const Matrix& references);
-// The in-place standardisation (x - mean) / scale of both sides (csi-match's default distance).
+// One scale per feature group (group[c] of column c): the root mean square of the group's
+// per-feature standard deviations over the reference rows (floored at 1e-3). Within a group
+// the widely varying features still lead (a waving arm over still legs); across groups none
+// outweighs the others by its units (joint velocities in rad/s against positions in m).
+Eigen::RowVectorXf GroupScales(const Matrix& references, const std::vector<int>& group);
+// The in-place standardisation (x - mean) / scale of both sides.
 void Standardize(const Matrix& references, Matrix* a, Matrix* b);
+void Standardize(const Matrix& references, const Eigen::RowVectorXf& scales, Matrix* a, Matrix* b);
 
 }  // namespace csi::eval

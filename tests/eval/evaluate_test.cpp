@@ -124,8 +124,19 @@ TEST(Match, StandardizedDistanceKnowsASlowWalkThatRawDistanceTakesForStanding) {
   EXPECT_EQ(names[2], "Stand Still");
   EXPECT_EQ(raw["confusion"][0][2], 1.0) << "raw distance should take the slow walk for Stand Still";
   EXPECT_EQ(standardized["confusion"][0][0], 1.0);
-  EXPECT_EQ(standardized["distance"], "standardized");
+  EXPECT_EQ(standardized["distance"], "grouped");
+  nlohmann::json per_feature = MatchMetrics(walks, Dataset(), kRobot, {Distance::kStandardized});
+  EXPECT_EQ(per_feature["confusion"][0][0], 1.0);
   EXPECT_EQ(raw["distance"], "raw");
+}
+
+TEST(Match, GroupScalesAreTheRmsOfTheirFeaturesSpreads) {
+  Matrix refs(2, 3);
+  refs << -1, -3, 5, 1, 3, 5;  // spreads 1, 3, 0
+  const Eigen::RowVectorXf scales = GroupScales(refs, {0, 0, 1});
+  EXPECT_NEAR(scales[0], std::sqrt(5.0f), 1e-5);  // sqrt((1 + 9) / 2)
+  EXPECT_NEAR(scales[1], std::sqrt(5.0f), 1e-5);
+  EXPECT_NEAR(scales[2], 1e-3f, 1e-9);
 }
 
 TEST(Match, AFeatureTheReferencesKeepConstantDoesNotDominate) {

@@ -27,7 +27,7 @@ tool_name=csi-match
 run 0 "match" - -- "$bin/csi-match" --trajectories "$tmp/switch.npz" --dataset "$tmp/demo.npz" -o "$tmp/m.json" --plots "$tmp/m"
 for f in m.json m_coverage.png m_confusion.png m_transitions.png; do [ -s "$tmp/$f" ] || fail "match did not write $f"; done
 grep -q '"transitions"' "$tmp/m.json" || fail "no transition matrix for a switch schedule"
-grep -q '"distance": "standardized"' "$tmp/m.json" || fail "the default distance is not standardized"
+grep -q '"distance": "grouped"' "$tmp/m.json" || fail "the default distance is not grouped"
 grep -q '"fall_rate"' "$tmp/m.json" && grep -q '"motion"' "$tmp/m.json" || fail "no motion check in the metrics"
 run 0 "match, raw distance" - -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/raw.json" --distance raw
 grep -q '"distance": "raw"' "$tmp/raw.json" || fail "--distance raw is not recorded"

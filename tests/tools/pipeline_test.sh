@@ -32,7 +32,7 @@ for f in report.md report.json commanded.mp4 csi/rollout.mp4 csi/coverage.json c
   [ -s "$d/$f" ] || fail "demo did not write $f"
 done
 grep -q "Language-directed rollout" "$d/report.md" || fail "demo report lacks the language section"
-grep -q "Matching protocol: standardized distance" "$d/report.md" || fail "demo report does not name the matching protocol"
+grep -q "Matching protocol: grouped distance" "$d/report.md" || fail "demo report does not name the matching protocol"
 grep -q "## Motion by skill: csi" "$d/report.md" || fail "demo report lacks the motion table"
 "${mk[@]}" -q demo-artifacts SCALE=smoke || fail "a second make demo-artifacts would do something"
 echo "ok: smoke demo, then nothing to do"
