@@ -201,20 +201,6 @@ std::pair<std::string, int> LatestCheckpoint(const std::string& run_dir) {
   return latest;
 }
 
-// Keeps log.csv's header and its rows up to `iteration` (rows written after the checkpoint
-// by a run that then died would otherwise repeat).
-void TruncateLog(const std::string& path, int iteration) {
-  std::string kept;
-  std::istringstream in(core::FileExists(path) ? core::ReadFile(path) : std::string());
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
-    header = false;
-  }
-  core::WriteFileAtomically(path, kept);
-}
-
 void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks) {
   given_options.Check();
   const TrainOptions options = given_options.WithMethodDefaults();
@@ -350,7 +336,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
                                 ".json",
                             core::Invocation().dump(2) + "\n");
-  if (options.resume) TruncateLog(log_path, resume_from.second);
+  if (options.resume) TruncateRunCsv(log_path, resume_from.second);
   log.open(log_path, options.resume ? std::ios::app : std::ios::trunc);
   }
   TrainingEvaluator evaluator({options.eval_trajectories, options.eval_steps, options.threads, 7}, options.run_dir,

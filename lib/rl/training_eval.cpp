@@ -14,6 +14,17 @@
 
 namespace csi::rl {
 
+void TruncateRunCsv(const std::string& path, int iteration) {
+  std::string kept, line;
+  std::istringstream in(core::FileExists(path) ? core::ReadFile(path) : std::string());
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
+    header = false;
+  }
+  core::WriteFileAtomically(path, kept);
+}
+
 TrainingEvaluator::TrainingEvaluator(const TrainingEvalOptions& options, std::string run_dir, std::string dataset_path,
                                      std::string robot_path, std::vector<std::string> label_names)
     : options_(options), run_dir_(std::move(run_dir)), dataset_path_(std::move(dataset_path)),
@@ -23,14 +34,7 @@ void TrainingEvaluator::Start(bool resume, int iteration) const {
   if (!enabled()) return;
   const std::string path = run_dir_ + "/eval.csv";
   if (resume && core::FileExists(path)) {
-    std::string kept, line;
-    std::istringstream in(core::ReadFile(path));
-    bool header = true;
-    while (std::getline(in, line)) {
-      if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
-      header = false;
-    }
-    core::WriteFileAtomically(path, kept);
+    TruncateRunCsv(path, iteration);
     return;
   }
   std::string header = "iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed";

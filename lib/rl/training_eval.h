@@ -11,6 +11,10 @@
 
 namespace csi::rl {
 
+// Keeps a run CSV's header and its rows up to `iteration` (its first column): rows written
+// after the checkpoint by a run that then died would otherwise repeat on --resume.
+void TruncateRunCsv(const std::string& path, int iteration);
+
 struct TrainingEvalOptions {
   int trajectories = 0;  // 0: no evaluation
   int steps = 150;
