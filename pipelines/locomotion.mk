@@ -1,6 +1,8 @@
 # The locomotion learning checks: floating-base skills learned on this machine's budget.
 #   make learning-check-aliengo   six AlienGo gaits (data/skills/check_aliengo.yaml) from
 #                                 AMP_for_hardware's reference motions in SHARED_DATA
+#   make learning-check-humanoid  six BRUCE skills (data/skills/check_humanoid.yaml) from the
+#                                 CMU motion capture in SHARED_DATA
 # Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report), then
 # its learning curves (csi-curves), a video of every skill in turn, and the pass/fail summary
 # of scripts/check-locomotion.py (commanded-skill accuracy, per-skill rows, falls, root rates
@@ -8,35 +10,48 @@
 # training (the summary is printed, not enforced).
 SHARED_DATA ?= $(abspath ../shared/data)
 
-loco_aliengo_DIR := $(OUT)/check_aliengo
-loco_aliengo_DATASET := $(loco_aliengo_DIR)/dataset.npz
-loco_aliengo_METHODS := csi
-loco_aliengo_ROBOT :=
-loco_aliengo_TITLE := Locomotion check: six AlienGo gaits (CSI)
-loco_aliengo_PAPER :=
-ifeq ($(SCALE),smoke)
-loco_aliengo_ITERATIONS := $(SMOKE_ITERATIONS)
-loco_aliengo_TRAIN := $(SMOKE_TRAIN) --eval_trajectories 2 --eval_steps 10
-loco_aliengo_TRAJ := $(SMOKE_TRAJ)
-loco_aliengo_STEPS := $(SMOKE_STEPS)
-loco_aliengo_APD := $(SMOKE_APD)
-loco_aliengo_ENFORCE :=
+# One locomotion check: its task variables for pipelines/task.mk's task_rules. $(1) the task
+# (loco_aliengo), $(2) the name under OUT and data/{skills,train} (check_aliengo), $(3) the title.
+define locomotion_task
+$(1)_DIR := $$(OUT)/$(2)
+$(1)_DATASET := $$($(1)_DIR)/dataset.npz
+$(1)_METHODS := csi
+$(1)_ROBOT :=
+$(1)_TITLE := $(3)
+$(1)_PAPER :=
+ifeq ($$(SCALE),smoke)
+$(1)_ITERATIONS := $$(SMOKE_ITERATIONS)
+$(1)_TRAIN := $$(SMOKE_TRAIN) --eval_trajectories 2 --eval_steps 10
+$(1)_TRAJ := $$(SMOKE_TRAJ)
+$(1)_STEPS := $$(SMOKE_STEPS)
+$(1)_APD := $$(SMOKE_APD)
+$(1)_ENFORCE :=
 else
-loco_aliengo_ITERATIONS := $(shell sed -n 's/^iterations: *//p' data/train/check_aliengo.yaml)
-loco_aliengo_TRAIN := --config data/train/check_aliengo.yaml
-loco_aliengo_TRAJ := 60
-loco_aliengo_STEPS := 200
-loco_aliengo_APD := --samplings 10 --sample_size 30
-loco_aliengo_ENFORCE := --enforce
+$(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *//p' data/train/$(2).yaml)
+$(1)_TRAIN := --config data/train/$(2).yaml
+$(1)_TRAJ := 60
+$(1)_STEPS := 200
+$(1)_APD := --samplings 10 --sample_size 30
+$(1)_ENFORCE := --enforce
 endif
+$(1)_SKILLS := $$(shell grep -o 'label: [^,}]*' data/skills/$(2).yaml | sort -u | wc -l)
+endef
 
+# The dataset of a check; $(3) a directory under SHARED_DATA its sources need.
+define locomotion_dataset
+$$($(1)_DATASET): data/skills/$(2).yaml $$(BIN)/csi-label
+	@test -d $$(SHARED_DATA)/$(3) || \
+	  { echo "learning-check: $$(SHARED_DATA)/$(3) is missing (SHARED_DATA=DIR)"; exit 3; }
+	@mkdir -p $$(@D)
+	$$(BIN)/csi-label $$< -o $$@ --data_dir $$(SHARED_DATA) --log_level warning
+endef
+
+$(eval $(call locomotion_task,loco_aliengo,check_aliengo,Locomotion check: six AlienGo gaits (CSI)))
 $(eval $(call task_rules,loco_aliengo))
-
-$(loco_aliengo_DATASET): data/skills/check_aliengo.yaml $(BIN)/csi-label
-	@test -d $(SHARED_DATA)/reference/amp_for_hardware_aliengo || \
-	  { echo "learning-check-aliengo: $(SHARED_DATA)/reference/amp_for_hardware_aliengo is missing (SHARED_DATA=DIR)"; exit 3; }
-	@mkdir -p $(@D)
-	$(BIN)/csi-label $< -o $@ --data_dir $(SHARED_DATA) --log_level warning
+$(eval $(call locomotion_dataset,loco_aliengo,check_aliengo,reference/amp_for_hardware_aliengo))
+$(eval $(call locomotion_task,loco_humanoid,check_humanoid,Locomotion check: six BRUCE skills from CMU mocap (CSI)))
+$(eval $(call task_rules,loco_humanoid))
+$(eval $(call locomotion_dataset,loco_humanoid,check_humanoid,mocap/cmu))
 
 # Learning curves, one trajectory per skill in turn (video), and the check itself.
 define locomotion_extras
@@ -53,8 +68,8 @@ $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render
 $$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json scripts/check-locomotion.py
 	python3 scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE)
 endef
-loco_aliengo_SKILLS := 6
 $(eval $(call locomotion_extras,loco_aliengo))
+$(eval $(call locomotion_extras,loco_humanoid))
 
 # The demo of locomotion: the AlienGo check's pipeline (about 40 minutes on 2 cores: training
 # 35, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
@@ -62,9 +77,14 @@ $(eval $(call locomotion_extras,loco_aliengo))
 demo-locomotion: learning-check-aliengo
 	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/csi/rollout.mp4"
 
-.PHONY: learning-check-aliengo
-learning-check-aliengo: build
-	$(MAKE) --no-print-directory $(loco_aliengo_DIR)/report.md $(loco_aliengo_DIR)/curves.png \
-	  $(loco_aliengo_DIR)/skills.mp4 $(loco_aliengo_DIR)/summary.json
-	@echo "learning-check-aliengo: $(loco_aliengo_DIR)/summary.json, curves $(loco_aliengo_DIR)/curves.png,"
-	@echo "  videos $(loco_aliengo_DIR)/skills.mp4 (each skill) and $(loco_aliengo_DIR)/csi/rollout.mp4 (switches)"
+# make learning-check-NAME: the pipeline, the curves, the videos and the enforced summary.
+define locomotion_check
+.PHONY: learning-check-$(2)
+learning-check-$(2): build
+	$$(MAKE) --no-print-directory $$($(1)_DIR)/report.md $$($(1)_DIR)/curves.png \
+	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/summary.json
+	@echo "learning-check-$(2): $$($(1)_DIR)/summary.json, curves $$($(1)_DIR)/curves.png,"
+	@echo "  videos $$($(1)_DIR)/skills.mp4 (each skill) and $$($(1)_DIR)/csi/rollout.mp4 (switches)"
+endef
+$(eval $(call locomotion_check,loco_aliengo,aliengo))
+$(eval $(call locomotion_check,loco_humanoid,humanoid))

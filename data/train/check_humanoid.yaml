@@ -1,0 +1,28 @@
+# The humanoid locomotion check's training settings (make learning-check-humanoid), for
+# data/skills/check_humanoid.yaml on BRUCE: 256 environments x 32 steps x 3000 iterations =
+# 24.6M env steps (the issue's budget is 50M; csi-train --resume --iterations N extends it).
+# The AlienGo check's recipe (data/train/check_aliengo.yaml: 4x learning rate, minibatches of
+# 1024, one discriminator step, the skill-velocity reward at 0.5 throughout) with:
+#   - discount 0.99 instead of the paper's 0.95: with 0.95 a fall costs only the next ~20 steps
+#     (0.4 s) of reward, too little for a biped to care about its balance;
+#   - the paper's four penalties ramped in from iteration 600 over 600 iterations.
+num_envs: 256
+horizon: 32
+iterations: 3000
+minibatch_size: 1024
+learning_rate: 2.0e-4
+gamma: 0.99
+discriminator_updates: 1
+w_style: 1.0
+w_joint_velocity: -1.0e-4
+w_energy: -2.0e-5
+w_action_rate: -1.0e-2
+w_torque: -1.0e-4
+penalty_ramp_start: 600
+penalty_ramp_iterations: 600
+w_skill_velocity: 0.5
+checkpoint_every: 100
+eval_trajectories: 30
+eval_steps: 150
+threads: 2
+seed: 4

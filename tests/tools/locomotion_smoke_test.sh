@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The locomotion checks' pipelines at smoke scale (seconds of training, summary printed, not
+# enforced): make learning-check-aliengo and learning-check-humanoid SCALE=smoke must label the
+# third-party data, train, roll out, match, render and summarise every skill. Skips when
+# ../shared/data is absent.
+set -u
+src=$1
+build=$2
+source "$(dirname "$0")/common.sh" make
+cd "$src" || exit 1
+if [ ! -d ../shared/data/reference/amp_for_hardware_aliengo ] || [ ! -d ../shared/data/mocap/cmu ]; then
+  echo "skipped: ../shared/data (AMP_for_hardware's AlienGo motions, CMU mocap) is absent"
+  exit 0
+fi
+for name in aliengo humanoid; do
+  make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name" > "$tmp/$name.log" 2>&1 ||
+    { tail -20 "$tmp/$name.log"; fail "make learning-check-$name SCALE=smoke"; continue; }
+  dir=$tmp/out/check_$name
+  for f in curves.png skills.mp4 csi/rollout.mp4 report.md summary.json; do
+    [ -s "$dir/$f" ] || fail "$name: no $f"
+  done
+  skills=$(grep -o 'label: [^,}]*' "data/skills/check_$name.yaml" | sort -u | wc -l)
+  got=$(/usr/bin/env python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['skills']))" "$dir/summary.json")
+  [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
+  echo "ok: $name smoke pipeline ($got skills)"
+done
+finish
