@@ -28,6 +28,17 @@ PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options, const Distr
     : model_(std::move(model)), options_(options),
       optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {}
 
+double AdaptLearningRate(double learning_rate, double kl, double desired_kl) {
+  if (!(desired_kl > 0)) return learning_rate;
+  if (kl > 2.0 * desired_kl) return std::max(1e-5, learning_rate / 1.5);
+  if (kl < 0.5 * desired_kl) return std::min(1e-2, learning_rate * 1.5);
+  return learning_rate;
+}
+
+double PpoLearner::learning_rate() {
+  return static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups().front().options()).lr();
+}
+
 PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) {
   const int64_t m = batch.observations.size(0);
   const int64_t size = std::min<int64_t>(std::max<int64_t>(1, options_.minibatch_size / ranks_.size()), m);
@@ -49,6 +60,14 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::Tensor value_loss = (model_->Value(obs, cond) - batch.returns.index_select(0, index)).pow(2).mean();
       torch::Tensor entropy = (model_->policy->log_std + 0.5 * std::log(2 * M_PI * M_E)).sum();
       torch::Tensor loss = policy_loss + options_.value_coefficient * value_loss - options_.entropy_coefficient * entropy;
+      if (options_.desired_kl > 0) {
+        // KL(acting policy || current) by the always-positive estimator (r - 1) - log r, over
+        // every rank's rows so that all ranks keep the same rate.
+        std::vector<double> kl{((ratio - 1) - ratio.log()).mean().item<double>() / ranks_.size()};
+        ranks_.Sum(&kl);
+        const double rate = AdaptLearningRate(learning_rate(), kl[0], options_.desired_kl);
+        for (auto& group : optimizer_.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+      }
       optimizer_.zero_grad();
       loss.backward();
       ranks_.AverageGradients(model_->parameters());
@@ -57,7 +76,7 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::NoGradGuard no_grad;
       stats.policy_loss += policy_loss.item<double>();
       stats.value_loss += value_loss.item<double>();
-      stats.approx_kl += (batch.log_probs.index_select(0, index) - log_prob).mean().item<double>();
+      stats.approx_kl += ((ratio - 1) - ratio.log()).mean().item<double>();  // as the schedule measures it
       stats.clip_fraction += ((ratio - 1).abs() > options_.clip).to(torch::kFloat).mean().item<double>();
       ++updates;
     }
@@ -68,6 +87,7 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
     stats.approx_kl /= updates;
     stats.clip_fraction /= updates;
   }
+  stats.learning_rate = learning_rate();
   return stats;
 }
 

@@ -19,7 +19,15 @@ struct PpoOptions {
   double max_grad_norm = 1.0;
   int epochs = 5;
   int64_t minibatch_size = 32768;
+  // > 0: after every minibatch the learning rate is divided by 1.5 when the policy's KL from the
+  // one that acted exceeds twice this, and multiplied by 1.5 when it is under half of it, within
+  // [1e-5, 1e-2] (rsl_rl's adaptive schedule, used by legged_gym and AMP_for_hardware). The rate
+  // lives in the optimizer's state, so a resumed run continues with the rate it had.
+  double desired_kl = 0.0;
 };
+
+// The adaptive schedule's step: the learning rate after a minibatch whose KL was `kl`.
+double AdaptLearningRate(double learning_rate, double kl, double desired_kl);
 
 // The samples of one rollout, flattened over time and environments.
 struct PpoBatch {
@@ -33,6 +41,7 @@ struct PpoBatch {
 
 struct PpoStats {
   double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0;
+  double learning_rate = 0;  // the policy optimizer's rate after the update
 };
 
 // The actor-critic: encoder(c) -> z; policy(o, z); value(o, z). With `one_hot_conditions`
@@ -59,6 +68,7 @@ class PpoLearner {
   PpoStats Update(const PpoBatch& batch, torch::Generator& generator);
   ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return optimizer_; }
+  double learning_rate();
 
  private:
   ActorCritic model_;

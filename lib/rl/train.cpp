@@ -104,6 +104,8 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--lambda", lambda, "GAE lambda");
   app.add_option("--clip", clip, "PPO clip");
   app.add_option("--epochs", epochs, "PPO epochs per iteration");
+  app.add_option("--desired_kl", desired_kl,
+                 "adapt the PPO learning rate to keep the policy's KL per minibatch near this (0: fixed rate)");
   app.add_option("--minibatch_size", minibatch_size, "PPO minibatch size");
   app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
   app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
@@ -156,6 +158,9 @@ void TrainOptions::Check() const {
   }
   if (!(learning_rate > 0) || !(gamma > 0 && gamma <= 1) || !(lambda >= 0 && lambda <= 1) || !(clip > 0)) {
     throw core::UsageError("learning_rate, gamma, lambda or clip out of range");
+  }
+  if (!(desired_kl >= 0)) {
+    throw core::UsageError("--desired_kl " + std::to_string(desired_kl) + " must be >= 0 (0 keeps the learning rate fixed)");
   }
   if (eval_trajectories < 0 || eval_steps < 2) throw core::UsageError("--eval_trajectories must be >= 0, --eval_steps >= 2");
   if (!(w_skill_velocity >= 0) || skill_velocity_fade_start < 0 || skill_velocity_fade_iterations < 0) {
@@ -287,6 +292,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   ppo_options.clip = options.clip;
   ppo_options.learning_rate = options.learning_rate;
   ppo_options.epochs = options.epochs;
+  ppo_options.desired_kl = options.desired_kl;
   ppo_options.minibatch_size = options.minibatch_size;
   PpoLearner ppo(model, ppo_options, ranks);
   std::vector<torch::Tensor> disc_parameters = discriminator->parameters();
@@ -346,7 +352,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
          "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
          "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-         "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity";
+         "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity,approx_kl,"
+         "learning_rate";
   for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
   log << "\n";
   }
@@ -660,7 +667,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     std::string line = row;
     line.pop_back();  // the newline: timings and per-skill columns follow
     for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before, penalty,
-                     velocity_reward.mean().item<double>(), w_velocity}) {
+                     velocity_reward.mean().item<double>(), w_velocity, stats.approx_kl, stats.learning_rate}) {
       line += "," + std::to_string(t);
     }
     for (double d : skill_d) line += "," + std::to_string(d);

@@ -22,6 +22,7 @@ struct TrainOptions {
   // The paper's table.
   double learning_rate = 5e-5, gamma = 0.95, lambda = 0.95, clip = 0.2;
   int epochs = 5;
+  double desired_kl = 0.0;        // > 0: adaptive PPO learning rate (PpoOptions::desired_kl)
   int64_t minibatch_size = 32768;
   int64_t discriminator_batch = 512;
   int discriminator_updates = 4;  // discriminator minibatches per iteration

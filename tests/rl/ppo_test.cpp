@@ -9,7 +9,7 @@
 namespace csi::rl {
 namespace {
 
-double Train(bool learn) {
+double Train(bool learn, double desired_kl = 0.0, double* final_rate = nullptr) {
   torch::manual_seed(0);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(0);
   ActorCritic model(int64_t{2}, int64_t{1}, int64_t{2}, /*one_hot_conditions=*/false, int64_t{4}, std::vector<int64_t>{32, 32},
@@ -18,6 +18,7 @@ double Train(bool learn) {
   options.learning_rate = 3e-3;
   options.minibatch_size = 128;
   options.epochs = 4;
+  options.desired_kl = desired_kl;
   PpoLearner ppo(model, options);
   double reward = 0;
   for (int iteration = 0; iteration < 150; ++iteration) {
@@ -38,6 +39,7 @@ double Train(bool learn) {
     torch::NoGradGuard no_grad;
     reward = -(model->Mean(x, c) - x).pow(2).sum(-1).mean().item<double>();
   }
+  if (final_rate) *final_rate = ppo.learning_rate();
   return reward;
 }
 
@@ -46,6 +48,27 @@ TEST(Ppo, LearnsAContextualBandit) {
   std::printf("  deterministic reward: untrained %.3f, after 150 PPO iterations %.4f\n", before, after);
   EXPECT_LT(before, -0.3);
   EXPECT_GT(after, -0.02);
+}
+
+TEST(Ppo, AdaptiveScheduleStepsTheRateTowardsTheDesiredKl) {
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(3e-4, 0.05, 0.01), 2e-4);    // too far: slower
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(2e-4, 0.001, 0.01), 3e-4);   // too timid: faster
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(2e-4, 0.012, 0.01), 2e-4);   // in the band: kept
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(1.2e-5, 1.0, 0.01), 1e-5);   // floor
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(9e-3, 0.0, 0.01), 1e-2);     // ceiling
+  EXPECT_DOUBLE_EQ(AdaptLearningRate(2e-4, 1.0, 0.0), 2e-4);      // off
+}
+
+// With the schedule on, the optimiser's rate moves off its start (3e-3 overshoots the desired
+// KL on this bandit, so it falls) and learning still works.
+TEST(Ppo, AdaptiveLearningRateChangesTheOptimizersRateAndStillLearns) {
+  double rate = 0;
+  double after = Train(true, 0.01, &rate);
+  std::printf("  adaptive: reward %.4f, final rate %.2e\n", after, rate);
+  EXPECT_GT(after, -0.02);
+  EXPECT_NE(rate, 3e-3);
+  EXPECT_GE(rate, 1e-5);
+  EXPECT_LE(rate, 1e-2);
 }
 
 }  // namespace
