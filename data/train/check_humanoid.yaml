@@ -5,12 +5,18 @@
 # 1024, one discriminator step, the skill-velocity reward at 0.5 throughout) with:
 #   - discount 0.99 instead of the paper's 0.95: with 0.95 a fall costs only the next ~20 steps
 #     (0.4 s) of reward, too little for a biped to care about its balance;
-#   - the paper's four penalties ramped in from iteration 600 over 600 iterations.
+#   - the paper's four penalties ramped in from iteration 600 over 600 iterations;
+#   - the adaptive learning rate (desired_kl 0.01, rsl_rl's schedule). With the fixed 2e-4 the
+#     policy's exploration noise shrinks, each step moves it further in KL (0.02-0.05 per
+#     minibatch even at 1e-5), and from 15M steps on the run fell apart: value loss up, episodes
+#     shorter, falls 10 % -> 57 % (seed 4). Resumed from that run's iteration 1300 with the
+#     schedule, falls stayed at 7-10 % (docs/learning.md).
 num_envs: 256
 horizon: 32
 iterations: 3000
 minibatch_size: 1024
 learning_rate: 2.0e-4
+desired_kl: 0.01
 gamma: 0.99
 discriminator_updates: 1
 w_style: 1.0
