@@ -36,6 +36,7 @@ grep -q "resuming approximately" "$tmp/stderr" && fail "resume: did not continue
 run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
+run 2 "negative --desired_kl" "$tmp/run_kl" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_kl" --desired_kl -1
 # A damaged training state stops the resume (exit 4) and names the file; nothing is overwritten.
 echo "damaged" > "$tmp/run_csi/checkpoint_4.state.pt"
 run 4 "resume from a damaged training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
