@@ -45,6 +45,7 @@ find_package(Torch REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+add_subdirectory(examples)
 
 if(CSI_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,8 @@
 #   5. the learning-check task (data/skills/check_h1.yaml: wave right, wave left, stand; fixed-base H1):
 #      train CSI -> rollouts -> coverage, transitions, APD -> video -> a language-directed rollout
 #      -> report                                           -> $(OUT)/demo/check_h1/
+#   6. the trained policy exported (csi-export), and driven from the ONNX and its deploy config
+#      alone against the checkpoint, every skill 200 steps -> $(OUT)/demo/check_h1/export/
 # SCALE=smoke (CI) trains for seconds; otherwise training takes about 12 minutes on 2 cores.
 # Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's exit code.
@@ -50,14 +52,26 @@ demo: build
 	@echo "demo: video of the policy switching skills: $(demo_check_DIR)/csi/rollout.mp4"
 	@echo "demo: video of the language-directed rollout: $(demo_check_DIR)/commanded.mp4"
 	@echo "demo: metrics $(demo_check_DIR)/report.json, report $(demo_check_DIR)/report.md"
+	@echo "demo: exported policy $(demo_check_DIR)/export/policy.onnx with its deploy config policy.yaml;"
+	@echo "      onnx-drive against the checkpoint: $(demo_check_DIR)/export/drive.json"
 
 # The learning check (tests/tools/learning_check_test.sh): the demo task's coverage and transitions.
 .PHONY: learning-check
-learning-check: $(demo_check_DIR)/csi/coverage.json $(demo_check_DIR)/csi/transitions.json
+learning-check: $(demo_check_DIR)/csi/coverage.json $(demo_check_DIR)/csi/transitions.json $(demo_check_DIR)/export/drive.json
+
+# 6. The export: policy.onnx + policy.yaml, and onnx-drive against csi-rollout (enforced at full
+# scale: a trained policy's 200 steps within 1e-3; a smoke policy falls, which ends the comparison).
+$(demo_check_DIR)/export/policy.onnx: $(demo_check_csi_CHECKPOINT) $(BIN)/csi-export
+	@mkdir -p $(@D)
+	$(BIN)/csi-export --checkpoint $< $(demo_check_ROBOT) --dataset $(demo_check_DATASET) -o $@ --log_level warning
+
+$(demo_check_DIR)/export/drive.json: $(demo_check_DIR)/export/policy.onnx scripts/check-export-drive.py $(BIN)/onnx-drive
+	python3 scripts/check-export-drive.py --bin $(BIN) --checkpoint $(demo_check_csi_CHECKPOINT) --onnx $< \
+	  --robot data/robots/h1/h1_fixed.yaml --dataset $(demo_check_DATASET) -o $@ $(if $(filter full,$(SCALE)),--enforce)
 
 .PHONY: demo-artifacts
 demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS) \
-  $(demo_check_DIR)/report.md $(demo_check_DIR)/commanded.mp4
+  $(demo_check_DIR)/report.md $(demo_check_DIR)/commanded.mp4 $(demo_check_DIR)/export/drive.json
 
 $(eval $(call task_rules,demo_check))
 

@@ -28,6 +28,10 @@ packages=(
   # lib/language: WordNet 3.0 for the built-in entailment backend; the tests export tiny
   # TorchScript NLI models with Debian's PyTorch (the same 1.13 as libtorch)
   wordnet-base python3-torch
+  # lib/deploy (csi-export): ONNX graphs through onnx.proto; the tests check them with
+  # python3-onnx's checker and run them with OpenCV's DNN module (in libopencv-dev); the deploy
+  # config is read from Python (scripts/check-export-drive.py) with python3-yaml
+  libonnx-dev python3-onnx python3-yaml
 )
 
 missing=()

@@ -1,21 +1,26 @@
 # The AlienGo locomotion check's training settings (make learning-check-aliengo), for
-# data/skills/check_aliengo.yaml: 256 environments x 32 steps x 1200 iterations = 9.8M env
-# steps, about 35 minutes on 2 idle cores. docs/learning.md has the curves and what was tried.
+# data/skills/check_aliengo.yaml: 256 environments x 32 steps x 1600 iterations = 13.1M env
+# steps, about 50 minutes on 2 idle cores. docs/learning.md has the curves and what was tried.
 # Against the paper's table (data/train/paper.yaml):
 #   - a 4x learning rate, minibatches of 1024, one discriminator step per iteration (as the
-#     H1 learning check), for a budget 200x smaller than the paper's 2e9 steps;
+#     H1 learning check), for a budget 150x smaller than the paper's 2e9 steps;
+#   - the adaptive learning rate (desired_kl 0.01, rsl_rl's schedule, as AMP_for_hardware trains
+#     these very motions). With the fixed 2e-4, 32 % of the check's rollouts fell (seed 3):
+#     starts in the canter that could not brake into another gait, and the canter itself; with
+#     the schedule the same seed fell in 1.7 % (accuracy 0.98; docs/learning.md);
 #   - the skill-velocity reward (ours) at weight 0.5 throughout. With style alone the robot
 #     stood still at 1.2M steps (accuracy 0.17). Faded out (full to iteration 500, 0 by 900,
 #     seed 2) the skills stayed recognisable (accuracy 1.00 at 850) but slowed below their
 #     references under the penalties: pace 0.50 m/s against 1.01, canter 1.98 against 3.21;
-#   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations, so
-#     they are at full weight for the last half of training.
-# Tuned on seeds 1 and 2 (docs/learning.md); the check reports seed 3, which tuning never used.
+#   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations;
+#   - 1600 iterations: at 1200 (seed 3) Trot Backward was still 0.35 m/s slower than its reference.
+# Tuned on seeds 1-4 (docs/learning.md); the check reports seed 5, which tuning never used.
 num_envs: 256
 horizon: 32
-iterations: 1200
+iterations: 1600
 minibatch_size: 1024
 learning_rate: 2.0e-4
+desired_kl: 0.01
 discriminator_updates: 1
 w_style: 1.0
 w_joint_velocity: -1.0e-4
@@ -29,4 +34,4 @@ checkpoint_every: 50
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 3
+seed: 5

@@ -292,7 +292,7 @@ void RunMatch(const MatchOptions& options) {
   std::string robot = options.robot;
   if (robot.empty()) {
     std::string name = dataset.meta().value("robot", std::string());
-    robot = "data/robots/" + name + "/" + name + ".yaml";
+    robot = robot::ShippedRobotPath(name);
   }
   nlohmann::json metrics = MatchMetrics(trajectories, dataset, robot, {ParseDistance(options.distance), options.motion});
   core::LogInfo("coverage entropy ", metrics["coverage"]["normalized_entropy"].get<double>(), ", accuracy ",

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <numeric>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "deploy/onnx_summary.h"
 #include "formats/artifact.h"
 #include "formats/schema.h"
 #include "mocap/mocap_io.h"
@@ -169,10 +171,42 @@ void InspectMocap(const Options& options) {
               options.units_m);
 }
 
+// An ONNX file: its interface, opset and producer, then the deploy config it carries (csi-export
+// embeds policy.yaml as metadata `csi_deploy_config`), or the one beside it.
+void InspectOnnx(const Options& options) {
+  const deploy::OnnxSummary s = deploy::ReadOnnxSummary(options.path);
+  std::printf("onnx model  %s\n", options.path.c_str());
+  std::printf("  ir_version %lld, opset %lld, producer %s %s, graph %s: %lld nodes, %lld parameters\n",
+              static_cast<long long>(s.ir_version), static_cast<long long>(s.opset), s.producer.c_str(),
+              s.producer_version.c_str(), s.graph_name.c_str(), static_cast<long long>(s.nodes),
+              static_cast<long long>(s.parameters));
+  auto print_values = [](const char* what, const std::vector<deploy::OnnxValueInfo>& values) {
+    for (const auto& v : values) {
+      std::string shape;
+      for (const auto& d : v.shape) shape += (shape.empty() ? "" : ", ") + d;
+      std::printf("  %-7s %-14s %s [%s]\n", what, v.name.c_str(), v.type.c_str(), shape.c_str());
+    }
+  };
+  print_values("input", s.inputs);
+  print_values("output", s.outputs);
+  std::string config;
+  for (const auto& [key, value] : s.metadata) {
+    if (key == "csi_deploy_config") config = value;
+    else std::printf("  metadata %s: %s\n", key.c_str(), value.c_str());
+  }
+  const std::string beside = fs::path(options.path).replace_extension(".yaml").string();
+  if (config.empty() && fs::exists(beside)) config = core::ReadFile(beside);
+  if (config.empty()) {
+    std::printf("no deploy config (not a csi-export file, and no %s beside it)\n", beside.c_str());
+    return;
+  }
+  std::printf("deploy config:\n%s", config.c_str());
+}
+
 }  // namespace
 
 void Options::Register(CLI::App& app) {
-  app.add_option("path", path, "ROBOT.urdf, ROBOT.yaml or FILE.npz")->required();
+  app.add_option("path", path, "ROBOT.urdf, ROBOT.yaml, FILE.npz, POLICY.onnx or a mocap file")->required();
   app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
   app.add_flag("--validate", validate, "exit 4 when the file has any problem");
   app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
@@ -193,11 +227,13 @@ void Run(const Options& options) {
     InspectNpz(options);
   } else if (ext == ".urdf" || ext == ".yaml" || ext == ".yml") {
     InspectRobot(options);
+  } else if (ext == ".onnx") {
+    InspectOnnx(options);
   } else if (ext == ".bvh" || ext == ".fbx" || ext == ".amc" || ext == ".txt") {
     InspectMocap(options);
   } else {
     throw core::UsageError("cannot inspect '" + options.path + "': unknown extension '" + ext + "'",
-                           "csi-inspect reads .npz artifacts, .urdf robots, robot .yaml files and .bvh/.fbx/.amc mocap");
+                           "csi-inspect reads .npz artifacts, .urdf robots, robot .yaml files, .onnx policies and .bvh/.fbx/.amc mocap");
   }
 }
 

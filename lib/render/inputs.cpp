@@ -19,7 +19,7 @@ std::shared_ptr<const robot::Robot> RobotFor(const formats::Artifact& artifact, 
   std::string path = options.robot;
   std::string name = artifact.meta().value("robot", std::string());
   if (path.empty()) {
-    path = "data/robots/" + name + "/" + name + ".yaml";
+    path = robot::ShippedRobotPath(name);
     if (!core::FileExists(path)) {
       throw core::UsageError("'" + artifact.source() + "' is for robot '" + name + "'; pass its yaml with --robot",
                              "looked for " + path);

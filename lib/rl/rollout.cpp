@@ -22,6 +22,8 @@ void RolloutOptions::Register(CLI::App& app) {
   app.add_option("--schedule", schedule, "random, switch, list or each (trajectory k: skill k mod the skill count)");
   app.add_option("--labels", labels, "label indices for --schedule list");
   app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
+  app.add_flag("--default_start", default_start,
+               "start every trajectory standing in the default pose (default: the training mix of reference states and the default pose)");
   app.add_option("--batch", batch, "environments stepped together");
   app.add_option("--threads", threads, "environment threads");
   app.add_option("--seed", seed, "random seed");
@@ -95,7 +97,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   Checkpoint checkpoint = LoadCheckpoint(options.checkpoint);
   const nlohmann::json& header = checkpoint.header;
   const std::string robot_name = header.value("robot", std::string());
-  const std::string robot_path = options.robot.empty() ? "data/robots/" + robot_name + "/" + robot_name + ".yaml" : options.robot;
+  const std::string robot_path = options.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.robot;
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
@@ -111,6 +113,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
 
   EnvOptions env_options = EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
+  if (options.default_start) env_options.reference_start_probability = 0.0;
   const int batch = std::min(options.batch, options.num_trajectories);
   VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();

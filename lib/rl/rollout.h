@@ -23,6 +23,7 @@ struct RolloutOptions {
   std::string schedule = "random";
   std::vector<int> labels;
   bool stochastic = false;       // sample actions instead of the mean
+  bool default_start = false;    // every trajectory from the default pose (no reference starts)
   int batch = 256;               // environments stepped together
   int threads = 2;
   uint64_t seed = 1;

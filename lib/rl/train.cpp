@@ -253,7 +253,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
   std::string robot_path = options.robot;
   const std::string robot_name = dataset.meta().value("robot", std::string());
-  if (robot_path.empty()) robot_path = "data/robots/" + robot_name + "/" + robot_name + ".yaml";
+  if (robot_path.empty()) robot_path = robot::ShippedRobotPath(robot_name);
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   ReferenceMotions refs(robot, dataset);
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -95,6 +96,13 @@ Eigen::VectorXd Robot::DefaultPose() const {
   Eigen::VectorXd q(config.joints.size());
   for (size_t i = 0; i < config.joints.size(); ++i) q[i] = config.joints[i].default_pos;
   return q;
+}
+
+std::string ShippedRobotPath(const std::string& name) { return "data/robots/" + name + "/" + name + ".yaml"; }
+
+double Robot::TorqueLimit(int q) const {
+  const double yaml = config.joints.at(q).torque_limit, urdf = model.actuated_joint(q).limits.effort;
+  return yaml > 0 ? yaml : urdf > 0 ? urdf : std::numeric_limits<double>::infinity();
 }
 
 int Robot::EndEffectorIndex(const std::string& name) const {

@@ -40,6 +40,10 @@ struct RobotConfig {
   std::vector<std::string> termination_contacts;  // links whose ground contact ends an episode
 };
 
+// Where a shipped robot's yaml lies, relative to the repository root: data/robots/NAME/NAME.yaml
+// (the default of every tool's --robot, from the robot name an artifact or checkpoint records).
+std::string ShippedRobotPath(const std::string& name);
+
 // Parses a robot yaml; FormatError (exit 4) on a bad key or value, InputError when missing.
 RobotConfig LoadRobotConfig(const std::string& path);
 
@@ -47,6 +51,9 @@ struct Robot {
   RobotModel model;
   RobotConfig config;
   Eigen::VectorXd DefaultPose() const;
+  // The torque limit the PD loop clamps joint q to: the yaml's, else the URDF effort limit, else
+  // +infinity (N m).
+  double TorqueLimit(int q) const;
   int EndEffectorIndex(const std::string& name) const;  // -1 when absent
 };
 

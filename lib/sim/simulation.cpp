@@ -228,7 +228,7 @@ Simulation::Simulation(const robot::Robot& robot, const SimOptions& options)
     const robot::JointConfig& c = robot.config.joints[q];
     s.kp.push_back(c.kp * options.gain_scale);
     s.kd.push_back(c.kd * options.gain_scale);
-    s.torque_limit.push_back(c.torque_limit > 0 ? c.torque_limit : (joint.limits.effort > 0 ? joint.limits.effort : 1e9));
+    s.torque_limit.push_back(robot.TorqueLimit(q));
   }
   torques_ = Eigen::VectorXd::Zero(model.nq());
   RobotState state;

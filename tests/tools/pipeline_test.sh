@@ -28,7 +28,8 @@ done
 echo "smoke demo (about a minute)"
 "${mk[@]}" demo-artifacts SCALE=smoke > "$tmp/demo.log" 2>&1 || { tail -20 "$tmp/demo.log"; fail "make demo-artifacts SCALE=smoke"; }
 d="$tmp/out/demo/check_h1"
-for f in report.md report.json commanded.mp4 csi/rollout.mp4 csi/coverage.json csi/transitions.json csi/apd.json; do
+for f in report.md report.json commanded.mp4 csi/rollout.mp4 csi/coverage.json csi/transitions.json csi/apd.json \
+         export/policy.onnx export/policy.yaml export/drive.json; do
   [ -s "$d/$f" ] || fail "demo did not write $f"
 done
 grep -q "Language-directed rollout" "$d/report.md" || fail "demo report lacks the language section"

@@ -1,0 +1,7 @@
+# csi-export: trained controllers as deployable ONNX / TorchScript files with a deploy config.
+find_package(ONNX REQUIRED)
+# Reading any ONNX file's interface needs onnx.proto only (csi-inspect links this, not libtorch).
+add_library(csi_onnx_summary STATIC onnx_summary.cpp)
+target_link_libraries(csi_onnx_summary PUBLIC csi_core onnx_proto)
+add_library(csi_deploy STATIC exported_policy.cpp onnx_writer.cpp torchscript_writer.cpp deploy_config.cpp export.cpp)
+target_link_libraries(csi_deploy PUBLIC csi_core csi_rl csi_robot onnx_proto csi_onnx_summary PRIVATE csi_rl_features csi_formats yaml-cpp)

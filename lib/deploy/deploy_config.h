@@ -1,0 +1,40 @@
+// The deploy config written beside an exported policy (policy.yaml): what a deployer needs to
+// run the graph on the robot without csi: joint order, default pose, PD gains, torque limits,
+// control and PD rates, the observation layout (field, size, frame, units), the skills with
+// their captions, and the producer record of the checkpoint.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "deploy/exported_policy.h"
+#include "robot/robot_config.h"
+
+namespace csi::deploy {
+
+struct DeploySkill {
+  std::string name;
+  std::vector<std::string> captions;
+};
+
+struct DeployConfigInputs {
+  const nlohmann::json* checkpoint_header = nullptr;  // the checkpoint's sidecar
+  std::string checkpoint_path;
+  const robot::Robot* robot = nullptr;
+  const ExportedPolicy* policy = nullptr;
+  std::vector<DeploySkill> skills;  // in label order; captions may be empty
+  std::string policy_file;          // the graph's file name, as the config refers to it
+  std::string policy_format;        // "onnx" or "torchscript"
+};
+
+inline constexpr const char* kDeployConfigFormat = "csi-deploy";
+inline constexpr int kDeployConfigVersion = 1;
+
+// The config as JSON (the structure README "Deploy config" documents).
+nlohmann::json DeployConfig(const DeployConfigInputs& inputs);
+// JSON as block YAML, lists of numbers and strings in flow style; numbers round-trip exactly.
+std::string ToYaml(const nlohmann::json& json);
+
+}  // namespace csi::deploy

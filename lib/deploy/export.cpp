@@ -1,0 +1,117 @@
+#include "deploy/export.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/atomic_file.h"
+#include "core/version.h"
+#include "deploy/deploy_config.h"
+#include "deploy/onnx_writer.h"
+#include "deploy/torchscript_writer.h"
+#include "formats/artifact.h"
+#include "rl/checkpoint.h"
+
+namespace csi::deploy {
+
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Labels with their captions from the dataset's meta; names alone (and a warning) without it.
+std::vector<DeploySkill> Skills(const nlohmann::json& header, const std::string& dataset_path) {
+  std::vector<DeploySkill> skills;
+  for (const auto& name : header.at("label_names")) skills.push_back({name.get<std::string>(), {}});
+  if (dataset_path.empty() || !std::filesystem::exists(dataset_path)) {
+    core::LogWarning("dataset '" + dataset_path + "' not found: the deploy config lists the skills without captions (--dataset)");
+    return skills;
+  }
+  const formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
+  const nlohmann::json labels = dataset.meta().value("labels", nlohmann::json::array());
+  if (labels.size() != skills.size()) {
+    throw core::FormatError("dataset '" + dataset_path + "' has " + std::to_string(labels.size()) +
+                                " skills, the checkpoint " + std::to_string(skills.size()),
+                            "pass the dataset the checkpoint was trained on (--dataset)");
+  }
+  for (size_t i = 0; i < skills.size(); ++i) {
+    const std::string name = labels[i].value("name", std::string());
+    if (name != skills[i].name) {
+      throw core::FormatError("dataset '" + dataset_path + "' skill " + std::to_string(i) + " is '" + name +
+                                  "', the checkpoint's '" + skills[i].name + "'",
+                              "pass the dataset the checkpoint was trained on (--dataset)");
+    }
+    for (const auto& c : labels[i].value("captions", nlohmann::json::array())) skills[i].captions.push_back(c.get<std::string>());
+  }
+  return skills;
+}
+
+}  // namespace
+
+void ExportOptions::Register(CLI::App& app) {
+  app.add_option("--checkpoint", checkpoint, "checkpoint_N.pt of csi-train")->required();
+  app.add_option("-o,--output", output, "policy file to write: .onnx (--format onnx) or .pt (--format torchscript)")->required();
+  app.add_option("--format", format, "onnx or torchscript");
+  app.add_option("--deploy_config", config, "deploy config .yaml to write (default: the output with .yaml)");
+  app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml of the checkpoint's robot)");
+  app.add_option("--dataset", dataset, "dataset for the skills' captions (default: the checkpoint's)");
+}
+
+void ExportOptions::Check() const {
+  if (format != "onnx" && format != "torchscript") {
+    throw core::UsageError("--format '" + format + "' is not onnx or torchscript");
+  }
+  const std::string suffix = format == "onnx" ? ".onnx" : ".pt";
+  if (!EndsWith(output, suffix)) {
+    throw core::UsageError("output '" + output + "' must end in " + suffix + " for --format " + format,
+                           format == "onnx" ? "e.g. -o policy.onnx" : "e.g. -o policy.pt");
+  }
+  if (!config.empty() && !EndsWith(config, ".yaml")) throw core::UsageError("--deploy_config '" + config + "' must end in .yaml");
+  if (ConfigPath() == output) throw core::UsageError("--deploy_config must differ from the output");
+}
+
+std::string ExportOptions::ConfigPath() const {
+  if (!config.empty()) return config;
+  return std::filesystem::path(output).replace_extension(".yaml").string();
+}
+
+void RunExport(const ExportOptions& options) {
+  options.Check();
+  const rl::Checkpoint checkpoint = rl::LoadCheckpoint(options.checkpoint);
+  const nlohmann::json& header = checkpoint.header;
+  const std::string robot_name = header.value("robot", std::string());
+  const std::string robot_path = options.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.robot;
+  const robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
+  if (robot.config.name != robot_name) {
+    throw core::UsageError("robot '" + robot_path + "' is " + robot.config.name + ", the checkpoint was trained on " + robot_name,
+                           "pass the checkpoint's robot with --robot");
+  }
+  const ExportedPolicy policy = ExportPolicy(checkpoint, robot.DefaultPose());
+  const std::string dataset = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
+
+  DeployConfigInputs inputs;
+  inputs.checkpoint_header = &header;
+  inputs.checkpoint_path = options.checkpoint;
+  inputs.robot = &robot;
+  inputs.policy = &policy;
+  inputs.skills = Skills(header, dataset);
+  inputs.policy_file = std::filesystem::path(options.output).filename().string();
+  inputs.policy_format = options.format;
+  const std::string yaml = ToYaml(DeployConfig(inputs));
+
+  // The config is staged first and committed last, so a failure leaves neither file.
+  core::AtomicFile config_file(options.ConfigPath());
+  config_file.Write(yaml);
+  if (options.format == "onnx") {
+    WriteOnnx(policy, {{"csi_deploy_config", yaml}}, core::kVersion, options.output);
+  } else {
+    WriteTorchScript(policy, {{"policy.yaml", yaml}}, options.output);
+  }
+  config_file.Commit();
+  core::LogInfo(options.output + " (" + options.format + ", " + std::to_string(policy.observation_size) +
+             " observations + " + std::to_string(policy.skill_size) + " skill inputs -> " +
+             std::to_string(policy.action_size) + " joint targets) and " + options.ConfigPath());
+}
+
+}  // namespace csi::deploy

@@ -1,0 +1,26 @@
+// csi-export: a trained controller as a deployable file (ONNX or TorchScript) and its deploy
+// config (policy.yaml beside it).
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace csi::deploy {
+
+struct ExportOptions {
+  std::string checkpoint;  // checkpoint_N.pt (its .json sidecar beside it)
+  std::string output;      // policy.onnx (onnx) or policy.pt (torchscript)
+  std::string format = "onnx";
+  std::string config;      // deploy config; default: the output with .yaml
+  std::string robot;       // default: data/robots/NAME/NAME.yaml of the checkpoint's robot
+  std::string dataset;     // the skills' captions; default: the checkpoint's dataset
+
+  void Register(CLI::App& app);
+  void Check() const;
+  std::string ConfigPath() const;
+};
+
+void RunExport(const ExportOptions& options);
+
+}  // namespace csi::deploy

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# csi-export: a trained checkpoint as ONNX and TorchScript with its deploy config; the ONNX
+# passes onnx.checker, the TorchScript loads in PyTorch, csi-inspect describes the ONNX,
+# onnx-drive (OpenCV DNN + the deploy config alone) reproduces csi-rollout's trajectories of the
+# checkpoint, and documented failures.
+set -u
+bin=$1
+src=$2
+python=$3
+tool="$bin/csi-export"
+source "$(dirname "$0")/common.sh" csi-export
+cd "$src" || exit 1
+"$bin/csi-label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
+"$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run" --iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 \
+  --discriminator_batch 64 --checkpoint_every 2 --log_level warning >/dev/null 2>&1 || fail "csi-train"
+ckpt="$tmp/run/checkpoint_2.pt"
+
+run 0 "export onnx" - -- "$tool" --checkpoint "$ckpt" -o "$tmp/policy.onnx"
+[ -s "$tmp/policy.onnx" ] && [ -s "$tmp/policy.yaml" ] || fail "no policy.onnx and policy.yaml"
+grep -q "^format: csi-deploy" "$tmp/policy.yaml" || fail "policy.yaml lacks its format"
+grep -q "Walk Forward" "$tmp/policy.yaml" || fail "policy.yaml lacks the skill names"
+grep -q "captions: \[" "$tmp/policy.yaml" || fail "policy.yaml lacks the captions"
+"$python" - "$tmp/policy.onnx" "$tmp/policy.yaml" <<'PY' || fail "onnx.checker or the deploy config"
+import sys, onnx
+model = onnx.load(sys.argv[1])
+onnx.checker.check_model(model, full_check=True)
+assert [i.name for i in model.graph.input] == ["observation", "skill"], model.graph.input
+assert [o.name for o in model.graph.output] == ["action", "joint_targets"]
+meta = {p.key: p.value for p in model.metadata_props}
+assert meta["csi_deploy_config"] == open(sys.argv[2]).read(), "the embedded config differs from policy.yaml"
+print("onnx.checker: ok, opset", model.opset_import[0].version)
+PY
+mkdir -p "$tmp/ts"
+run 0 "export torchscript" - -- "$tool" --checkpoint "$ckpt" -o "$tmp/ts/policy.pt" --format torchscript \
+  --deploy_config "$tmp/ts/deploy.yaml"
+[ -s "$tmp/ts/policy.pt" ] && [ -s "$tmp/ts/deploy.yaml" ] || fail "no torchscript policy.pt and deploy.yaml"
+"$python" - "$tmp/ts/policy.pt" "$tmp/ts/deploy.yaml" <<'PY' || fail "PyTorch cannot load the TorchScript export"
+import sys, torch
+extra = {"policy.yaml": ""}
+m = torch.jit.load(sys.argv[1], _extra_files=extra)
+assert extra["policy.yaml"].decode() == open(sys.argv[2]).read(), "the embedded config differs from deploy.yaml"
+import yaml
+config = yaml.safe_load(open(sys.argv[2]))
+no, nq, skills = config["observation"]["size"], len(config["joints"]), len(config["skills"])
+action, targets = m(torch.zeros(1, no), torch.eye(skills)[:1])
+assert action.shape == (1, nq) and targets.shape == (1, nq), (action.shape, targets.shape)
+print("torch.jit.load: ok")
+PY
+
+run 0 "inspect the onnx" - -- "$bin/csi-inspect" "$tmp/policy.onnx"
+for want in "opset 10" "observation" "joint_targets" "policy_rate_hz"; do
+  grep -q "$want" "$tmp/stdout" || fail "csi-inspect policy.onnx does not print '$want'"
+done
+
+# The exported graph drives the robot as the checkpoint does, from the ONNX and the deploy config
+# alone (scripts/check-export-drive.py: onnx-drive against csi-rollout --default_start, every
+# skill). This 2-iteration BRUCE policy falls after ~85 steps and csi-rollout then resets the
+# robot, so the comparison ends at the fall; the 200 steps of a trained policy are checked by
+# tools/learning-check (the demo's H1).
+"$python" scripts/check-export-drive.py --bin "$bin" --checkpoint "$ckpt" --onnx "$tmp/policy.onnx" \
+  --robot data/robots/bruce/bruce.yaml --dataset "$tmp/demo.npz" -o "$tmp/drive.json" || fail "check-export-drive"
+"$python" - "$tmp/drive.json" <<'PY' || fail "onnx-drive does not reproduce csi-rollout up to the fall"
+import json, sys
+rows = json.load(open(sys.argv[1]))["skills"]
+assert len(rows) == 4 and all(r["steps_compared"] >= 50 and r["max_difference"] < 1e-3 and r["joint_range_rad"] > 0.01
+                              for r in rows), rows
+PY
+
+run 2 "unknown format" "$tmp/x.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.onnx" --format tflite
+run 2 "onnx to a .pt" "$tmp/x.pt" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.pt"
+run 2 "wrong robot" "$tmp/r.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/r.onnx" --robot data/robots/h1/h1.yaml
+[ -e "$tmp/r.yaml" ] && fail "wrong robot: left a deploy config"
+run 3 "missing checkpoint" "$tmp/m.onnx" -- "$tool" --checkpoint "$tmp/none.pt" -o "$tmp/m.onnx"
+cp "$ckpt.json" "$tmp/damaged.pt.json"
+echo "damaged" > "$tmp/damaged.pt"
+run 4 "damaged checkpoint" "$tmp/d.onnx" -- "$tool" --checkpoint "$tmp/damaged.pt" -o "$tmp/d.onnx"
+[ -e "$tmp/d.yaml" ] && fail "damaged checkpoint: left a deploy config"
+echo "not a model" > "$tmp/text.onnx"
+tool_name=csi-inspect run 4 "inspect a damaged onnx" - -- "$bin/csi-inspect" "$tmp/text.onnx"
+finish
