@@ -59,6 +59,12 @@ demo: build
 .PHONY: learning-check
 learning-check: $(demo_check_DIR)/csi/coverage.json $(demo_check_DIR)/csi/transitions.json $(demo_check_DIR)/export/drive.json
 
+.PHONY: demo-artifacts
+demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS) \
+  $(demo_check_DIR)/report.md $(demo_check_DIR)/commanded.mp4 $(demo_check_DIR)/export/drive.json
+
+$(eval $(call task_rules,demo_check))
+
 # 6. The export: policy.onnx + policy.yaml, and onnx-drive against csi-rollout (enforced at full
 # scale: a trained policy's 200 steps within 1e-3; a smoke policy falls, which ends the comparison).
 $(demo_check_DIR)/export/policy.onnx: $(demo_check_csi_CHECKPOINT) $(BIN)/csi-export
@@ -68,12 +74,6 @@ $(demo_check_DIR)/export/policy.onnx: $(demo_check_csi_CHECKPOINT) $(BIN)/csi-ex
 $(demo_check_DIR)/export/drive.json: $(demo_check_DIR)/export/policy.onnx scripts/check-export-drive.py $(BIN)/onnx-drive
 	python3 scripts/check-export-drive.py --bin $(BIN) --checkpoint $(demo_check_csi_CHECKPOINT) --onnx $< \
 	  --robot data/robots/h1/h1_fixed.yaml --dataset $(demo_check_DATASET) -o $@ $(if $(filter full,$(SCALE)),--enforce)
-
-.PHONY: demo-artifacts
-demo-artifacts: $(DEMO_ROBOTS:%=$(DEMO_DIR)/robots/%.txt) $(DEMO_MOTIONS) $(DEMO_DATASETS) $(DEMO_VIDEOS) \
-  $(demo_check_DIR)/report.md $(demo_check_DIR)/commanded.mp4 $(demo_check_DIR)/export/drive.json
-
-$(eval $(call task_rules,demo_check))
 
 $(demo_check_DATASET): data/skills/check_h1.yaml $(wildcard data/mocap/demo/*.bvh) $(wildcard data/maps/*.yaml) $(BIN)/csi-label
 	@mkdir -p $(@D)

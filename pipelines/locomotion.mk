@@ -71,8 +71,8 @@ endef
 $(eval $(call locomotion_extras,loco_aliengo))
 $(eval $(call locomotion_extras,loco_humanoid))
 
-# The demo of locomotion: the AlienGo check's pipeline (about 40 minutes on 2 cores: training
-# 35, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
+# The demo of locomotion: the AlienGo check's pipeline (about 55 minutes on 2 cores: training
+# 50, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
 .PHONY: demo-locomotion
 demo-locomotion: learning-check-aliengo
 	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/csi/rollout.mp4"
