@@ -52,6 +52,10 @@ SMOKE_APD := --samplings 2
 CHECK_ITERATIONS := 400
 CHECK_TRAIN := --config data/train/check_h1.yaml
 
+# The pipelines' Python scripts need numpy and PyYAML: Debian's python3 (scripts/install-deps.sh
+# installs them there), not whatever python3 a pyenv or virtualenv puts first on PATH.
+PYTHON ?= $(firstword $(wildcard /usr/bin/python3) python3)
+
 include pipelines/task.mk
 include pipelines/demo.mk
 include pipelines/experiments.mk

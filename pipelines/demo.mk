@@ -72,7 +72,7 @@ $(demo_check_DIR)/export/policy.onnx: $(demo_check_csi_CHECKPOINT) $(BIN)/csi-ex
 	$(BIN)/csi-export --checkpoint $< $(demo_check_ROBOT) --dataset $(demo_check_DATASET) -o $@ --log_level warning
 
 $(demo_check_DIR)/export/drive.json: $(demo_check_DIR)/export/policy.onnx scripts/check-export-drive.py $(BIN)/onnx-drive
-	python3 scripts/check-export-drive.py --bin $(BIN) --checkpoint $(demo_check_csi_CHECKPOINT) --onnx $< \
+	$(PYTHON) scripts/check-export-drive.py --bin $(BIN) --checkpoint $(demo_check_csi_CHECKPOINT) --onnx $< \
 	  --robot data/robots/h1/h1_fixed.yaml --dataset $(demo_check_DATASET) -o $@ $(if $(filter full,$(SCALE)),--enforce)
 
 $(demo_check_DATASET): data/skills/check_h1.yaml $(wildcard data/mocap/demo/*.bvh) $(wildcard data/maps/*.yaml) $(BIN)/csi-label

@@ -66,7 +66,7 @@ $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning
 
 $$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json scripts/check-locomotion.py
-	python3 scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE)
+	$(PYTHON) scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE)
 endef
 $(eval $(call locomotion_extras,loco_aliengo))
 $(eval $(call locomotion_extras,loco_humanoid))
