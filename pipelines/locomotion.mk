@@ -3,7 +3,9 @@
 #                                 AMP_for_hardware's reference motions in SHARED_DATA
 #   make learning-check-humanoid  six BRUCE skills (data/skills/check_humanoid.yaml) from the
 #                                 CMU motion capture in SHARED_DATA
-# Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report), then
+# Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report) on the
+# checkpoint the run's own evaluation measured best (T_SELECT = best, csi-train's
+# checkpoint_best.pt: adversarial training oscillates, docs/learning.md), then
 # its learning curves (csi-curves), a video of every skill in turn, and the pass/fail summary
 # of scripts/check-locomotion.py (commanded-skill accuracy, per-skill rows, falls, root rates
 # against the references), written to summary.json. SCALE=smoke runs the same at seconds of
@@ -19,6 +21,7 @@ $(1)_METHODS := csi
 $(1)_ROBOT :=
 $(1)_TITLE := $(3)
 $(1)_PAPER :=
+$(1)_SELECT := best
 ifeq ($$(SCALE),smoke)
 $(1)_ITERATIONS := $$(SMOKE_ITERATIONS)
 $(1)_TRAIN := $$(SMOKE_TRAIN) --eval_trajectories 2 --eval_steps 10
@@ -59,7 +62,7 @@ $$($(1)_DIR)/curves.png: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-curves
 	$$(BIN)/csi-curves $$(dir $$<) -o $$@ --log_level warning
 
 $$($(1)_DIR)/skills.npz: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-rollout
-	$$(BIN)/csi-rollout --checkpoint $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule each \
+	$$(BIN)/csi-rollout --checkpoint $$($(1)_csi_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule each \
 	  --num_trajectories $$($(1)_SKILLS) --steps 250 --log_level warning
 
 $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render

@@ -8,12 +8,15 @@
 #   T_ITERATIONS  training iterations              T_TRAIN     further csi-train options (envs, horizon, rates)
 #   T_TRAJ        rollout trajectories             T_STEPS     steps per trajectory (switch rollouts: twice that)
 #   T_APD         csi-apd options                  T_TITLE     report title; T_PAPER: the paper's task name (APD column)
+#   T_SELECT      best: roll out run/checkpoint_best.pt (the checkpoint csi-train's evaluation
+#                 measured best, needs --eval_trajectories) instead of the last one
 # Every stage writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's error. Training runs in run.tmp and becomes
 # run/ when finished; an interrupted training is resumed (csi-train --resume) by the next make.
 
 define task_method_rules
 $(1)_$(2)_CHECKPOINT := $$($(1)_DIR)/$(2)/run/checkpoint_$$($(1)_ITERATIONS).pt
+$(1)_$(2)_EVAL_CHECKPOINT := $$(if $$(filter best,$$($(1)_SELECT)),$$($(1)_DIR)/$(2)/run/checkpoint_best.pt,$$($(1)_$(2)_CHECKPOINT))
 
 $$($(1)_$(2)_CHECKPOINT): $$($(1)_DATASET) $$(BIN)/csi-train
 	@mkdir -p $$($(1)_DIR)/$(2)
@@ -24,11 +27,11 @@ $$($(1)_$(2)_CHECKPOINT): $$($(1)_DATASET) $$(BIN)/csi-train
 	rm -rf $$($(1)_DIR)/$(2)/run && mv $$($(1)_DIR)/$(2)/run.tmp $$($(1)_DIR)/$(2)/run
 
 $$($(1)_DIR)/$(2)/rollouts.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
-	$$(BIN)/csi-rollout --checkpoint $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
+	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
 	  --num_trajectories $$($(1)_TRAJ) --steps $$($(1)_STEPS) --log_level warning
 
 $$($(1)_DIR)/$(2)/switches.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
-	$$(BIN)/csi-rollout --checkpoint $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule switch \
+	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule switch \
 	  --num_trajectories $$($(1)_TRAJ) --steps $$$$((2 * $$($(1)_STEPS))) --log_level warning
 
 $$($(1)_DIR)/$(2)/coverage.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-match

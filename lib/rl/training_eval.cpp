@@ -1,7 +1,9 @@
 #include "rl/training_eval.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -25,13 +27,49 @@ void TruncateRunCsv(const std::string& path, int iteration) {
   core::WriteFileAtomically(path, kept);
 }
 
+CheckpointScore ScoreOf(const nlohmann::json& metrics) {
+  CheckpointScore score;
+  const auto& skills = metrics["motion"]["skills"];
+  for (size_t l = 0; l < skills.size(); ++l) {
+    score.skills_passed += metrics["confusion"][l][l].get<double>() >= 0.85 && skills[l]["passed"].get<bool>();
+  }
+  score.fall_rate = metrics["motion"]["fall_rate"].get<double>();
+  score.falls_ok = score.fall_rate < 0.05;
+  score.accuracy = metrics["accuracy"].get<double>();
+  return score;
+}
+
+bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b) {
+  return std::make_tuple(a.skills_passed, a.falls_ok, a.accuracy, -a.fall_rate) >=
+         std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy, -b.fall_rate);
+}
+
+namespace {
+
+constexpr const char* kBestCheckpoint = "/checkpoint_best.pt";
+constexpr const char* kBestRecord = "/best.json";
+
+}  // namespace
+
 TrainingEvaluator::TrainingEvaluator(const TrainingEvalOptions& options, std::string run_dir, std::string dataset_path,
                                      std::string robot_path, std::vector<std::string> label_names)
     : options_(options), run_dir_(std::move(run_dir)), dataset_path_(std::move(dataset_path)),
       robot_path_(std::move(robot_path)), label_names_(std::move(label_names)) {}
 
-void TrainingEvaluator::Start(bool resume, int iteration) const {
+void TrainingEvaluator::Start(bool resume, int iteration) {
   if (!enabled()) return;
+  const std::string record = run_dir_ + kBestRecord;
+  if (core::FileExists(record)) {
+    const nlohmann::json best = nlohmann::json::parse(core::ReadFile(record), nullptr, false);
+    if (resume && best.is_object() && best.value("iteration", iteration + 1) <= iteration) {
+      best_ = CheckpointScore{best["skills_passed"].get<int>(), best["fall_rate"].get<double>() < 0.05,
+                              best["accuracy"].get<double>(), best["fall_rate"].get<double>()};
+    } else {
+      for (const std::string& stale : {record, run_dir_ + kBestCheckpoint, run_dir_ + kBestCheckpoint + ".json"}) {
+        std::filesystem::remove(stale);
+      }
+    }
+  }
   const std::string path = run_dir_ + "/eval.csv";
   if (resume && core::FileExists(path)) {
     TruncateRunCsv(path, iteration);
@@ -46,7 +84,27 @@ void TrainingEvaluator::Start(bool resume, int iteration) const {
   core::WriteFileAtomically(path, header + "\n");
 }
 
-std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int iteration, long env_steps) const {
+void TrainingEvaluator::KeepIfBest(const std::string& checkpoint, int iteration, long env_steps,
+                                   const CheckpointScore& score) {
+  if (best_ && !AtLeastAsGood(score, *best_)) return;
+  // The copies first, the record last: a crash in between leaves a record naming the older best
+  // beside newer files, never a record without its checkpoint.
+  core::WriteFileAtomically(run_dir_ + kBestCheckpoint + ".json", core::ReadFile(checkpoint + ".json"));
+  core::WriteFileAtomically(run_dir_ + kBestCheckpoint, core::ReadFile(checkpoint));
+  nlohmann::json record = {{"checkpoint", std::filesystem::path(checkpoint).filename().string()},
+                           {"iteration", iteration},
+                           {"env_steps", env_steps},
+                           {"skills", label_names_.size()},
+                           {"skills_passed", score.skills_passed},
+                           {"accuracy", score.accuracy},
+                           {"fall_rate", score.fall_rate},
+                           {"rule", "most skills passing (row >= 0.85 and motion as the references), then falls < 5 %, "
+                                    "then accuracy, then fewer falls; ties to the later checkpoint"}};
+  core::WriteFileAtomically(run_dir_ + kBestRecord, record.dump(2) + "\n");
+  best_ = score;
+}
+
+std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int iteration, long env_steps) {
   RolloutOptions rollout;
   rollout.checkpoint = checkpoint;
   rollout.dataset = dataset_path_;
@@ -79,6 +137,7 @@ std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int itera
     row += cells;
   }
   std::ofstream(run_dir_ + "/eval.csv", std::ios::app) << row << "\n" << std::flush;
+  KeepIfBest(checkpoint, iteration, env_steps, ScoreOf(m));
   core::LogInfo("iteration ", iteration, ": accuracy ", m["accuracy"].get<double>(), ", fall rate ",
                 m["motion"]["fall_rate"].get<double>());
   return row;

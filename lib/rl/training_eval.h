@@ -4,8 +4,15 @@
 // accuracy, fall rate, coverage entropy, whether every skill moves as its references do, and
 // per skill the matched share, forward speed and yaw rate. log.csv keeps the per-iteration
 // training terms; csi-report --curves plots both.
+//
+// The evaluator also keeps the best checkpoint so far as checkpoint_best.pt (with best.json
+// saying which iteration and why): adversarial training oscillates (a skill matched at one
+// checkpoint drifts to its neighbour's style at the next and back), so the last checkpoint is a
+// draw from that cycle, and a user evaluates or deploys the checkpoint the run measured best.
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +21,19 @@ namespace csi::rl {
 // Keeps a run CSV's header and its rows up to `iteration` (its first column): rows written
 // after the checkpoint by a run that then died would otherwise repeat on --resume.
 void TruncateRunCsv(const std::string& path, int iteration);
+
+// How well one checkpoint did, by the locomotion check's criteria (scripts/check-locomotion.py):
+// compared first by the skills that pass (>= 0.85 on their own row of the confusion and moving
+// as their references do), then by fewer than 5 % falls, then accuracy, then fewer falls.
+struct CheckpointScore {
+  int skills_passed = 0;
+  bool falls_ok = false;
+  double accuracy = 0.0, fall_rate = 1.0;
+};
+// From csi-match's metrics (eval::MatchMetrics).
+CheckpointScore ScoreOf(const nlohmann::json& metrics);
+// a ranks at least as high as b (so that on a tie the later checkpoint, trained longer, wins).
+bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b);
 
 struct TrainingEvalOptions {
   int trajectories = 0;  // 0: no evaluation
@@ -28,13 +48,18 @@ class TrainingEvaluator {
   TrainingEvaluator(const TrainingEvalOptions& options, std::string run_dir, std::string dataset_path,
                     std::string robot_path, std::vector<std::string> label_names);
   bool enabled() const { return options_.trajectories > 0; }
-  // Writes the header (a new run) or keeps the rows up to `iteration` (a resumed one).
-  void Start(bool resume, int iteration) const;
-  // Rolls out `checkpoint`, measures it and appends its row; returns the row.
-  std::string Evaluate(const std::string& checkpoint, int iteration, long env_steps) const;
+  // Writes the header (a new run) or keeps the rows up to `iteration` (a resumed one), and the
+  // best checkpoint when it is from before `iteration` (a later one belongs to a lost future).
+  void Start(bool resume, int iteration);
+  // Rolls out `checkpoint`, measures it and appends its row; copies it to checkpoint_best.pt
+  // when it scores at least as well as the best so far. Returns the row.
+  std::string Evaluate(const std::string& checkpoint, int iteration, long env_steps);
 
  private:
+  void KeepIfBest(const std::string& checkpoint, int iteration, long env_steps, const CheckpointScore& score);
+
   TrainingEvalOptions options_;
+  std::optional<CheckpointScore> best_;
   std::string run_dir_, dataset_path_, robot_path_;
   std::vector<std::string> label_names_;
 };

@@ -13,8 +13,24 @@ cd "$src" || exit 1
 [ "$(wc -l < "$tmp/run/eval.csv")" -eq 3 ] || fail "eval.csv does not hold a header and 2 rows"
 head -1 "$tmp/run/eval.csv" | grep -q "^iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed,matched_0" ||
   fail "eval.csv header: $(head -1 "$tmp/run/eval.csv")"
+# The best checkpoint so far, with the record of which one and why.
+[ -s "$tmp/run/checkpoint_best.pt" ] && [ -s "$tmp/run/checkpoint_best.pt.json" ] || fail "no checkpoint_best.pt"
+grep -q '"checkpoint": "checkpoint_[12].pt"' "$tmp/run/best.json" && grep -q '"skills_passed"' "$tmp/run/best.json" ||
+  fail "best.json: $(cat "$tmp/run/best.json")"
+# A resumed run keeps a best from before its checkpoint and drops one from after it.
+for kept in 1 99; do
+  cp -r "$tmp/run" "$tmp/resumed_$kept"
+  printf '{"checkpoint": "checkpoint_%s.pt", "iteration": %s, "skills_passed": 99, "accuracy": 1, "fall_rate": 0}\n' \
+    "$kept" "$kept" > "$tmp/resumed_$kept/best.json"
+  "$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/resumed_$kept" --resume --iterations 3 --num_envs 8 --horizon 8 \
+    --minibatch_size 32 --discriminator_batch 32 --discriminator_updates 1 --checkpoint_every 1 --eval_trajectories 4 \
+    --eval_steps 6 --log_level quiet >/dev/null || fail "csi-train --resume"
+done
+grep -q '"iteration": 1,' "$tmp/resumed_1/best.json" || fail "resume lost the best of iteration 1: $(cat "$tmp/resumed_1/best.json")"
+grep -q '"iteration": 3,' "$tmp/resumed_99/best.json" || fail "resume kept a best from after its checkpoint"
 head -1 "$tmp/run/log.csv" | grep -q "penalty_scale,reward_skill_velocity,w_skill_velocity" || fail "log.csv lacks the schedule columns"
 ck="$tmp/run/checkpoint_2.pt"
+run 0 "rollout of the best checkpoint" - -- "$bin/csi-rollout" --checkpoint "$tmp/run/checkpoint_best.pt" --dataset "$tmp/demo.npz" -o "$tmp/best.npz" --num_trajectories 2 --steps 5
 run 0 "rollout, random labels" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/random.npz" --num_trajectories 12 --steps 20
 run 0 "rollout, label switches" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/switch.npz" --num_trajectories 12 --steps 20 --schedule switch
 run 0 "rollout, each skill in turn" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/each.npz" --num_trajectories 4 --steps 10 --schedule each

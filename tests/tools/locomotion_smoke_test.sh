@@ -19,6 +19,11 @@ for name in aliengo humanoid; do
   for f in curves.png skills.mp4 csi/rollout.mp4 report.md summary.json; do
     [ -s "$dir/$f" ] || fail "$name: no $f"
   done
+  # The checks roll out the checkpoint the run's evaluation measured best.
+  [ -s "$dir/csi/run/best.json" ] || fail "$name: the run kept no best checkpoint"
+  /usr/bin/python3 -c "import json,sys,zipfile; m=json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json'));
+sys.exit(0 if m['checkpoint'].endswith('/checkpoint_best.pt') else 1)" "$dir/csi/rollouts.npz" ||
+    fail "$name: rollouts.npz is not of checkpoint_best.pt"
   skills=$(grep -o 'label: [^,}]*' "data/skills/check_$name.yaml" | sort -u | wc -l)
   got=$(/usr/bin/env python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['skills']))" "$dir/summary.json")
   [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
