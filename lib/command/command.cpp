@@ -119,7 +119,7 @@ void RunCommand(const CommandOptions& options) {
   if (!options.checkpoint.empty()) header = rl::LoadCheckpointHeader(options.checkpoint);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
-  std::vector<language::SkillCaptions> skills = language::SkillsOfDataset(dataset);
+  std::vector<language::SkillCaptions> skills = formats::SkillsOfDataset(dataset);
   if (!header.is_null()) {
     std::vector<std::string> names;
     for (const auto& s : skills) names.push_back(s.name);

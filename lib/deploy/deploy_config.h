@@ -10,14 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "deploy/exported_policy.h"
+#include "formats/skill_labels.h"
 #include "robot/robot_config.h"
 
 namespace csi::deploy {
 
-struct DeploySkill {
-  std::string name;
-  std::vector<std::string> captions;
-};
+using DeploySkill = formats::SkillCaptions;
 
 struct DeployConfigInputs {
   const nlohmann::json* checkpoint_header = nullptr;  // the checkpoint's sidecar

@@ -28,23 +28,20 @@ std::vector<DeploySkill> Skills(const nlohmann::json& header, const std::string&
     core::LogWarning("dataset '" + dataset_path + "' not found: the deploy config lists the skills without captions (--dataset)");
     return skills;
   }
-  const formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
-  const nlohmann::json labels = dataset.meta().value("labels", nlohmann::json::array());
-  if (labels.size() != skills.size()) {
-    throw core::FormatError("dataset '" + dataset_path + "' has " + std::to_string(labels.size()) +
+  const std::vector<DeploySkill> named = formats::SkillsOfDataset(formats::ReadArtifact(dataset_path, "dataset"));
+  if (named.size() != skills.size()) {
+    throw core::FormatError("dataset '" + dataset_path + "' has " + std::to_string(named.size()) +
                                 " skills, the checkpoint " + std::to_string(skills.size()),
                             "pass the dataset the checkpoint was trained on (--dataset)");
   }
   for (size_t i = 0; i < skills.size(); ++i) {
-    const std::string name = labels[i].value("name", std::string());
-    if (name != skills[i].name) {
-      throw core::FormatError("dataset '" + dataset_path + "' skill " + std::to_string(i) + " is '" + name +
+    if (named[i].name != skills[i].name) {
+      throw core::FormatError("dataset '" + dataset_path + "' skill " + std::to_string(i) + " is '" + named[i].name +
                                   "', the checkpoint's '" + skills[i].name + "'",
                               "pass the dataset the checkpoint was trained on (--dataset)");
     }
-    for (const auto& c : labels[i].value("captions", nlohmann::json::array())) skills[i].captions.push_back(c.get<std::string>());
   }
-  return skills;
+  return named;
 }
 
 }  // namespace

@@ -4,24 +4,8 @@
 #include <cctype>
 
 #include "core/error.h"
-#include "formats/artifact.h"
 
 namespace csi::language {
-
-std::vector<SkillCaptions> SkillsOfDataset(const formats::Artifact& dataset) {
-  std::vector<SkillCaptions> skills;
-  const nlohmann::json& labels = dataset.meta().value("labels", nlohmann::json::array());
-  for (const auto& label : labels) {
-    SkillCaptions s;
-    s.name = label.value("name", std::string());
-    for (const auto& c : label.value("captions", nlohmann::json::array())) s.captions.push_back(c.get<std::string>());
-    skills.push_back(std::move(s));
-  }
-  if (skills.empty()) {
-    throw core::FormatError(dataset.source() + ": the dataset names no labels", "build it with csi-label from a manifest with labels");
-  }
-  return skills;
-}
 
 nlohmann::json Selection::ToJson() const {
   nlohmann::json out;

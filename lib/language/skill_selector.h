@@ -9,19 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/skill_labels.h"
 #include "language/entailment.h"
-
-namespace csi::formats { class Artifact; }
 
 namespace csi::language {
 
-struct SkillCaptions {
-  std::string name;                   // the label, e.g. "Walk Forward"
-  std::vector<std::string> captions;  // its captions; the name itself is scored too
-};
-
-// Labels and captions of a dataset artifact (meta "labels": [{name, captions}]), in label order.
-std::vector<SkillCaptions> SkillsOfDataset(const formats::Artifact& dataset);
+// The skills to choose among: each label with its captions (the name itself is scored too),
+// as a dataset names them (formats::SkillsOfDataset).
+using formats::SkillCaptions;
 
 struct SelectorOptions {
   double threshold = 0.0;               // confidence below this keeps the current skill / the fallback
