@@ -31,6 +31,22 @@ struct Args {
   int steps = 200;
 };
 
+// A whole positive number, or an error naming the value (std::stoi would take "12abc" as 12 and
+// say only "stoi" for "abc").
+int StepCount(const std::string& text) {
+  size_t used = 0;
+  int steps = 0;
+  try {
+    steps = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || steps < 1) {
+    throw std::invalid_argument("--steps '" + text + "' is not a whole number of steps >= 1");
+  }
+  return steps;
+}
+
 Args ParseArgs(int argc, char** argv) {
   Args a;
   std::vector<std::string> positional;
@@ -41,7 +57,7 @@ Args ParseArgs(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--skill") a.skill = value();
-    else if (arg == "--steps") a.steps = std::stoi(value());
+    else if (arg == "--steps") a.steps = StepCount(value());
     else if (arg == "-o") a.output = value();
     else positional.push_back(arg);
   }

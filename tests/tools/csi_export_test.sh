@@ -66,6 +66,13 @@ assert len(rows) == 4 and all(r["steps_compared"] >= 50 and r["max_difference"] 
                               for r in rows), rows
 PY
 
+tool_name=onnx-drive
+for steps in abc 12abc 0; do
+  run 2 "onnx-drive --steps $steps" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
+    data/robots/bruce/bruce.yaml --steps "$steps" -o "$tmp/d.csv"
+  grep -q "'$steps'" "$tmp/stderr" || fail "onnx-drive --steps $steps: the error does not name the value"
+done
+tool_name=csi-export
 run 2 "unknown format" "$tmp/x.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.onnx" --format tflite
 run 2 "onnx to a .pt" "$tmp/x.pt" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.pt"
 run 2 "wrong robot" "$tmp/r.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/r.onnx" --robot data/robots/h1/h1.yaml
