@@ -150,28 +150,44 @@ TrainOptions TrainOptions::WithMethodDefaults() const {
   return o;
 }
 
+namespace {
+
+// One option's check: "--gamma 1.5 must be in (0, 1]" names the option and the value it got.
+template <typename T>
+void Require(bool ok, const char* option, const T& value, const char* rule) {
+  if (ok) return;
+  std::ostringstream text;
+  text << "--" << option << " " << value << " " << rule;
+  throw core::UsageError(text.str(), "see csi-train --help");
+}
+
+}  // namespace
+
 void TrainOptions::Check() const {
   ParseMethod(method);
-  if (iterations < 1 || num_envs < 1 || threads < 1 || horizon < 1 || epochs < 1 || minibatch_size < 1 ||
-      discriminator_batch < 1 || replay_size < 1 || checkpoint_every < 1) {
-    throw core::UsageError("counts (iterations, num_envs, threads, horizon, epochs, batch sizes) must be positive");
+  for (auto [option, count] : std::initializer_list<std::pair<const char*, long>>{
+           {"iterations", iterations}, {"num_envs", num_envs}, {"threads", threads}, {"horizon", horizon},
+           {"epochs", epochs}, {"minibatch_size", minibatch_size}, {"discriminator_batch", discriminator_batch},
+           {"replay_size", replay_size}, {"checkpoint_every", checkpoint_every}}) {
+    Require(count >= 1, option, count, "must be >= 1");
   }
-  if (!(learning_rate > 0) || !(gamma > 0 && gamma <= 1) || !(lambda >= 0 && lambda <= 1) || !(clip > 0)) {
-    throw core::UsageError("learning_rate, gamma, lambda or clip out of range");
-  }
-  if (!(desired_kl >= 0)) {
-    throw core::UsageError("--desired_kl " + std::to_string(desired_kl) + " must be >= 0 (0 keeps the learning rate fixed)");
-  }
-  if (eval_trajectories < 0 || eval_steps < 2) throw core::UsageError("--eval_trajectories must be >= 0, --eval_steps >= 2");
-  if (!(w_skill_velocity >= 0) || skill_velocity_fade_start < 0 || skill_velocity_fade_iterations < 0) {
-    throw core::UsageError("--w_skill_velocity and the fade iterations must be >= 0");
-  }
-  if (penalty_ramp_start < 0 || penalty_ramp_iterations < 0) {
-    throw core::UsageError("--penalty_ramp_start and --penalty_ramp_iterations must be >= 0");
-  }
-  if (!(action_scale > 0) || !(gain_scale > 0) || !(reference_start_probability >= 0 && reference_start_probability <= 1)) {
-    throw core::UsageError("--action_scale and --gain_scale must be positive, --reference_start_probability in [0, 1]");
-  }
+  Require(learning_rate > 0, "learning_rate", learning_rate, "must be > 0");
+  Require(gamma > 0 && gamma <= 1, "gamma", gamma, "must be in (0, 1]");
+  Require(lambda >= 0 && lambda <= 1, "lambda", lambda, "must be in [0, 1]");
+  Require(clip > 0, "clip", clip, "must be > 0");
+  Require(desired_kl >= 0, "desired_kl", desired_kl, "must be >= 0 (0 keeps the learning rate fixed)");
+  Require(eval_trajectories >= 0, "eval_trajectories", eval_trajectories, "must be >= 0 (0: no evaluation)");
+  Require(eval_steps >= 2, "eval_steps", eval_steps, "must be >= 2");
+  Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");
+  Require(skill_velocity_fade_start >= 0, "skill_velocity_fade_start", skill_velocity_fade_start, "must be >= 0");
+  Require(skill_velocity_fade_iterations >= 0, "skill_velocity_fade_iterations", skill_velocity_fade_iterations,
+          "must be >= 0");
+  Require(penalty_ramp_start >= 0, "penalty_ramp_start", penalty_ramp_start, "must be >= 0");
+  Require(penalty_ramp_iterations >= 0, "penalty_ramp_iterations", penalty_ramp_iterations, "must be >= 0");
+  Require(action_scale > 0, "action_scale", action_scale, "must be > 0");
+  Require(gain_scale > 0, "gain_scale", gain_scale, "must be > 0");
+  Require(reference_start_probability >= 0 && reference_start_probability <= 1, "reference_start_probability",
+          reference_start_probability, "must be in [0, 1]");
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
 }
 

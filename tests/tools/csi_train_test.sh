@@ -36,7 +36,11 @@ grep -q "resuming approximately" "$tmp/stderr" && fail "resume: did not continue
 run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
-run 2 "negative --desired_kl" "$tmp/run_kl" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_kl" --desired_kl -1
+# An option out of its range: exit 2, the error names the option and the value it got.
+for bad in "--desired_kl -1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2"; do
+  run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
+  grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
+done
 # A damaged training state stops the resume (exit 4) and names the file; nothing is overwritten.
 echo "damaged" > "$tmp/run_csi/checkpoint_4.state.pt"
 run 4 "resume from a damaged training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
