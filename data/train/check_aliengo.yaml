@@ -14,7 +14,9 @@
 #     references under the penalties: pace 0.50 m/s against 1.01, canter 1.98 against 3.21;
 #   - the paper's four penalty weights, ramped in from iteration 300 over 300 iterations;
 #   - 1600 iterations: at 1200 (seed 3) Trot Backward was still 0.35 m/s slower than its reference.
-# Tuned on seeds 1-4 (docs/learning.md); the check reports seed 5, which tuning never used.
+# Tuned on seeds 1-4 (docs/learning.md); seed 5 showed the oscillation that the evaluated
+# checkpoint_best.pt answers; the check runs seed 6, which neither tuning nor that rule saw
+# (it passes: accuracy 1.00, 1.7 % falls, every gait at its references' rates).
 num_envs: 256
 horizon: 32
 iterations: 1600
@@ -34,4 +36,4 @@ checkpoint_every: 50
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 5
+seed: 6
