@@ -355,24 +355,23 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   std::ofstream log;
   if (ranks.is_root()) {
   fs::create_directories(options.run_dir);
+  std::ostringstream header;
+  header << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
+            "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
+            "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
+            "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity,approx_kl,"
+            "learning_rate";
+  for (int64_t l = 0; l < labels; ++l) header << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
+  if (options.resume) TruncateRunCsv(log_path, resume_from.second, header.str());  // first: it may refuse
   core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
                                 ".json",
                             core::Invocation().dump(2) + "\n");
-  if (options.resume) TruncateRunCsv(log_path, resume_from.second);
   log.open(log_path, options.resume ? std::ios::app : std::ios::trunc);
+  if (!options.resume) log << header.str() << "\n";
   }
   TrainingEvaluator evaluator({options.eval_trajectories, options.eval_steps, options.threads, 7}, options.run_dir,
                               options.dataset, robot_path, refs.label_names());
   if (ranks.is_root()) evaluator.Start(options.resume, resume_from.second);
-  if (ranks.is_root() && !options.resume) {
-  log << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
-         "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
-         "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-         "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity,approx_kl,"
-         "learning_rate";
-  for (int64_t l = 0; l < labels; ++l) log << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
-  log << "\n";
-  }
 
   auto normalize_transition = [&](const torch::Tensor& t) {
     return torch::cat({state_norm.Normalize(t.slice(1, 0, ds)), state_norm.Normalize(t.slice(1, ds, 2 * ds))}, -1);

@@ -1,5 +1,6 @@
 #include "rl/training_eval.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/log.h"
 #include "eval/evaluate.h"
 #include "rl/rollout.h"
@@ -16,13 +18,22 @@
 
 namespace csi::rl {
 
-void TruncateRunCsv(const std::string& path, int iteration) {
-  std::string kept, line;
+void TruncateRunCsv(const std::string& path, int iteration, const std::string& header) {
   std::istringstream in(core::FileExists(path) ? core::ReadFile(path) : std::string());
-  bool header = true;
+  std::string old_header, line;
+  std::getline(in, old_header);
+  if (!old_header.empty() && old_header != header &&
+      (old_header.size() > header.size() || header.compare(0, old_header.size() + 1, old_header + ",") != 0)) {
+    throw core::FormatError(path + ": its columns are not this csi-train's (nor an older one's, which would be a "
+                                "prefix of them)",
+                            "resume it with the csi-train that began it, or move the file away");
+  }
+  const std::string padding(std::count(header.begin(), header.end(), ',') -
+                                std::count(old_header.begin(), old_header.end(), ','),
+                            ',');
+  std::string kept = header + "\n";
   while (std::getline(in, line)) {
-    if (header || std::atoi(line.c_str()) <= iteration) kept += line + "\n";
-    header = false;
+    if (!line.empty() && std::atoi(line.c_str()) <= iteration) kept += line + (old_header.empty() ? "" : padding) + "\n";
   }
   core::WriteFileAtomically(path, kept);
 }
@@ -71,17 +82,17 @@ void TrainingEvaluator::Start(bool resume, int iteration) {
     }
   }
   const std::string path = run_dir_ + "/eval.csv";
-  if (resume && core::FileExists(path)) {
-    TruncateRunCsv(path, iteration);
-    return;
-  }
   std::string header = "iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed";
   for (size_t l = 0; l < label_names_.size(); ++l) {
     for (const char* column : {"matched", "forward", "lateral", "yaw_rate"}) {
       header += "," + std::string(column) + "_" + std::to_string(l);
     }
   }
-  core::WriteFileAtomically(path, header + "\n");
+  if (resume && core::FileExists(path)) {
+    TruncateRunCsv(path, iteration, header);
+  } else {
+    core::WriteFileAtomically(path, header + "\n");
+  }
 }
 
 void TrainingEvaluator::KeepIfBest(const std::string& checkpoint, int iteration, long env_steps,

@@ -18,9 +18,12 @@
 
 namespace csi::rl {
 
-// Keeps a run CSV's header and its rows up to `iteration` (its first column): rows written
-// after the checkpoint by a run that then died would otherwise repeat on --resume.
-void TruncateRunCsv(const std::string& path, int iteration);
+// Keeps a run CSV's rows up to `iteration` (its first column): rows written after the
+// checkpoint by a run that then died would otherwise repeat on --resume. `header` is the one
+// this csi-train writes; a run begun by an older one whose columns are a prefix of it (columns
+// are only ever appended) gets the new header and empty cells in its old rows (gaps for
+// csi-curves); any other header is FormatError (exit 4), the file untouched.
+void TruncateRunCsv(const std::string& path, int iteration, const std::string& header);
 
 // How well one checkpoint did, by the locomotion check's criteria (scripts/check-locomotion.py):
 // compared first by the skills that pass (>= 0.85 on their own row of the confusion and moving

@@ -1,6 +1,12 @@
 #include "rl/training_eval.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace csi::rl {
 namespace {
@@ -39,6 +45,44 @@ TEST(CheckpointScore, PassingSkillsOutrankAccuracyAndFallsOutrankAccuracy) {
   // A tie goes to the later checkpoint: equal scores rank as at least as good.
   EXPECT_TRUE(AtLeastAsGood(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0)),
                             ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0))));
+}
+
+}  // namespace
+}  // namespace csi::rl
+
+namespace csi::rl {
+namespace {
+
+class RunCsv : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (std::filesystem::temp_directory_path() / ("csi_run_csv_" + std::to_string(::getpid()) + ".csv")).string();
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  void Write(const std::string& text) { core::WriteFileAtomically(path_, text); }
+  std::string Read() const { return core::ReadFile(path_); }
+  std::string path_;
+};
+
+TEST_F(RunCsv, KeepsTheRowsUpToTheCheckpoint) {
+  Write("iteration,loss\n1,0.5\n2,0.4\n3,0.3\n");
+  TruncateRunCsv(path_, 2, "iteration,loss");
+  EXPECT_EQ(Read(), "iteration,loss\n1,0.5\n2,0.4\n");
+}
+
+TEST_F(RunCsv, AnOlderRunsFewerColumnsGetTheNewHeaderAndEmptyCells) {
+  Write("iteration,loss\n1,0.5\n2,0.4\n");
+  TruncateRunCsv(path_, 2, "iteration,loss,approx_kl,learning_rate");
+  EXPECT_EQ(Read(), "iteration,loss,approx_kl,learning_rate\n1,0.5,,\n2,0.4,,\n");
+}
+
+TEST_F(RunCsv, OtherColumnsAreRefusedAndTheFileKept) {
+  const std::string text = "iteration,reward\n1,0.5\n";
+  Write(text);
+  EXPECT_THROW(TruncateRunCsv(path_, 1, "iteration,loss"), core::FormatError);
+  EXPECT_THROW(TruncateRunCsv(path_, 1, "iteration,rewards"), core::FormatError);  // not a column prefix
+  EXPECT_THROW(TruncateRunCsv(path_, 1, "iteration"), core::FormatError);          // fewer columns
+  EXPECT_EQ(Read(), text);
 }
 
 }  // namespace

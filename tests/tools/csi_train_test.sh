@@ -41,6 +41,18 @@ for bad in "--desired_kl -1" "--gamma 1.5" "--epochs 0" "--reference_start_proba
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
+# A run begun by an older csi-train (log.csv without the last column) resumes: the new header,
+# the old rows padded, and csi-curves plots it.
+cp -r "$tmp/run_csi" "$tmp/run_old"
+awk -F, -v OFS=, '{NF--; print}' "$tmp/run_csi/log.csv" > "$tmp/run_old/log.csv"
+run 0 "resume a run with an older log.csv" - -- "$tool" "${small[@]}" --iterations 5 --dataset "$tmp/demo.npz" -o "$tmp/run_old" --resume
+[ "$(head -1 "$tmp/run_old/log.csv")" = "$(head -1 "$tmp/run_csi/log.csv")" ] || fail "older log.csv: the header was not brought up to date"
+awk -F, 'NR > 1 && NF != n { bad = 1 } NR == 1 { n = NF } END { exit bad }' "$tmp/run_old/log.csv" || fail "older log.csv: rows of unequal length"
+tool_name=csi-curves
+run 0 "curves of the resumed older run" - -- "$(dirname "$tool")/csi-curves" "$tmp/run_old" -o "$tmp/old_curves.png"
+tool_name=csi-train
+sed -i '1s/^iteration,env_steps/iteration,steps/' "$tmp/run_old/log.csv"
+run 4 "resume a run whose log.csv has other columns" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_old" --resume
 # A damaged training state stops the resume (exit 4) and names the file; nothing is overwritten.
 echo "damaged" > "$tmp/run_csi/checkpoint_4.state.pt"
 run 4 "resume from a damaged training state" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
