@@ -6,17 +6,20 @@
 #   - discount 0.99 instead of the paper's 0.95: with 0.95 a fall costs only the next ~20 steps
 #     (0.4 s) of reward, too little for a biped to care about its balance;
 #   - the paper's four penalties ramped in from iteration 600 over 600 iterations;
-#   - the adaptive learning rate (desired_kl 0.01, rsl_rl's schedule). With the fixed 2e-4 the
-#     policy's exploration noise shrinks, each step moves it further in KL (0.02-0.05 per
-#     minibatch even at 1e-5), and from 15M steps on the run fell apart: value loss up, episodes
-#     shorter, falls 10 % -> 57 % (seed 4). Resumed from that run's iteration 1300 with the
-#     schedule, falls stayed at 7-10 % (docs/learning.md).
+#   - the fixed learning rate 2e-4 until the penalties are at full weight (iteration 1200), the
+#     adaptive one (desired_kl 0.01, rsl_rl's schedule) from then on. With the fixed rate
+#     throughout the policy's exploration noise shrinks, each step moves it further in KL
+#     (0.02-0.05 per minibatch) and from 15M steps on the run fell apart: value loss up, episodes
+#     shorter, falls 10 % -> 57 % (seed 4; resumed at 1300 with the schedule, falls stayed at
+#     7-10 %). With the schedule from the start the rate sits at 1e-5..8e-5 and Walk Forward and Run
+#     are still unmatched at 11.5M steps (seed 5, accuracy 0.53; docs/learning.md).
 num_envs: 256
 horizon: 32
 iterations: 3000
 minibatch_size: 1024
 learning_rate: 2.0e-4
 desired_kl: 0.01
+desired_kl_start: 1200
 gamma: 0.99
 discriminator_updates: 1
 w_style: 1.0
@@ -31,4 +34,4 @@ checkpoint_every: 100
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 4
+seed: 6

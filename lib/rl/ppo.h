@@ -69,6 +69,8 @@ class PpoLearner {
   ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return optimizer_; }
   double learning_rate();
+  // A schedule that starts late (TrainOptions::desired_kl_start) switches the adaptive rate on.
+  void set_desired_kl(double desired_kl) { options_.desired_kl = desired_kl; }
 
  private:
   ActorCritic model_;

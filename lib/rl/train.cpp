@@ -106,6 +106,8 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--epochs", epochs, "PPO epochs per iteration");
   app.add_option("--desired_kl", desired_kl,
                  "adapt the PPO learning rate to keep the policy's KL per minibatch near this (0: fixed rate)");
+  app.add_option("--desired_kl_start", desired_kl_start,
+                 "iteration from which the rate adapts (before it: the fixed --learning_rate)");
   app.add_option("--minibatch_size", minibatch_size, "PPO minibatch size");
   app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
   app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
@@ -176,6 +178,7 @@ void TrainOptions::Check() const {
   Require(lambda >= 0 && lambda <= 1, "lambda", lambda, "must be in [0, 1]");
   Require(clip > 0, "clip", clip, "must be > 0");
   Require(desired_kl >= 0, "desired_kl", desired_kl, "must be >= 0 (0 keeps the learning rate fixed)");
+  Require(desired_kl_start >= 0, "desired_kl_start", desired_kl_start, "must be >= 0");
   Require(eval_trajectories >= 0, "eval_trajectories", eval_trajectories, "must be >= 0 (0: no evaluation)");
   Require(eval_steps >= 2, "eval_steps", eval_steps, "must be >= 2");
   Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");
@@ -195,6 +198,10 @@ double PenaltyScale(const TrainOptions& options, int iteration) {
   if (iteration < options.penalty_ramp_start) return 0.0;
   if (options.penalty_ramp_iterations == 0) return 1.0;
   return std::min(1.0, double(iteration - options.penalty_ramp_start + 1) / options.penalty_ramp_iterations);
+}
+
+double DesiredKl(const TrainOptions& options, int iteration) {
+  return iteration < options.desired_kl_start ? 0.0 : options.desired_kl;
 }
 
 double SkillVelocityWeight(const TrainOptions& options, int iteration) {
@@ -623,6 +630,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     }
     auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
     auto t_update = clock();
+    ppo.set_desired_kl(DesiredKl(options, it));
     PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(policy_cond_t), torch::cat(act_t), torch::cat(logp_t),
                                  advantages.flatten(), returns.flatten()},
                                 generator);

@@ -23,6 +23,11 @@ struct TrainOptions {
   double learning_rate = 5e-5, gamma = 0.95, lambda = 0.95, clip = 0.2;
   int epochs = 5;
   double desired_kl = 0.0;        // > 0: adaptive PPO learning rate (PpoOptions::desired_kl)
+  // Ours: the adaptive rate starts at this iteration; before it the rate is the fixed
+  // learning_rate. A biped needs the larger fixed step to learn its skills at all, and the
+  // schedule only later, when the shrinking exploration noise makes each fixed step move the
+  // policy too far (docs/learning.md, BRUCE).
+  int desired_kl_start = 0;
   int64_t minibatch_size = 32768;
   int64_t discriminator_batch = 512;
   int discriminator_updates = 4;  // discriminator minibatches per iteration
@@ -72,6 +77,9 @@ struct TrainOptions {
 
 // The factor of the penalty weights in iteration `iteration` (0-based) under the ramp.
 double PenaltyScale(const TrainOptions& options, int iteration);
+// The KL target of the learning-rate schedule at `iteration`: 0 (fixed rate) before
+// desired_kl_start, desired_kl from then on.
+double DesiredKl(const TrainOptions& options, int iteration);
 // The weight of the skill-velocity reward in iteration `iteration` (0-based).
 double SkillVelocityWeight(const TrainOptions& options, int iteration);
 

@@ -26,6 +26,17 @@ TEST(PenaltyRamp, OffBeforeTheStartThenLinearToFull) {
   EXPECT_DOUBLE_EQ(PenaltyScale(o, 1000), 1.0);
 }
 
+TEST(LearningRateSchedule, FixedBeforeItsStartThenAdaptive) {
+  TrainOptions o;
+  EXPECT_EQ(DesiredKl(o, 0), 0.0);  // off by default: the paper's fixed rate
+  o.desired_kl = 0.01;
+  EXPECT_EQ(DesiredKl(o, 0), 0.01);  // from the first iteration unless told otherwise
+  o.desired_kl_start = 1200;
+  EXPECT_EQ(DesiredKl(o, 1199), 0.0);
+  EXPECT_EQ(DesiredKl(o, 1200), 0.01);
+  EXPECT_EQ(DesiredKl(o, 5000), 0.01);
+}
+
 TEST(SkillVelocity, WeightHoldsThenFadesToZero) {
   TrainOptions o;
   EXPECT_EQ(SkillVelocityWeight(o, 5), 0.0);  // off by default
