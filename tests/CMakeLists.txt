@@ -24,7 +24,7 @@ endfunction()
 
 csi_test(core core SOURCES core/error_test.cpp core/options_test.cpp core/atomic_file_test.cpp
   core/progress_test.cpp LIBS csi_core)
-csi_test(formats formats SOURCES formats/npy_test.cpp formats/zip_test.cpp formats/artifact_test.cpp
+csi_test(formats formats SOURCES formats/npy_test.cpp formats/zip_test.cpp formats/artifact_test.cpp formats/contents_test.cpp
   LIBS csi_formats)
 csi_test(formats numpy SOURCES formats/numpy_interop_test.cpp LIBS csi_formats)
 csi_test(robot robot SOURCES robot/urdf_loader_test.cpp robot/kinematics_test.cpp robot/robot_config_test.cpp
@@ -62,6 +62,8 @@ csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-d
 csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_rl_features csi_robot)
 add_test(NAME tools/csi-evaluation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_eval_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME tools/damaged-artifacts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/damaged_artifacts_test.sh
+  ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_nli)
 add_test(NAME tools/csi-command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_command_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})

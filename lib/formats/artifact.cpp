@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/options.h"
+#include "formats/contents.h"
 #include "formats/schema.h"
 #include "formats/zip.h"
 
@@ -187,6 +188,8 @@ std::vector<std::string> ValidateArtifact(const Artifact& artifact) {
   if (meta.contains("fields") && meta["fields"] != FieldsLayout(artifact)) {
     problems.push_back("meta.json 'fields' layout disagrees with the stored arrays");
   }
+  // The values only once the layout holds: their checks index by it.
+  if (problems.empty()) problems = ValidateContents(artifact);
   return problems;
 }
 

@@ -1,6 +1,7 @@
 #include "mocap/clip.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -57,6 +58,13 @@ Clip Resample(const Clip& clip, double fps) {
     }
   }
   return out;
+}
+
+int FrameAtSeconds(double seconds, double fps) {
+  const double frame = std::round(seconds * fps);
+  if (!(frame < static_cast<double>(std::numeric_limits<int>::max()))) return std::numeric_limits<int>::max();
+  if (frame < static_cast<double>(std::numeric_limits<int>::min())) return std::numeric_limits<int>::min();
+  return static_cast<int>(frame);
 }
 
 Clip Crop(const Clip& clip, int first, int last) {

@@ -47,4 +47,8 @@ Clip Resample(const Clip& clip, double fps);
 // Frames [first, last] (inclusive) as a new clip; throws UsageError when out of range.
 Clip Crop(const Clip& clip, int first, int last);
 
+// The frame nearest `seconds` at `fps`, saturated to the int range (NaN: the largest), so that
+// a crop at 1e308 s is a frame outside the clip, not the undefined double-to-int conversion.
+int FrameAtSeconds(double seconds, double fps);
+
 }  // namespace csi::mocap

@@ -19,8 +19,14 @@ FramesJson ReadFramesJson(const std::string& path) {
     throw core::FormatError(path + ": no \"Frames\" array", "AMP_for_hardware and motion_imitation files hold one");
   }
   FramesJson out;
-  out.frame_duration_s = json.value("FrameDuration", 0.0);
-  if (!(out.frame_duration_s > 0)) throw core::FormatError(path + ": FrameDuration must be positive");
+  // 1 frame a second to 10 000: outside it the number is damage, and believing it would
+  // resample to nothing (1e9 s a frame) or to millions of frames (1e5).
+  const nlohmann::json& duration = json.contains("FrameDuration") ? json["FrameDuration"] : nlohmann::json();
+  out.frame_duration_s = duration.is_number() ? duration.get<double>() : 0.0;
+  if (!(out.frame_duration_s >= 1e-4 && out.frame_duration_s <= 1.0)) {
+    throw core::FormatError(path + ": FrameDuration " + duration.dump() + " is not a frame time in [0.0001, 1] s",
+                            "AMP_for_hardware and motion_imitation files hold 1/30 to 1/120");
+  }
   out.loop_mode = json.value("LoopMode", std::string("Wrap"));
   const auto& frames = json["Frames"];
   const size_t width = frames[0].size();

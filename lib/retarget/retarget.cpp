@@ -95,8 +95,8 @@ void Run(const Options& options) {
   mocap::Clip clip = mocap::LoadMocap(options.input, import);
   core::LogInfo("'", options.input, "': ", clip.skeleton.size(), " joints, ", clip.num_frames, " frames at ", clip.fps,
                 " fps");
-  int first = static_cast<int>(std::lround(options.start_s * clip.fps));
-  int last = options.end_s < 0 ? clip.num_frames - 1 : static_cast<int>(std::lround(options.end_s * clip.fps));
+  int first = mocap::FrameAtSeconds(options.start_s, clip.fps);
+  int last = options.end_s < 0 ? clip.num_frames - 1 : mocap::FrameAtSeconds(options.end_s, clip.fps);
   if (first >= clip.num_frames || last >= clip.num_frames) {
     throw core::UsageError("crop " + std::to_string(options.start_s) + " s to " + std::to_string(options.end_s) +
                                " s is outside the clip (" + std::to_string(clip.duration_s()) + " s)",

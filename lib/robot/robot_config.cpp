@@ -2,10 +2,12 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -18,6 +20,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kHint = "see data/robots/h1/h1.yaml for a complete example";
+
+// No motor's gain (N m/rad, N m s/rad) or torque (N m) comes near this; a bigger number is damage.
+constexpr double kMaxGainOrTorque = 1e6;
 
 [[noreturn]] void Bad(const std::string& path, const std::string& what) { core::YamlError(path, 0, what, kHint); }
 
@@ -51,6 +56,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   }
   config.floating_base = Get<bool>(root, "floating_base", true, path);
   config.base_height = Get<double>(root, "base_height", 0.0, path);
+  if (!std::isfinite(config.base_height)) Bad(path, "base_height is not finite");
   if (!root["joints"] || !root["joints"].IsSequence() || root["joints"].size() == 0) {
     Bad(path, "'joints' must be a non-empty list of actuated joints in q order");
   }
@@ -65,9 +71,18 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     joint.default_pos = Get<double>(node, "default", 0.0, path);
     joint.mirror = Get<std::string>(node, "mirror", joint.name, path);
     joint.mirror_sign = Get<int>(node, "mirror_sign", 1, path);
-    if (joint.kp < 0 || joint.kd < 0 || joint.torque_limit < 0) {
-      Bad(path, "joint '" + joint.name + "' has a negative gain or torque limit");
+    // Finite and of a size a motor has: kp 1e308 or torque_limit .inf make the simulation's
+    // numbers, not the robot's (torque_limit 0 already means "the URDF's effort").
+    for (auto [key, value] : {std::pair<const char*, double>{"kp", joint.kp}, {"kd", joint.kd},
+                              {"torque_limit", joint.torque_limit}}) {
+      if (!(value >= 0 && value <= kMaxGainOrTorque)) {
+        std::ostringstream text;
+        text << "joint '" << joint.name << "' has " << key << " " << value << ", expected in [0, " << kMaxGainOrTorque
+             << "]";
+        Bad(path, text.str());
+      }
     }
+    if (!std::isfinite(joint.default_pos)) Bad(path, "joint '" + joint.name + "' has a non-finite default");
     if (joint.mirror_sign != 1 && joint.mirror_sign != -1) {
       Bad(path, "joint '" + joint.name + "' has mirror_sign " + std::to_string(joint.mirror_sign) + ", expected 1 or -1");
     }
@@ -83,6 +98,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
       auto offset = Get<std::vector<double>>(node, "offset", {0, 0, 0}, path);
       if (offset.size() != 3) Bad(path, "end-effector '" + ee.name + "' offset must have 3 values");
       ee.offset_in_link = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+      if (!ee.offset_in_link.allFinite()) Bad(path, "end-effector '" + ee.name + "' offset is not finite");
       ee.mirror = Get<std::string>(node, "mirror", ee.name, path);
       config.end_effectors.push_back(ee);
     }

@@ -1,9 +1,11 @@
 #include "robot/urdf_loader.h"
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -28,6 +30,40 @@ class CapturingHandler : public console_bridge::OutputHandler {
   }
   std::string last_error;
 };
+
+// A link's mass and inertia as the physics will take them: a negative or NaN mass, or an
+// inertia that is not positive semi-definite, makes Bullet's dynamics diverge without a word.
+void CheckInertial(const Link& link, double mass, const Eigen::Matrix3d& inertia, const std::string& path) {
+  std::ostringstream text;
+  if (!(std::isfinite(mass) && mass >= 0)) {
+    text << "link '" << link.name << "' in '" << path << "' has mass " << mass;
+    throw core::FormatError(text.str(), "masses are finite and >= 0 kg");
+  }
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly)
+                                      .eigenvalues();
+  const double scale = std::max(1.0, inertia.cwiseAbs().maxCoeff());
+  if (!inertia.allFinite() || moments.minCoeff() < -1e-9 * scale) {
+    text << "link '" << link.name << "' in '" << path << "' has an inertia with principal moments "
+         << moments.transpose();
+    throw core::FormatError(text.str(), "an inertia tensor is symmetric positive semi-definite (kg m^2)");
+  }
+  if (!link.inertial.com_in_link.allFinite()) {
+    throw core::FormatError("link '" + link.name + "' in '" + path + "' has a non-finite centre of mass");
+  }
+}
+
+void CheckLimits(const std::string& joint, const urdf::JointLimits& limits, bool bounded, const std::string& path) {
+  std::ostringstream text;
+  if (!(std::isfinite(limits.effort) && limits.effort >= 0 && std::isfinite(limits.velocity) && limits.velocity >= 0)) {
+    text << "joint '" << joint << "' in '" << path << "' has effort " << limits.effort << " and velocity "
+         << limits.velocity;
+    throw core::FormatError(text.str(), "limits are finite and >= 0 (0: none)");
+  }
+  if (bounded && !(std::isfinite(limits.lower) && std::isfinite(limits.upper) && limits.lower <= limits.upper)) {
+    text << "joint '" << joint << "' in '" << path << "' has limits [" << limits.lower << ", " << limits.upper << "]";
+    throw core::FormatError(text.str(), "lower <= upper, both finite");
+  }
+}
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -183,6 +219,7 @@ RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
       Eigen::Matrix3d inertia;
       inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       link.inertial.inertia = frame.linear() * inertia * frame.linear().transpose();
+      CheckInertial(link, in.mass, inertia, path);
     }
     for (size_t i = 0; i < ulink->visual_array.size(); ++i) {
       const auto& v = ulink->visual_array[i];
@@ -204,6 +241,14 @@ RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
       joint.child_link = static_cast<int>(links.size());
       joint.parent_from_joint = ToIsometry(ujoint.parent_to_joint_origin_transform);
       Eigen::Vector3d axis(ujoint.axis.x, ujoint.axis.y, ujoint.axis.z);
+      if (!joint.parent_from_joint.matrix().allFinite()) {
+        throw core::FormatError("joint '" + joint.name + "' in '" + path + "' has a non-finite origin");
+      }
+      if (ujoint.type != urdf::Joint::FIXED && !(axis.allFinite() && axis.norm() > 1e-9)) {
+        std::ostringstream text;
+        text << "joint '" << joint.name << "' in '" << path << "' has axis " << axis.transpose();
+        throw core::FormatError(text.str(), "a moving joint needs a non-zero axis, e.g. <axis xyz=\"0 1 0\"/>");
+      }
       joint.axis = axis.norm() > 0 ? axis.normalized() : Eigen::Vector3d::UnitX();
       switch (ujoint.type) {
         case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
@@ -215,6 +260,7 @@ RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
                                   "csi supports revolute, continuous, prismatic and fixed joints");
       }
       if (ujoint.limits) {
+        CheckLimits(joint.name, *ujoint.limits, ujoint.type != urdf::Joint::CONTINUOUS, path);
         joint.limits.effort = ujoint.limits->effort;
         joint.limits.velocity = ujoint.limits->velocity;
         if (joint.type != JointType::kContinuous) {

@@ -57,8 +57,8 @@ std::pair<int, int> CropRange(const ManifestEntry& e, double fps, int frames) {
   if (e.start_frame >= 0 || e.end_frame >= 0) {
     return {std::max(0, e.start_frame), e.end_frame < 0 ? frames - 1 : e.end_frame};
   }
-  int first = static_cast<int>(std::lround(e.start_s * fps));
-  int last = e.end_s < 0 ? frames - 1 : static_cast<int>(std::lround(e.end_s * fps));
+  int first = mocap::FrameAtSeconds(e.start_s, fps);
+  int last = e.end_s < 0 ? frames - 1 : mocap::FrameAtSeconds(e.end_s, fps);
   return {first, last};
 }
 

@@ -27,7 +27,7 @@ TEST(NumpyInterop, NumpyLoadsOurArtifact) {
   a.meta()["robot"] = "h1";
   a.meta()["fps"] = 50;
   a.meta()["state_layout"] = {{{"name", "h"}, {"offset", 0}, {"size", 2}}};
-  a.meta()["label_names"] = {"walk"};
+  a.meta()["label_names"] = {"walk", "stand"};
   std::vector<float> states(2 * 3 * 2);
   for (size_t i = 0; i < states.size(); ++i) states[i] = 0.5f * i;
   a.Set("states", Array::From<float>({2, 3, 2}, states));

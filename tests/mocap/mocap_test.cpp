@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -246,6 +247,14 @@ TEST(KeypointText, ReadsPointsAndRejectsRaggedLines) {
   EXPECT_THROW(LoadMocap(dir / "bad.txt", options), core::FormatError);
   core::WriteFileAtomically(dir / "bad2.txt", "0, 0.5, zero\n");
   EXPECT_THROW(LoadMocap(dir / "bad2.txt", options), core::FormatError);
+}
+
+TEST(Crop, SecondsBeyondAnyClipSaturateToAFrameOutsideIt) {
+  EXPECT_EQ(FrameAtSeconds(1.0, 30), 30);
+  EXPECT_EQ(FrameAtSeconds(0.49 / 30, 30), 0);
+  EXPECT_EQ(FrameAtSeconds(1e308, 30), std::numeric_limits<int>::max());
+  EXPECT_EQ(FrameAtSeconds(std::nan(""), 30), std::numeric_limits<int>::max());
+  EXPECT_EQ(FrameAtSeconds(-1e308, 30), std::numeric_limits<int>::min());
 }
 
 TEST(Resample, SlerpsRotationsAndKeepsDuration) {

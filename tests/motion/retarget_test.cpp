@@ -177,6 +177,18 @@ TEST(Interop, AmpForHardwareLayoutRoundTrips) {
   EXPECT_THROW(ReadFramesJson(dir / "bad.txt"), core::FormatError);
   core::WriteFileAtomically(dir / "bad2.txt", "not json");
   EXPECT_THROW(ReadFramesJson(dir / "bad2.txt"), core::FormatError);
+  // A frame time that is damage, not a recording: 1e9 s resampled to nothing, 1e5 s to
+  // millions of frames, a string or none at all.
+  for (const char* duration : {"1e9", "1e5", "0", "-0.02", "1e-9", "\"0.02\"", "null"}) {
+    core::WriteFileAtomically(dir / "bad3.txt", std::string("{\"FrameDuration\": ") + duration +
+                                                    ", \"Frames\": [[0, 0, 0, 0, 0, 0, 1]]}");
+    try {
+      ReadFramesJson(dir / "bad3.txt");
+      ADD_FAILURE() << "FrameDuration " << duration << " was accepted";
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("is not a frame time in [0.0001, 1] s"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

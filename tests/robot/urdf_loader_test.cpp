@@ -102,6 +102,40 @@ TEST(UrdfLoader, BadFilesGiveTheirExitCodes) {
   EXPECT_THROW(LoadUrdf(dir / "local.urdf", {}), core::FormatError);
 }
 
+// Values that parse but are no robot: the physics would take them and diverge without a word.
+TEST(UrdfLoader, UnphysicalValuesAreFormatErrorsNamingThem) {
+  csi::testing::TempDir dir;
+  auto robot = [](const std::string& inertial, const std::string& joint) {
+    return "<robot name='x'><link name='a'><inertial><mass value='1'/>" + inertial +
+           "</inertial></link><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
+           "<child link='b'/>" + joint + "</joint></robot>";
+  };
+  const std::string inertia = "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>";
+  const std::string limit = "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='10' velocity='5'/>";
+  struct Case {
+    std::string urdf, message;
+  };
+  const std::vector<Case> cases = {
+      {robot(inertia, limit), ""},
+      {robot(inertia, limit).replace(robot(inertia, limit).find("value='1'"), 9, "value='-2'"), "has mass -2"},
+      {robot("<inertia ixx='1' ixy='5' ixz='0' iyy='1' iyz='0' izz='1'/>", limit), "principal moments"},
+      {robot("<inertia ixx='-1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>", limit), "principal moments"},
+      {robot(inertia, "<axis xyz='0 0 0'/><limit lower='-1' upper='1' effort='10' velocity='5'/>"), "has axis 0 0 0"},
+      {robot(inertia, "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='-3' velocity='5'/>"), "effort -3"},
+      {robot(inertia, "<axis xyz='0 1 0'/><limit lower='1' upper='-1' effort='10' velocity='5'/>"), "limits [1, -1]"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir / "x.urdf", std::ios::trunc) << c.urdf;
+    try {
+      LoadUrdf(dir / "x.urdf", {});
+      EXPECT_TRUE(c.message.empty()) << "accepted: " << c.urdf;
+    } catch (const core::FormatError& e) {
+      EXPECT_FALSE(c.message.empty()) << "refused the sane robot: " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ResolveUri, PackagePathsAndRelativeUris) {
   csi::testing::TempDir dir;
   std::filesystem::create_directories(dir / "pkgs/my_robot/meshes");

@@ -79,7 +79,9 @@ class ManifestErrors : public ::testing::Test {
     Options options;
     int rc = core::RunTool(static_cast<int>(argv.size()), argv.data(), {"csi-label", ""},
                            [&](CLI::App& app) { options.Register(app); }, [&] { skills::Run(options); });
-    if (rc != 0) EXPECT_FALSE(std::filesystem::exists(dir_ / "out.npz")) << "a failed run left its output";
+    if (rc != 0) {
+      EXPECT_FALSE(std::filesystem::exists(dir_ / "out.npz")) << "a failed run left its output";
+    }
     EXPECT_FALSE(std::filesystem::exists(dir_ / "out.npz.tmp"));
     return rc;
   }
@@ -95,6 +97,7 @@ TEST_F(ManifestErrors, EachHasItsExitCodeAndNoOutput) {
   EXPECT_EQ(ExitCode(""), 4) << "empty file";
   EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(dir_ / "nowhere.bvh")), 3) << "unknown source";
   EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "start: 2.0, end: 9.0")), 4) << "crop out of range";
+  EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "start: 1.0e308")), 4) << "crop at 1e308 s";
   EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "end: 1.0, captions: [walk]") +
                      Clip(walk_, "end: 2.0, captions: [stroll]")),
             4)
