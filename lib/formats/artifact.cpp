@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/json.h"
 #include "core/options.h"
 #include "formats/contents.h"
 #include "formats/schema.h"
@@ -73,11 +74,7 @@ Artifact ReadNpz(const std::string& path) {
   artifact.source_ = path;
   for (ZipMember& member : ReadZip(bytes, path)) {
     if (member.name == kMetaMember) {
-      try {
-        artifact.meta_ = nlohmann::json::parse(member.data);
-      } catch (const nlohmann::json::exception& e) {
-        throw core::FormatError(path + ": meta.json is not valid JSON (" + e.what() + ")");
-      }
+      artifact.meta_ = core::ParseJson(member.data, path + ": meta.json");
       if (!artifact.meta_.is_object()) throw core::FormatError(path + ": meta.json is not a JSON object");
       continue;
     }

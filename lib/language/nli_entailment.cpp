@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 
 namespace csi::language {
 
@@ -25,8 +26,7 @@ NliEntailment::NliEntailment(const std::string& model_dir, const std::string& de
   tokenizer_ = LoadTokenizer(model_dir);
   const std::string config = model_dir + "/config.json";
   if (core::FileExists(config)) {
-    nlohmann::json c = nlohmann::json::parse(core::ReadFile(config), nullptr, false);
-    if (c.is_discarded()) throw core::FormatError(config + ": not JSON");
+    const nlohmann::json c = core::ParseJson(core::ReadFile(config), config);
     if (c.contains("max_position_embeddings")) max_length_ = c["max_position_embeddings"].get<int64_t>();
     // A traced model may only take the input shape it was traced with: pad every batch to it.
     if (c.contains("csi_trace_shape")) {

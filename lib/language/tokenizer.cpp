@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 
 namespace csi::language {
 namespace {
@@ -88,14 +89,14 @@ ByteLevelBpeTokenizer::ByteLevelBpeTokenizer(const std::string& vocab_json, cons
   for (const std::string& f : {vocab_json, merges_txt}) {
     if (!core::FileExists(f)) throw core::InputError("tokenizer file '" + f + "' not found", "export the model's tokenizer files beside it");
   }
-  nlohmann::json vocab;
-  try {
-    vocab = nlohmann::json::parse(core::ReadFile(vocab_json));
-  } catch (const nlohmann::json::exception& e) {
-    throw core::FormatError(vocab_json + ": not a JSON vocabulary (" + e.what() + ")");
-  }
+  const nlohmann::json vocab = core::ParseJson(core::ReadFile(vocab_json), vocab_json);
   if (!vocab.is_object() || vocab.empty()) throw core::FormatError(vocab_json + ": expected an object token -> id");
-  for (const auto& [token, id] : vocab.items()) vocab_[token] = id.get<int64_t>();
+  for (const auto& [token, id] : vocab.items()) {
+    if (!id.is_number_integer()) {
+      throw core::FormatError(vocab_json + ": token '" + token + "' has id " + id.dump().substr(0, 40) + ", expected an integer");
+    }
+    vocab_[token] = id.get<int64_t>();
+  }
   std::istringstream merges(core::ReadFile(merges_txt));
   std::string line;
   int rank = 0;

@@ -4,17 +4,13 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "robot/kinematics.h"
 
 namespace csi::motion {
 
 FramesJson ReadFramesJson(const std::string& path) {
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(core::ReadFile(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw core::FormatError(path + ": not a JSON motion file (" + e.what() + ")");
-  }
+  const nlohmann::json json = core::ParseJson(core::ReadFile(path), path);
   if (!json.is_object() || !json.contains("Frames") || !json["Frames"].is_array() || json["Frames"].empty()) {
     throw core::FormatError(path + ": no \"Frames\" array", "AMP_for_hardware and motion_imitation files hold one");
   }

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/log.h"
 
 #include <nlohmann/json.hpp>
@@ -113,7 +114,7 @@ std::vector<std::string> SkillNames(const std::string& run_dir) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("checkpoint_", 0) != 0 || entry.path().extension() != ".json") continue;
     try {
-      return nlohmann::json::parse(core::ReadFile(entry.path().string())).at("label_names").get<std::vector<std::string>>();
+      return core::ParseJson(core::ReadFile(entry.path().string()), entry.path().string()).at("label_names").get<std::vector<std::string>>();
     } catch (const std::exception&) {
       continue;  // a damaged sidecar: try the next, else plot indices
     }
@@ -128,7 +129,7 @@ std::map<std::string, double> RewardWeights(const std::string& run_dir) {
   const std::string path = run_dir + "/config.json";
   if (!core::FileExists(path)) return w;
   try {
-    const nlohmann::json options = nlohmann::json::parse(core::ReadFile(path)).at("options");
+    const nlohmann::json options = core::ParseJson(core::ReadFile(path), path).at("options");
     for (auto& [key, value] : w) value = options.value(key, value);
   } catch (const std::exception&) {
     core::LogWarning(path, " is unreadable; plotting csi-train's default reward weights");

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/version.h"
 #include "formats/artifact.h"
 
@@ -53,8 +54,8 @@ std::map<std::string, double> PaperApd(const std::string& task) {
 namespace {
 
 nlohmann::json ReadJson(const std::string& path) {
-  nlohmann::json j = nlohmann::json::parse(core::ReadFile(path), nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw core::FormatError(path + ": not a JSON object", "was it written by csi-match / csi-apd?");
+  nlohmann::json j = core::ParseJson(core::ReadFile(path), path);
+  if (!j.is_object()) throw core::FormatError(path + ": not a JSON object", "was it written by csi-match / csi-apd?");
   return j;
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -37,12 +38,7 @@ nlohmann::json LoadCheckpointHeader(const std::string& path) {
   if (!core::FileExists(path)) throw core::InputError("no such checkpoint: '" + path + "'");
   const std::string sidecar = path + ".json";
   if (!core::FileExists(sidecar)) throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "copy it with the .pt");
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(core::ReadFile(sidecar));
-  } catch (const nlohmann::json::exception& e) {
-    throw core::FormatError(sidecar + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json header = core::ParseJson(core::ReadFile(sidecar), sidecar);
   if (!header.is_object() || header.value("format", std::string()) != "checkpoint" || !header.contains("label_names")) {
     throw core::FormatError(sidecar + ": not a checkpoint header");
   }

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -141,11 +142,7 @@ TrainState LoadTrainState(const std::string& path) {
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path);
-    try {
-      s.header = nlohmann::json::parse(ReadString(archive, "header"));
-    } catch (const nlohmann::json::exception& e) {
-      throw core::FormatError(path + ": the header is not valid JSON (" + e.what() + ")");
-    }
+    s.header = core::ParseJson(ReadString(archive, "header"), path + ": the header");
     if (s.header.value("format", std::string()) != "train_state") throw core::FormatError(path + ": not a training state");
     if (s.header.value("format_version", 0) > kFormatVersion) {
       throw core::FormatError(path + ": train_state format_version " + std::to_string(s.header.value("format_version", 0)) +

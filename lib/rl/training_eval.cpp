@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/log.h"
 #include "eval/evaluate.h"
 #include "rl/rollout.h"
@@ -71,8 +72,17 @@ void TrainingEvaluator::Start(bool resume, int iteration) {
   if (!enabled()) return;
   const std::string record = run_dir_ + kBestRecord;
   if (core::FileExists(record)) {
-    const nlohmann::json best = nlohmann::json::parse(core::ReadFile(record), nullptr, false);
-    if (resume && best.is_object() && best.value("iteration", iteration + 1) <= iteration) {
+    nlohmann::json best;
+    try {
+      best = core::ParseJson(core::ReadFile(record), record);
+    } catch (const core::FormatError&) {
+      // a damaged record is dropped with the checkpoint it names, below
+    }
+    const bool readable = best.is_object() && best.value("skills_passed", nlohmann::json()).is_number() &&
+                          best.value("accuracy", nlohmann::json()).is_number() &&
+                          best.value("fall_rate", nlohmann::json()).is_number() &&
+                          best.value("iteration", nlohmann::json()).is_number();
+    if (resume && readable && best["iteration"].get<int>() <= iteration) {
       best_ = CheckpointScore{best["skills_passed"].get<int>(), best["fall_rate"].get<double>() < 0.05,
                               best["accuracy"].get<double>(), best["fall_rate"].get<double>()};
     } else {

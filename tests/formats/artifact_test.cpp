@@ -123,6 +123,16 @@ TEST(Artifact, NewerVersionsWrongFormatsAndBrokenFilesAreExit4) {
   EXPECT_EQ(ExitCodeOf([&] { ReadNpz(no_meta); }), 0);  // a plain .npz is still readable
   std::string bad_json = Rewrite(dir / "m.npz", [](std::vector<ZipMember>& members) { members.back().data = "{"; });
   EXPECT_EQ(ExitCodeOf([&] { ReadArtifact(bad_json); }), 4);
+  // A million nested brackets parse, then overflow the stack when copied: refused at depth 65.
+  std::string deep = Rewrite(dir / "m.npz", [](std::vector<ZipMember>& members) {
+    members.back().data = "{\"deep\": " + std::string(1000000, '[') + std::string(1000000, ']') + "}";
+  });
+  try {
+    ReadArtifact(deep);
+    ADD_FAILURE() << "a million nested brackets were read";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("meta.json: JSON nested deeper than 64 levels"), std::string::npos) << e.what();
+  }
   std::string bytes = core::ReadFile(dir / "m.npz");
   for (size_t cut = 0; cut < bytes.size(); cut += 53) {
     core::WriteFileAtomically(dir / "cut.npz", bytes.substr(0, cut));
