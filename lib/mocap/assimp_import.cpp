@@ -4,12 +4,16 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/nesting.h"
 
 namespace csi::mocap {
 namespace {
@@ -103,6 +107,15 @@ const aiNode* FirstAnimated(const aiNode* node, const std::map<std::string, cons
 
 Clip ImportWithAssimp(const std::string& path) {
   if (!core::FileExists(path)) throw core::InputError("no such file: '" + path + "'");
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".bvh") {
+    if (const int depth = core::BracketDepth(core::ReadFile(path), '{', '}'); depth > core::kMaxTextNesting) {
+      throw core::FormatError("'" + path + "' nests joints " + std::to_string(depth) + " deep (more than " +
+                                  std::to_string(core::kMaxTextNesting) + ")",
+                              "a human or animal skeleton nests fewer than 30 joints deep");
+    }
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);  // fold FBX pivots into the bones
   const aiScene* scene = importer.ReadFile(path, 0);

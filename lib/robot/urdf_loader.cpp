@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/nesting.h"
 #include "math/rotation.h"
 #include "robot/mesh_loader.h"
 
@@ -168,6 +169,11 @@ std::string ResolveUri(const std::string& uri, const std::string& base_dir, cons
 
 RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
   std::string xml = core::ReadFile(path);
+  if (const int depth = core::XmlElementDepth(xml); depth > core::kMaxTextNesting) {
+    throw core::FormatError("'" + path + "' nests XML elements " + std::to_string(depth) + " deep (more than " +
+                                std::to_string(core::kMaxTextNesting) + ")",
+                            "a URDF nests about 3 levels: robot, link or joint, and their parts");
+  }
   std::set<std::string> capsules;
   xml = RewriteCapsules(xml, &capsules);
 

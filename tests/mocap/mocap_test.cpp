@@ -249,6 +249,19 @@ TEST(KeypointText, ReadsPointsAndRejectsRaggedLines) {
   EXPECT_THROW(LoadMocap(dir / "bad2.txt", options), core::FormatError);
 }
 
+TEST(Bvh, JointsNestedBeyondAnySkeletonAreRefusedBeforeAssimpRecursesIntoThem) {
+  csi::testing::TempDir dir;
+  std::string bvh = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xrotation Yrotation Zrotation\n";
+  for (int i = 0; i < 50000; ++i) bvh += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n";
+  core::WriteFileAtomically(dir / "deep.bvh", bvh);
+  try {
+    LoadMocap(dir / "deep.bvh", {});
+    ADD_FAILURE() << "a BVH nesting 50001 joints was read";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("nests joints 50001 deep"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Crop, SecondsBeyondAnyClipSaturateToAFrameOutsideIt) {
   EXPECT_EQ(FrameAtSeconds(1.0, 30), 30);
   EXPECT_EQ(FrameAtSeconds(0.49 / 30, 30), 0);

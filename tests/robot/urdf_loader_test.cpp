@@ -100,6 +100,16 @@ TEST(UrdfLoader, BadFilesGiveTheirExitCodes) {
     <mesh filename="m.stl"/></geometry></visual></link></robot>)";
   std::ofstream(dir / "m.stl") << "this is not an stl file";
   EXPECT_THROW(LoadUrdf(dir / "local.urdf", {}), core::FormatError);
+  // 100 000 nested elements overflowed tinyxml's recursion: refused before it parses.
+  std::string deep = "<robot name='x'>";
+  for (int i = 0; i < 100000; ++i) deep += "<link name='a'>";
+  std::ofstream(dir / "deep.urdf") << deep;
+  try {
+    LoadUrdf(dir / "deep.urdf", {});
+    ADD_FAILURE() << "a URDF nesting 100001 elements was read";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("nests XML elements 100001 deep"), std::string::npos) << e.what();
+  }
 }
 
 // Values that parse but are no robot: the physics would take them and diverge without a word.
