@@ -35,6 +35,7 @@ datasets=(
 )
 for entry in "${datasets[@]}"; do
   IFS='|' read -r what message edit <<<"$entry"
+  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
   damage "$tmp/demo.npz" "$tmp/bad.npz" "$edit"
   tool_name=csi-inspect
   run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"
@@ -61,6 +62,7 @@ trajectories=(
 )
 for entry in "${trajectories[@]}"; do
   IFS='|' read -r what message edit <<<"$entry"
+  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
   damage "$tmp/rollout.npz" "$tmp/bad.npz" "$edit"
   tool_name=csi-inspect
   run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"
