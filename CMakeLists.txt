@@ -9,6 +9,8 @@ option(CSI_NATIVE "Compile with -march=native (binaries only run on this CPU kin
 option(CSI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CSI_BUILD_BENCH "Build the bench/ programs" ON)
 option(CSI_MPI "Data-parallel csi-train over MPI when OpenMPI is installed" ON)
+option(CSI_FUZZ "Build tests/fuzz as libFuzzer targets with ASan and UBSan (clang; make fuzz)" OFF)
+option(CSI_SANITIZE "Build everything with ASan and UBSan (make test-sanitize)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +19,14 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(CSI_NATIVE)
   add_compile_options(-march=native)
+endif()
+# Sanitized builds instrument every library, so a finding in a reader is caught where it is.
+if(CSI_FUZZ OR CSI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CSI_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # The git commit goes into every artifact's producer record.

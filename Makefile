@@ -10,7 +10,7 @@ CMAKE_FLAGS ?=
 CTEST_FLAGS ?=
 BIN := $(BUILD)/bin
 
-.PHONY: all deps configure build test test-slow test-locomotion demo clean
+.PHONY: all deps configure build test test-slow test-locomotion fuzz demo clean
 all: build
 
 deps:
@@ -32,6 +32,19 @@ test-slow: build
 # The AlienGo locomotion check (about 40 minutes; needs ../shared/data): docs/learning.md.
 test-locomotion: build
 	cd $(BUILD) && ctest --output-on-failure -L locomotion $(CTEST_FLAGS)
+
+# Every parser's libFuzzer target (tests/fuzz) built with clang, ASan and UBSan in
+# $(FUZZ_BUILD), each run FUZZ_SECONDS; a finding fails it and keeps the input in
+# tests/fuzz/findings/. `make test` replays the kept corpus without clang.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= artifact npy zip bvh keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json
+fuzz:
+	bash scripts/install-deps.sh --fuzz
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCSI_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCSI_BUILD_BENCH=OFF -DCSI_MPI=OFF
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	bash tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 clean:
 	rm -rf $(BUILD) $(OUT)

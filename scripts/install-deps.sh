@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package csi needs to build, test and run (Debian 12, as root).
 # Idempotent: packages already present are skipped by apt; safe to call from make and CI.
+# --fuzz adds what `make fuzz` needs.
 set -euo pipefail
 
 packages=(
@@ -33,6 +34,10 @@ packages=(
   # config is read from Python (scripts/check-export-drive.py) with python3-yaml
   libonnx-dev python3-onnx python3-yaml
 )
+# make fuzz (--fuzz): clang with libFuzzer and the sanitizer runtimes (compiler-rt)
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -21,6 +21,7 @@ void YamlCheckKeys(const YAML::Node& node, const std::set<std::string>& allowed,
                    const std::string& path, const std::string& hint) {
   if (!node.IsMap()) YamlError(path, YamlLine(node), where + " must be a map", hint);
   for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) YamlError(path, YamlLine(entry.first), "a key in " + where + " is not a name", hint);
     std::string key = entry.first.as<std::string>();
     if (!allowed.count(key)) YamlError(path, YamlLine(entry.first), "unknown key '" + key + "' in " + where, hint);
   }

@@ -32,6 +32,18 @@ T YamlGet(const YAML::Node& node, const std::string& key, const T& fallback, con
   }
 }
 
+// Runs `read`, a loader walking the parsed file `path`: a YAML::Exception it lets through (a
+// value of a kind no check expected, e.g. a list where a name belongs) becomes a FormatError
+// naming the file and line instead of escaping as yaml-cpp's bare "bad conversion".
+template <typename Read>
+auto YamlGuard(const std::string& path, const std::string& hint, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    YamlError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected value: " + e.msg, hint);
+  }
+}
+
 // Every key of the map `node` is in `allowed`; `where` names the map in the message.
 void YamlCheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
                    const std::string& path, const std::string& hint);

@@ -58,6 +58,9 @@ std::string HeaderValue(const std::string& header, const std::string& key, const
 
 std::vector<int64_t> ParseShape(const std::string& tuple, const std::string& name) {
   std::vector<int64_t> shape;
+  if (tuple.size() < 2 || tuple.front() != '(' || tuple.back() != ')') {
+    throw core::FormatError(name + ": bad shape '" + tuple.substr(0, 40) + "', expected a tuple");
+  }
   std::string inner = tuple.substr(1, tuple.size() - 2);
   std::stringstream in(inner);
   std::string item;
@@ -69,6 +72,14 @@ std::vector<int64_t> ParseShape(const std::string& tuple, const std::string& nam
     if (*end != '\0' && *end != 'L') throw core::FormatError(name + ": bad shape " + tuple);
     if (dim < 0) throw core::FormatError(name + ": negative dimension in shape " + tuple);
     shape.push_back(dim);
+  }
+  // The element count must not overflow: a header claiming 10^20 elements would otherwise
+  // wrap around to a size that matches the data.
+  int64_t elements = 1;
+  for (int64_t dim : shape) {
+    if (__builtin_mul_overflow(elements, dim, &elements) || elements > (int64_t{1} << 56)) {
+      throw core::FormatError(name + ": shape " + tuple + " claims more elements than any file holds");
+    }
   }
   return shape;
 }

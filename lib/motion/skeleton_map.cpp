@@ -40,7 +40,10 @@ Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& key, const std::
 
 }  // namespace
 
-SkeletonMap LoadSkeletonMap(const std::string& path) {
+namespace {
+
+// The walk over the parsed file; the public loader below guards it (core::YamlGuard).
+SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   YAML::Node root = core::LoadYamlFile(path, kHint);
   CheckKeys(root, {"name", "robot", "method", "source", "root", "scale", "keypoints", "legs", "floor_joints"},
             "the map", path);
@@ -137,6 +140,12 @@ SkeletonMap LoadSkeletonMap(const std::string& path) {
   map.floor_joints = Get<std::vector<std::string>>(root, "floor_joints", {}, path);
   if (map.floor_joints.empty()) Bad(path, "floor_joints must name each foot's lowest source joint");
   return map;
+}
+
+}  // namespace
+
+SkeletonMap LoadSkeletonMap(const std::string& path) {
+  return core::YamlGuard(path, kHint, [&] { return LoadSkeletonMapUnguarded(path); });
 }
 
 }  // namespace csi::motion

@@ -38,7 +38,10 @@ void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, con
 
 }  // namespace
 
-RobotConfig LoadRobotConfig(const std::string& path) {
+namespace {
+
+// The walk over the parsed file; the public loader below guards it (core::YamlGuard).
+RobotConfig LoadRobotConfigUnguarded(const std::string& path) {
   YAML::Node root = core::LoadYamlFile(path, "check indentation and quoting");
   if (!root.IsMap()) Bad(path, "a robot yaml must be a map");
   CheckKeys(root, {"name", "urdf", "package_paths", "floating_base", "base_height", "joints", "end_effectors", "feet",
@@ -106,6 +109,12 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   config.feet = Get<std::vector<std::string>>(root, "feet", {}, path);
   config.termination_contacts = Get<std::vector<std::string>>(root, "termination_contacts", {}, path);
   return config;
+}
+
+}  // namespace
+
+RobotConfig LoadRobotConfig(const std::string& path) {
+  return core::YamlGuard(path, kHint, [&] { return LoadRobotConfigUnguarded(path); });
 }
 
 Eigen::VectorXd Robot::DefaultPose() const {

@@ -31,7 +31,10 @@ std::vector<std::string> Captions(const YAML::Node& node, const std::string& key
 
 }  // namespace
 
-Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
+namespace {
+
+// The walk over the parsed file; the public loader below guards it (core::YamlGuard).
+Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_dir) {
   YAML::Node root = core::LoadYamlFile(path, kHint);
   if (!root.IsMap()) Bad(path, 0, "a manifest is a map with robot, fps and clips");
   for (const auto& entry : root) {
@@ -97,6 +100,12 @@ Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
     manifest.clips.push_back(e);
   }
   return manifest;
+}
+
+}  // namespace
+
+Manifest LoadManifest(const std::string& path, const std::string& data_dir) {
+  return core::YamlGuard(path, kHint, [&] { return LoadManifestUnguarded(path, data_dir); });
 }
 
 }  // namespace csi::skills

@@ -1,0 +1,9 @@
+// Fuzz target: a BVH file through csi-retarget's importer (assimp, then csi's skeleton and clip checks).
+#include "fuzz_util.h"
+#include "mocap/mocap_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = csi::fuzz::AsFile(data, size, ".bvh");
+  csi::fuzz::Expect([&] { csi::mocap::LoadMocap(path, {}); });
+  return 0;
+}

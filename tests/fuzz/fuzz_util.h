@@ -1,0 +1,48 @@
+// Shared by the fuzz targets: each target feeds one input to the function a tool calls and
+// accepts exactly two outcomes, a result or a csi error (core::Error: a one-line message, a
+// documented exit code). Anything else (a raw library exception, a crash, a hang, an
+// allocation past the limit) is a finding. The same sources build twice: with libFuzzer and
+// the sanitizers (make fuzz), and with replay_main.cpp into the ordinary test suite, which
+// replays the kept corpus (tests/fuzz/corpus/TARGET/) without clang.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+
+namespace csi::fuzz {
+
+// The input as a file with `extension` (the readers dispatch on it and open paths), one per
+// process so that parallel fuzzing jobs do not share it.
+inline std::string AsFile(const uint8_t* data, size_t size, const std::string& extension) {
+  const char* dir = std::getenv("TMPDIR");
+  const std::string path =
+      std::string(dir && *dir ? dir : "/tmp") + "/csi_fuzz_" + std::to_string(::getpid()) + extension;
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
+  return path;
+}
+
+// Runs `read`; a csi error is the expected refusal of bad input, any other exception aborts
+// (libFuzzer keeps the input) with what it said.
+template <typename Read>
+void Expect(Read&& read) {
+  try {
+    read();
+  } catch (const core::Error&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "finding: not a csi error: %s\n", e.what());
+    std::abort();
+  } catch (...) {
+    std::fprintf(stderr, "finding: a non-standard exception\n");
+    std::abort();
+  }
+}
+
+}  // namespace csi::fuzz
