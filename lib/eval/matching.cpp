@@ -40,12 +40,6 @@ std::vector<int> NearestRows(const Matrix& queries, const Matrix& references, in
   return nearest;
 }
 
-int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_of_reference, int num_clips) {
-  std::vector<int> votes(num_clips, 0);
-  for (int r : nearest) ++votes[clip_of_reference[r]];
-  return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-}
-
 Eigen::RowVectorXf FeatureScales(const Matrix& references) {
   const Eigen::RowVectorXf mean = references.colwise().mean();
   Eigen::RowVectorXf std = (references.rowwise() - mean).array().square().colwise().mean().sqrt();

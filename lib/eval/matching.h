@@ -15,10 +15,6 @@ using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMa
 // For every query row, the index of the nearest reference row (ties: the first).
 std::vector<int> NearestRows(const Matrix& queries, const Matrix& references, int block = 2048);
 
-// The clip with most matches among `transitions` (rows of one trajectory); clip_of_reference maps
-// reference rows to clips. Ties go to the lower clip index.
-int MajorityClip(const std::vector<int>& nearest, const std::vector<int>& clip_of_reference, int num_clips);
-
 // Per-feature standard deviation of the reference rows, floored at a tenth of the median
 // feature's (and 1e-3), so that a feature the references keep constant cannot dominate.
 Eigen::RowVectorXf FeatureScales(const Matrix& references);

@@ -1,6 +1,7 @@
 #include "formats/contents.h"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "formats/artifact.h"
@@ -51,24 +52,39 @@ void CheckNames(const nlohmann::json& meta, const char* key, bool non_empty, std
   }
 }
 
+// The flat index of the first non-finite value of a float array, or -1; read in place, as a
+// trajectories file can be hundreds of megabytes.
+template <typename T>
+int64_t FirstNonFinite(const Array& array, double* value) {
+  const int64_t count = array.size();
+  for (int64_t i = 0; i < count; ++i) {
+    T v;
+    std::memcpy(&v, array.bytes.data() + i * sizeof(T), sizeof(T));
+    if (!std::isfinite(v)) {
+      *value = static_cast<double>(v);
+      return i;
+    }
+  }
+  return -1;
+}
+
 // The first non-finite value of a float field, by its index ("[3, 0]").
 void CheckFinite(const Artifact& artifact, const std::string& name, std::vector<std::string>& problems) {
   if (!artifact.Has(name)) return;
   const Array& array = artifact.Get(name);
-  const std::vector<double> values = array.AsDoubles();
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (std::isfinite(values[i])) continue;
-    std::vector<int64_t> index(array.shape.size());
-    int64_t rest = static_cast<int64_t>(i);
-    for (int d = array.rank() - 1; d >= 0; --d) {
-      index[d] = rest % array.shape[d];
-      rest /= array.shape[d];
-    }
-    std::string where;
-    for (int64_t k : index) where += (where.empty() ? "" : ", ") + std::to_string(k);
-    problems.push_back("field '" + name + "' holds " + Number(values[i]) + " at [" + where + "]: finite values expected");
-    return;
+  double value = 0;
+  int64_t flat = -1;
+  if (array.dtype == DType::kFloat32) flat = FirstNonFinite<float>(array, &value);
+  if (array.dtype == DType::kFloat64) flat = FirstNonFinite<double>(array, &value);
+  if (flat < 0) return;
+  std::vector<int64_t> index(array.shape.size());
+  for (int d = array.rank() - 1; d >= 0; --d) {
+    index[d] = flat % array.shape[d];
+    flat /= array.shape[d];
   }
+  std::string where;
+  for (int64_t k : index) where += (where.empty() ? "" : ", ") + std::to_string(k);
+  problems.push_back("field '" + name + "' holds " + Number(value) + " at [" + where + "]: finite values expected");
 }
 
 void CheckFrames(const Artifact& artifact, std::vector<std::string>& problems) {

@@ -92,7 +92,7 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
     if (label >= 0 && label < static_cast<int>(names.size())) frame.label = names[label].get<std::string>();
     frame.clip = "trajectory " + std::to_string(options.trajectory);
     while (command < commands.size() && commands[command].value("step", int64_t{0}) <= t) {
-      caption = "\"" + commands[command].value("text", std::string()) + "\"";
+      caption = commands[command].value("text", std::string());  // the scene quotes every caption
       ++command;
     }
     frame.caption = caption;

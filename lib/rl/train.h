@@ -1,6 +1,7 @@
 // csi-train: CSI training (PPO + skill-conditioned discriminator) and its baselines Baseline-I
 // (no L_CA), Baseline-II (no L_WD) and CAMP (one-hot labels, least-squares loss), one algorithm
-// with switches. Writes a run directory: config.yaml, log.csv, checkpoints.
+// with switches. Writes a run directory: config.json (the resolved options), log.csv, eval.csv,
+// checkpoints and the training state of the latest one.
 #pragma once
 
 #include <string>

@@ -35,7 +35,9 @@ done
 grep -q "Language-directed rollout" "$d/report.md" || fail "demo report lacks the language section"
 grep -q "Matching protocol: grouped distance" "$d/report.md" || fail "demo report does not name the matching protocol"
 grep -q "## Motion by skill: csi" "$d/report.md" || fail "demo report lacks the motion table"
-"${mk[@]}" -q demo-artifacts SCALE=smoke || fail "a second make demo-artifacts would do something"
+"${mk[@]}" -q demo-artifacts SCALE=smoke ||
+  fail "a second make demo-artifacts would do something: $("${mk[@]}" -n -d demo-artifacts SCALE=smoke 2>&1 |
+    grep -E "newer than|does not exist|Must remake" | head -5)"
 echo "ok: smoke demo, then nothing to do"
 
 # A failing stage: the CMU mocap is missing, csi-label exits 3, nothing after it runs.
