@@ -11,6 +11,16 @@ python=$3
 source "$(dirname "$0")/common.sh" csi-inspect
 cd "$src" || exit 1
 damage() { "$python" "$src/tests/tools/damage_npz.py" "$@" || fail "damage_npz.py $*"; }
+# damaged WHAT MESSAGE GOOD EDIT: writes $tmp/bad.npz from GOOD with EDIT; README's table lists
+# WHAT; csi-inspect --validate refuses it saying MESSAGE.
+damaged() {
+  local what=$1 message=$2 good=$3 edit=$4
+  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
+  damage "$good" "$tmp/bad.npz" "$edit"
+  tool_name=csi-inspect
+  run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"
+  grep -qF -- "$message" "$tmp/stderr" "$tmp/stdout" || fail "$what: --validate does not say '$message'"
+}
 
 "$bin/csi-label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
 "$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run" --iterations 1 --num_envs 4 --horizon 4 --minibatch_size 16 \
@@ -35,11 +45,7 @@ datasets=(
 )
 for entry in "${datasets[@]}"; do
   IFS='|' read -r what message edit <<<"$entry"
-  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
-  damage "$tmp/demo.npz" "$tmp/bad.npz" "$edit"
-  tool_name=csi-inspect
-  run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"
-  grep -qF -- "$message" "$tmp/stderr" "$tmp/stdout" || fail "$what: --validate does not say '$message'"
+  damaged "$what" "$message" "$tmp/demo.npz" "$edit"
   tool_name=csi-train
   run 4 "$what: csi-train" "$tmp/run_bad" -- "$bin/csi-train" --dataset "$tmp/bad.npz" -o "$tmp/run_bad" --iterations 1 \
     --num_envs 4 --horizon 4 --minibatch_size 16 --discriminator_batch 16
@@ -62,11 +68,7 @@ trajectories=(
 )
 for entry in "${trajectories[@]}"; do
   IFS='|' read -r what message edit <<<"$entry"
-  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
-  damage "$tmp/rollout.npz" "$tmp/bad.npz" "$edit"
-  tool_name=csi-inspect
-  run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"
-  grep -qF -- "$message" "$tmp/stderr" "$tmp/stdout" || fail "$what: --validate does not say '$message'"
+  damaged "$what" "$message" "$tmp/rollout.npz" "$edit"
   tool_name=csi-match
   run 4 "$what: csi-match" "$tmp/m.json" -- "$bin/csi-match" --trajectories "$tmp/bad.npz" --dataset "$tmp/demo.npz" \
     -o "$tmp/m.json"
