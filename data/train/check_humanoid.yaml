@@ -12,7 +12,10 @@
 #     (0.02-0.05 per minibatch) and from 15M steps on the run fell apart: value loss up, episodes
 #     shorter, falls 10 % -> 57 % (seed 4; resumed at 1300 with the schedule, falls stayed at
 #     7-10 %). With the schedule from the start the rate sits at 1e-5..8e-5 and Walk Forward and Run
-#     are still unmatched at 11.5M steps (seed 5, accuracy 0.53; docs/learning.md).
+#     are still unmatched at 11.5M steps (seed 5, accuracy 0.53; docs/learning.md);
+#   - an entropy bonus 0.01 (rsl_rl's entropy_coef): without it the action noise fell from 0.3 to
+#     0.02-0.04 by 10M steps on seeds 4 and 6, and with it Walk Forward was recognised for the
+#     first time on seed 6 (0.67 at iteration 800, action std 0.11 against 0.05).
 num_envs: 256
 horizon: 32
 iterations: 3000
@@ -20,6 +23,7 @@ minibatch_size: 1024
 learning_rate: 2.0e-4
 desired_kl: 0.01
 desired_kl_start: 1200
+entropy_coefficient: 0.01
 gamma: 0.99
 discriminator_updates: 1
 w_style: 1.0
@@ -34,4 +38,4 @@ checkpoint_every: 100
 eval_trajectories: 30
 eval_steps: 150
 threads: 2
-seed: 6
+seed: 7

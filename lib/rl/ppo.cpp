@@ -1,5 +1,8 @@
 #include "rl/ppo.h"
 
+#include <cmath>
+#include <limits>
+
 namespace csi::rl {
 
 ActorCriticImpl::ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions,
@@ -71,7 +74,10 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       optimizer_.zero_grad();
       loss.backward();
       ranks_.AverageGradients(model_->parameters());
-      torch::nn::utils::clip_grad_norm_(model_->parameters(), options_.max_grad_norm);
+      const double norm = torch::nn::utils::clip_grad_norm_(model_->parameters(), options_.max_grad_norm);
+      stats.gradient_norm = std::isfinite(norm) && std::isfinite(stats.gradient_norm)
+                                ? std::max(stats.gradient_norm, norm)
+                                : std::numeric_limits<double>::quiet_NaN();
       optimizer_.step();
       torch::NoGradGuard no_grad;
       stats.policy_loss += policy_loss.item<double>();

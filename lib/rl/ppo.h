@@ -41,6 +41,9 @@ struct PpoBatch {
 
 struct PpoStats {
   double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0;
+  // The largest gradient norm before clipping over the minibatches; NaN when any was not finite
+  // (the update has then poisoned the networks: csi-train stops, rl/numerical_health.h).
+  double gradient_norm = 0;
   double learning_rate = 0;  // the policy optimizer's rate after the update
 };
 

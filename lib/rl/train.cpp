@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -23,6 +25,7 @@
 #include "rl/distributed.h"
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
+#include "rl/numerical_health.h"
 #include "rl/ppo.h"
 #include "rl/skill_velocity.h"
 #include "rl/train_state.h"
@@ -108,6 +111,8 @@ void TrainOptions::Register(CLI::App& app) {
                  "adapt the PPO learning rate to keep the policy's KL per minibatch near this (0: fixed rate)");
   app.add_option("--desired_kl_start", desired_kl_start,
                  "iteration from which the rate adapts (before it: the fixed --learning_rate)");
+  app.add_option("--entropy_coefficient", entropy_coefficient,
+                 "PPO entropy bonus: the loss gains -c * sum(log std) (0: none, the paper's)");
   app.add_option("--minibatch_size", minibatch_size, "PPO minibatch size");
   app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
   app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
@@ -179,6 +184,8 @@ void TrainOptions::Check() const {
   Require(clip > 0, "clip", clip, "must be > 0");
   Require(desired_kl >= 0, "desired_kl", desired_kl, "must be >= 0 (0 keeps the learning rate fixed)");
   Require(desired_kl_start >= 0, "desired_kl_start", desired_kl_start, "must be >= 0");
+  Require(entropy_coefficient >= 0 && entropy_coefficient <= 1, "entropy_coefficient", entropy_coefficient,
+          "must be in [0, 1] (0: no entropy bonus)");
   Require(eval_trajectories >= 0, "eval_trajectories", eval_trajectories, "must be >= 0 (0: no evaluation)");
   Require(eval_steps >= 2, "eval_steps", eval_steps, "must be >= 2");
   Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");
@@ -231,6 +238,7 @@ std::pair<std::string, int> LatestCheckpoint(const std::string& run_dir) {
 
 void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks) {
   given_options.Check();
+  const std::optional<NanInjection> inject = NanInjectionFromEnvironment();  // before anything is written
   const TrainOptions options = given_options.WithMethodDefaults();
   const Method method = ParseMethod(options.method);
   const bool calm = method == Method::kCalm;
@@ -316,6 +324,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   ppo_options.learning_rate = options.learning_rate;
   ppo_options.epochs = options.epochs;
   ppo_options.desired_kl = options.desired_kl;
+  ppo_options.entropy_coefficient = options.entropy_coefficient;
   ppo_options.minibatch_size = options.minibatch_size;
   PpoLearner ppo(model, ppo_options, ranks);
   std::vector<torch::Tensor> disc_parameters = discriminator->parameters();
@@ -369,6 +378,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
             "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity,approx_kl,"
             "learning_rate";
   for (int64_t l = 0; l < labels; ++l) header << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
+  header << ",action_std";  // last: an older run's log.csv stays a prefix (TruncateRunCsv)
   if (options.resume) TruncateRunCsv(log_path, resume_from.second, header.str());  // first: it may refuse
   core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
                                 ".json",
@@ -523,6 +533,26 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   // Counted in env steps (all ranks), so the line shows steps/s beside the ETA.
   core::Progress progress("train", long(options.iterations - first) * options.horizon * n * ranks.size(), "env steps");
   long episodes = 0;  // ended in this iteration: the mean episode length is steps / episodes
+  // Numerical health (rl/numerical_health.h): observations, reward terms, losses and the PPO
+  // gradient are checked every iteration, before the iteration writes anything.
+  int last_saved = first;
+  auto health_hint = [&] {
+    return last_saved > 0 ? "the last good state is " + options.run_dir + "/checkpoint_" + std::to_string(last_saved) +
+                                ".pt: --resume goes on from it (a lower --learning_rate, or check the robot model)"
+                          : std::string("no checkpoint was written: lower --learning_rate, or check the robot model");
+  };
+  auto require_finite = [&](torch::Tensor values, const char* term, int iteration) {
+    if (inject && inject->Hits(term, iteration)) {
+      torch::Tensor first_value = values;
+      while (first_value.dim() > 0) first_value = first_value[0];
+      first_value.fill_(std::numeric_limits<float>::quiet_NaN());
+    }
+    RequireFinite(values, term, iteration, health_hint());
+  };
+  auto require_finite_value = [&](double value, const char* term, int iteration) {
+    RequireFinite(inject && inject->Hits(term, iteration) ? std::numeric_limits<double>::quiet_NaN() : value, term,
+                  iteration, health_hint());
+  };
   auto start = std::chrono::steady_clock::now();
   int completed = first;
   for (int it = first; it < options.iterations; ++it) {
@@ -545,6 +575,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     std::vector<torch::Tensor> obs_t, cond_t, policy_cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
     for (int step = 0; step < options.horizon; ++step) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
+      require_finite(obs, "observation", it + 1);
       obs_norm.Update(obs, ranks);
       torch::Tensor obs_n = obs_norm.Normalize(obs);
       torch::Tensor label = calm ? torch::tensor(latent_label, torch::kLong) : torch::tensor(envs.labels(), torch::kLong);
@@ -616,6 +647,12 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);
     torch::Tensor velocity_reward =
         SkillVelocityReward(robot, transitions, transition_labels, skill_rates).view({options.horizon, n});
+    for (auto [term, values] : {std::pair<const char*, torch::Tensor>{"reward_style", style},
+                                {"reward_skill_velocity", velocity_reward}, {"reward_joint_velocity", reg.select(2, 0)},
+                                {"reward_energy", reg.select(2, 1)}, {"reward_action_rate", reg.select(2, 2)},
+                                {"reward_torque", reg.select(2, 3)}}) {
+      require_finite(values, term, it + 1);
+    }
     torch::Tensor rewards = options.w_style * style + w_velocity * velocity_reward +
                             penalty * (options.w_joint_velocity * reg.select(2, 0) + options.w_energy * reg.select(2, 1) +
                                        options.w_action_rate * reg.select(2, 2) + options.w_torque * reg.select(2, 3)) +
@@ -634,6 +671,9 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(policy_cond_t), torch::cat(act_t), torch::cat(logp_t),
                                  advantages.flatten(), returns.flatten()},
                                 generator);
+    require_finite_value(stats.policy_loss, "policy_loss", it + 1);
+    require_finite_value(stats.value_loss, "value_loss", it + 1);
+    require_finite_value(stats.gradient_norm, "policy_gradient", it + 1);
 
     t_ppo = since(t_update);
     t_update = clock();
@@ -667,6 +707,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                                       normalize_transition(fake.slice(1, 0, 2 * ds)), fake_cond,
                                       calm ? torch::Tensor() : MismatchedLabels(rl, labels, generator), method, weights);
       torch::Tensor total = calm ? last.total + calm_options.encoder_coefficient * encoder_loss : last.total;
+      require_finite(total.detach(), "discriminator_loss", it + 1);
       disc_optimizer.zero_grad();
       total.backward();
       ranks.AverageGradients(disc_parameters);
@@ -694,6 +735,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       line += "," + std::to_string(t);
     }
     for (double d : skill_d) line += "," + std::to_string(d);
+    line += "," + std::to_string(model->policy->log_std.detach().exp().mean().item<double>());
     if (ranks.is_root()) log << line << "\n" << std::flush;
     if (method != Method::kCamp) {  // CAMP's least-squares D is not a probability
       if (auto w = ModeCollapseWarning(skill_d, refs.label_names())) core::LogWarning("iteration ", it + 1, ": ", *w);
@@ -703,6 +745,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     }
     if ((it + 1) % options.checkpoint_every == 0 || it + 1 == options.iterations) {
       checkpoint(it + 1);
+      last_saved = it + 1;
       if (evaluator.enabled() && ranks.is_root()) {
         evaluator.Evaluate(options.run_dir + "/checkpoint_" + std::to_string(it + 1) + ".pt", it + 1, env_steps);
       }

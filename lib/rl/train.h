@@ -29,6 +29,10 @@ struct TrainOptions {
   // schedule only later, when the shrinking exploration noise makes each fixed step move the
   // policy too far (docs/learning.md, BRUCE).
   int desired_kl_start = 0;
+  // PPO's entropy bonus (rsl_rl's entropy_coef; 0 in the paper's table): the loss gains
+  // -c * sum(log std), which keeps the exploration noise from collapsing once the policy's
+  // mean is good enough that a narrower distribution always looks better.
+  double entropy_coefficient = 0.0;
   int64_t minibatch_size = 32768;
   int64_t discriminator_batch = 512;
   int discriminator_updates = 4;  // discriminator minibatches per iteration

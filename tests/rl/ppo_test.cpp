@@ -9,7 +9,11 @@
 namespace csi::rl {
 namespace {
 
-double Train(bool learn, double desired_kl = 0.0, double* final_rate = nullptr) {
+struct TrainResult {
+  double reward = 0, rate = 0, action_std = 0;
+};
+
+TrainResult Train(bool learn, double desired_kl = 0.0, double entropy_coefficient = 0.0) {
   torch::manual_seed(0);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(0);
   ActorCritic model(int64_t{2}, int64_t{1}, int64_t{2}, /*one_hot_conditions=*/false, int64_t{4}, std::vector<int64_t>{32, 32},
@@ -19,8 +23,9 @@ double Train(bool learn, double desired_kl = 0.0, double* final_rate = nullptr) 
   options.minibatch_size = 128;
   options.epochs = 4;
   options.desired_kl = desired_kl;
+  options.entropy_coefficient = entropy_coefficient;
   PpoLearner ppo(model, options);
-  double reward = 0;
+  TrainResult result;
   for (int iteration = 0; iteration < 150; ++iteration) {
     torch::Tensor x = torch::rand({512, 2}, generator) * 2 - 1;
     torch::Tensor c = torch::ones({512, 1});
@@ -37,14 +42,15 @@ double Train(bool learn, double desired_kl = 0.0, double* final_rate = nullptr) 
     auto [adv, ret] = ComputeGae(r.unsqueeze(0), value.unsqueeze(0), torch::zeros({512}), torch::ones({1, 512}), 0.95, 0.95);
     if (learn) ppo.Update({x, c, action, log_prob, adv.squeeze(0), ret.squeeze(0)}, generator);
     torch::NoGradGuard no_grad;
-    reward = -(model->Mean(x, c) - x).pow(2).sum(-1).mean().item<double>();
+    result.reward = -(model->Mean(x, c) - x).pow(2).sum(-1).mean().item<double>();
   }
-  if (final_rate) *final_rate = ppo.learning_rate();
-  return reward;
+  result.rate = ppo.learning_rate();
+  result.action_std = model->policy->log_std.detach().exp().mean().item<double>();
+  return result;
 }
 
 TEST(Ppo, LearnsAContextualBandit) {
-  double before = Train(false), after = Train(true);
+  double before = Train(false).reward, after = Train(true).reward;
   std::printf("  deterministic reward: untrained %.3f, after 150 PPO iterations %.4f\n", before, after);
   EXPECT_LT(before, -0.3);
   EXPECT_GT(after, -0.02);
@@ -62,13 +68,24 @@ TEST(Ppo, AdaptiveScheduleStepsTheRateTowardsTheDesiredKl) {
 // With the schedule on, the optimiser's rate moves off its start (3e-3 overshoots the desired
 // KL on this bandit, so it falls) and learning still works.
 TEST(Ppo, AdaptiveLearningRateChangesTheOptimizersRateAndStillLearns) {
-  double rate = 0;
-  double after = Train(true, 0.01, &rate);
-  std::printf("  adaptive: reward %.4f, final rate %.2e\n", after, rate);
-  EXPECT_GT(after, -0.02);
-  EXPECT_NE(rate, 3e-3);
-  EXPECT_GE(rate, 1e-5);
-  EXPECT_LE(rate, 1e-2);
+  const TrainResult r = Train(true, 0.01);
+  std::printf("  adaptive: reward %.4f, final rate %.2e\n", r.reward, r.rate);
+  EXPECT_GT(r.reward, -0.02);
+  EXPECT_NE(r.rate, 3e-3);
+  EXPECT_GE(r.rate, 1e-5);
+  EXPECT_LE(r.rate, 1e-2);
+}
+
+// On the bandit a narrower action distribution is always better, so without a bonus the noise
+// shrinks from its start (0.5); the entropy bonus holds it up while the mean still learns (0.5:
+// on this one-step problem the advantages pull the std down hard; the humanoid check needs 0.01).
+TEST(Ppo, EntropyBonusKeepsTheActionNoiseUp) {
+  const TrainResult plain = Train(true), bonus = Train(true, 0.0, 0.5);
+  std::printf("  action std after 150 iterations: no bonus %.3f, bonus 0.5 %.3f\n", plain.action_std,
+              bonus.action_std);
+  EXPECT_LT(plain.action_std, 0.5);
+  EXPECT_GT(bonus.action_std, 1.5 * plain.action_std);
+  EXPECT_GT(bonus.reward, -0.05);
 }
 
 }  // namespace

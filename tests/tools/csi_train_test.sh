@@ -37,7 +37,7 @@ run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --datase
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
@@ -96,6 +96,23 @@ latest=$(ls "$tmp/run_kill" | sed -n 's/^checkpoint_\([0-9]*\)\.pt$/\1/p' | sort
 run 0 "resume after SIGKILL" - -- "$tool" "${small[@]}" --iterations $((logged + 1)) --dataset "$tmp/demo.npz" -o "$tmp/run_kill" --resume
 grep -q "resuming approximately" "$tmp/stderr" && fail "resume after SIGKILL: not exact"
 [ "$(rows "$tmp/run_kill")" -eq $((logged + 1)) ] || fail "resume after SIGKILL: log.csv holds $(rows "$tmp/run_kill") rows, expected $((logged + 1))"
+# Numerical health: a NaN (the CSI_INJECT_NAN test hook) stops training with exit 5, naming the
+# term and the iteration; the run keeps only what came before (its last good checkpoint), and
+# --resume goes on from there.
+for term in observation reward_style reward_torque policy_loss policy_gradient discriminator_loss; do
+  export CSI_INJECT_NAN="$term@2"
+  run 5 "NaN in $term" - -- "$tool" "${small[@]}" --iterations 3 --dataset "$tmp/demo.npz" -o "$tmp/run_nan_$term"
+  unset CSI_INJECT_NAN
+  grep -qF "iteration 2: $term is not finite" "$tmp/stderr" || fail "NaN in $term: the error does not name it: $(cat "$tmp/stderr")"
+  grep -qF "checkpoint_1.pt" "$tmp/stderr" || fail "NaN in $term: the hint does not name the last good checkpoint"
+  [ "$(rows "$tmp/run_nan_$term")" -eq 1 ] || fail "NaN in $term: log.csv holds $(rows "$tmp/run_nan_$term") rows, expected 1"
+  [ -e "$tmp/run_nan_$term/checkpoint_2.pt" ] && fail "NaN in $term: the bad iteration was checkpointed"
+done
+run 0 "resume after a NaN" - -- "$tool" "${small[@]}" --iterations 3 --dataset "$tmp/demo.npz" -o "$tmp/run_nan_reward_style" --resume
+[ "$(rows "$tmp/run_nan_reward_style")" -eq 3 ] || fail "resume after a NaN: log.csv does not hold 3 rows"
+export CSI_INJECT_NAN=reward_style
+run 2 "malformed CSI_INJECT_NAN" "$tmp/run_nan_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_nan_bad"
+unset CSI_INJECT_NAN
 run 2 "unknown method" "$tmp/run_x" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_x" --method gail "${small[@]}"
 run 2 "existing run directory" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_csi" "${small[@]}"
 run 3 "missing dataset" "$tmp/run_y" -- "$tool" --dataset "$tmp/none.npz" -o "$tmp/run_y" "${small[@]}"
