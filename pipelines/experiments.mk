@@ -1,7 +1,7 @@
 # The paper's experiments, one target each (pipelines/task.mk per task):
 #   make h_locomotion | h_walkstyle | q_locomotion | h_interaction   CSI, Baseline-I, Baseline-II, CAMP:
 #        train -> rollouts -> coverage, transitions, APD -> videos -> report with the paper's APD
-#   make scalability                                                 CSI on the 26-skill H1 set
+#   make scalability                                                 CSI on the 26-skill H1 set (2.5x the budget)
 #   make language                                                    language-directed control on H-Interaction
 #   make experiments                                                 all of them
 # SCALE=full (default): the paper's budgets (4096 environments, 2e9 environment steps per
@@ -55,6 +55,12 @@ $(eval $(call experiment,h_walkstyle,H-WalkStyle (BRUCE),H-WalkStyle,$(EXP_METHO
 $(eval $(call experiment,q_locomotion,Q-Locomotion (AlienGo),Q-Locomotion,$(EXP_METHODS)))
 $(eval $(call experiment,h_interaction,H-Interaction (H1),H-Interaction,$(EXP_METHODS)))
 $(eval $(call experiment,scalability_h1,Scalability: 26 skills on H1 (CSI),,csi))
+# The paper trains the scalability task 2.5 times as long as the others ("only extend the
+# training duration to 2.5 times of the original", section Scalability Analysis): 5e9 steps.
+# The smoke scale keeps one budget for all.
+ifneq ($(SCALE),smoke)
+scalability_h1_ITERATIONS := 38148
+endif
 $(foreach t,$(EXP_TASKS),$(eval $(call task_rules,$(t))))
 
 h_locomotion h_walkstyle q_locomotion h_interaction: %: $(EXP_DIR)/%/report.md

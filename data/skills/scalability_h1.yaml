@@ -1,4 +1,5 @@
-# Scalability: 25 skills on H1: every humanoid skill of the paper's tasks plus mirrored pairs
+# Scalability: 26 skills on H1 (the paper says 25; why 26, below): every humanoid skill of the
+# paper's tasks plus mirrored pairs.
 # Sources are the CMU ASF/AMC originals (mocap.cs.cmu.edu, all_asfamc.zip), expected under
 # {data_dir}/cmu/subjects/SS/SS_TT.amc with SS.asf beside them (make data, or --data_dir).
 # Trials and crops are our choice, matched to the durations of the paper's appendix table;
