@@ -6,7 +6,8 @@
 Criteria (the issue "Locomotion learns"): commanded-skill accuracy >= 0.95; every skill >= 0.85
 on its own row of the confusion; fewer than 5 % of trajectories fall; every skill's forward and
 lateral root velocity and yaw rate within csi-match's tolerance of its references, and a
-stationary skill's drift within its radius. Prints one line per criterion and per skill;
+stationary skill's drift within its radius. Each skill's line also shows its gait (joint swing
+against the references' and cycles per second; reported, not judged). Prints one line per criterion and per skill;
 writes the summary; with --enforce exits 1 when a criterion fails (0 otherwise), 2 on bad input.
 """
 import argparse
@@ -36,7 +37,8 @@ def main():
         s = motion["skills"][i]
         skills.append({"name": name, "matched": confusion[i][i], "row_passed": confusion[i][i] >= ROW,
                        "policy": s["policy"], "reference": s["reference"], "motion_ok": s["ok"],
-                       "motion_passed": s["passed"], "drift_m": s["drift_m"], "fall_rate": s["fall_rate"]})
+                       "motion_passed": s["passed"], "drift_m": s["drift_m"], "fall_rate": s["fall_rate"],
+                       "gait": s.get("gait")})
     criteria = {
         "accuracy": {"value": m["accuracy"], "threshold": ACCURACY, "passed": m["accuracy"] >= ACCURACY},
         "every_row": {"value": min(s["matched"] for s in skills), "threshold": ROW,
@@ -57,6 +59,10 @@ def main():
     for s in skills:
         p, r = s["policy"], s["reference"]
         drift = "" if s["drift_m"] is None else f", drift {s['drift_m']:.2f} m"
+        g = s["gait"]
+        if g and g["amplitude"]["ratio"] is not None:  # reported, not judged (csi-match's gait)
+            drift += (f", swing x{g['amplitude']['ratio']:.2f} at {g['cycles_per_s']['policy']:.1f}"
+                      f" ({g['cycles_per_s']['reference']:.1f}) /s")
         print(f"  {s['name']:<16} matched {s['matched']:.2f}  forward {p['forward']:+.2f} ({r['forward']:+.2f})  "
               f"lateral {p['lateral']:+.2f} ({r['lateral']:+.2f})  yaw {p['yaw_rate']:+.2f} ({r['yaw_rate']:+.2f})"
               f"{drift}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")

@@ -1,5 +1,6 @@
 #include "eval/skill_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -41,6 +42,37 @@ RootRates MeanRootRates(const std::vector<float>& states, int ds, const nlohmann
   return r;
 }
 
+Gait MeasureGait(const float* states, int64_t rows, int ds, int q_offset, int joints, int joint, double fps) {
+  Gait gait;
+  if (rows < 2) return gait;
+  double variance_sum = 0, joint_mean = 0, joint_std = 0;
+  for (int j = 0; j < joints; ++j) {
+    double sum = 0, square = 0;
+    for (int64_t r = 0; r < rows; ++r) {
+      const double x = states[r * ds + q_offset + j];
+      sum += x;
+      square += x * x;
+    }
+    const double mean = sum / rows, variance = std::max(0.0, square / rows - mean * mean);
+    variance_sum += variance;
+    if (j == joint) joint_mean = mean, joint_std = std::sqrt(variance);
+  }
+  gait.amplitude = std::sqrt(variance_sum / joints);
+  // Sign changes of the joint's deviation from its mean, each counted once the deviation has
+  // passed the hysteresis on the other side (so that noise around the mean does not count).
+  const double band = 0.25 * joint_std;
+  int side = 0;
+  long changes = 0;
+  for (int64_t r = 0; r < rows && joint_std > 0; ++r) {
+    const double d = states[r * ds + q_offset + joint] - joint_mean;
+    const int now = d > band ? 1 : d < -band ? -1 : 0;
+    if (now != 0 && side != 0 && now != side) ++changes;
+    if (now != 0) side = now;
+  }
+  gait.cycles_per_s = 0.5 * changes / (rows / fps);
+  return gait;
+}
+
 bool WithinTolerance(double policy, double reference, double relative, double floor) {
   return std::abs(policy - reference) <= std::max(relative * std::abs(reference), floor);
 }
@@ -59,6 +91,8 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
   const std::vector<float> root = has_root ? trajectories.Get("root_pos").Values<float>() : std::vector<float>();
   const double fps = trajectories.meta().value("fps", 50.0);
   const int settle = static_cast<int>(std::lround(tol.settle_s * fps));
+  const int q_offset = SegmentOffset(layout, "q"), nq = robot.model.nq();
+  const std::vector<std::string> joint_names = robot.model.ActuatedJointNames();
 
   // Reference rates of each skill over every frame of its clips.
   std::vector<float> ref_states(references.frames().size() * ds);
@@ -112,6 +146,48 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
       drift += largest;
       ++measured;
     }
+    // The gait: the reference's per clip (a clip's own mean, not the skill's), the policy's per
+    // upright trajectory commanded the skill throughout, after the settling steps.
+    int swing_joint = 0;
+    {
+      double widest = -1;
+      for (int j = 0; j < nq; ++j) {
+        double sum = 0, square = 0;
+        long frames = 0;
+        for (size_t f = 0; f < ref_use.size(); ++f) {
+          if (!ref_use[f]) continue;
+          const double x = ref_states[f * ds + q_offset + j];
+          sum += x, square += x * x, ++frames;
+        }
+        const double variance = frames ? square / frames - (sum / frames) * (sum / frames) : 0.0;
+        if (variance > widest) widest = variance, swing_joint = j;
+      }
+    }
+    Gait reference_gait, policy_gait;
+    long reference_clips = 0, policy_trajectories = 0;
+    for (const auto& clip : references.clips()) {
+      if (clip.label != l) continue;
+      const Gait g = MeasureGait(&ref_states[size_t(clip.start) * ds], clip.length, ds, q_offset, nq, swing_joint, fps);
+      reference_gait.amplitude += g.amplitude, reference_gait.cycles_per_s += g.cycles_per_s, ++reference_clips;
+    }
+    for (int64_t i = 0; i < n && steps > settle + 1; ++i) {
+      bool constant = !fell[i];
+      for (int64_t t = 0; t < steps && constant; ++t) constant = commanded[i * steps + t] == l;
+      if (!constant) continue;
+      const Gait g = MeasureGait(&states[size_t(i * steps + settle) * ds], steps - settle, ds, q_offset, nq, swing_joint, fps);
+      policy_gait.amplitude += g.amplitude, policy_gait.cycles_per_s += g.cycles_per_s, ++policy_trajectories;
+    }
+    if (reference_clips) reference_gait.amplitude /= reference_clips, reference_gait.cycles_per_s /= reference_clips;
+    nlohmann::json gait_policy_amplitude, gait_ratio, gait_policy_rate;  // null without a trajectory
+    if (policy_trajectories) {
+      gait_policy_amplitude = policy_gait.amplitude / policy_trajectories;
+      gait_policy_rate = policy_gait.cycles_per_s / policy_trajectories;
+      if (reference_gait.amplitude > 0) gait_ratio = gait_policy_amplitude.get<double>() / reference_gait.amplitude;
+    }
+    const nlohmann::json gait = {
+        {"joint", joint_names[swing_joint]},
+        {"amplitude", {{"policy", gait_policy_amplitude}, {"reference", reference_gait.amplitude}, {"ratio", gait_ratio}}},
+        {"cycles_per_s", {{"policy", gait_policy_rate}, {"reference", reference_gait.cycles_per_s}}}};
     const bool stationary = std::abs(reference.forward) < tol.speed && std::abs(reference.lateral) < tol.speed &&
                             std::abs(reference.yaw_rate) < tol.yaw_rate;
     nlohmann::json ok = {
@@ -127,7 +203,7 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
     skills.push_back({{"name", references.label_names()[l]}, {"policy", RatesJson(policy)},
                       {"reference", RatesJson(reference)}, {"stationary", stationary}, {"trajectories", count},
                       {"fall_rate", count ? double(skill_falls) / count : 0.0}, {"drift_m", drift_json}, {"ok", ok},
-                      {"passed", passed}});
+                      {"passed", passed}, {"gait", gait}});
   }
   return {{"tolerance",
            {{"relative", tol.relative}, {"speed_m_s", tol.speed}, {"yaw_rate_rad_s", tol.yaw_rate},

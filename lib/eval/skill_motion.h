@@ -31,13 +31,28 @@ struct RootRates {
 RootRates MeanRootRates(const std::vector<float>& states, int ds, const nlohmann::json& layout,
                         const std::vector<uint8_t>& use);
 
+// The gait of a stretch of states (`rows` of ds floats, joint positions at q_offset):
+// `amplitude`, the root mean square over the joints of each joint position's standard deviation
+// (rad), and `cycles_per_s`, how often joint `joint` swings through its mean and back (sign
+// changes beyond a hysteresis of a quarter of its own standard deviation, halved, per second).
+// Root rates cannot tell a walk from a shuffle that slides at the same speed; these can: the
+// shuffle's amplitude is a fraction of its references' and its rate a multiple.
+struct Gait {
+  double amplitude = 0, cycles_per_s = 0;
+};
+Gait MeasureGait(const float* states, int64_t rows, int ds, int q_offset, int joints, int joint, double fps);
+
 // Whether a policy value is within tolerance of its reference: |p - r| <= max(relative |r|,
 // floor). For |r| >= floor that also means the same sign.
 bool WithinTolerance(double policy, double reference, double relative, double floor);
 
 // {tolerance, fall_rate, falls, trajectories, skills: [{name, policy, reference, stationary,
 // trajectories, fall_rate, drift_m (null without root_pos), ok: {forward, lateral, yaw_rate,
-// drift}, passed}], passed}. A trajectory falls when any of its steps terminated.
+// drift}, passed, gait: {joint, amplitude: {policy, reference, ratio}, cycles_per_s: {policy,
+// reference}}}], passed}. A trajectory falls when any of its steps terminated. The gait is
+// reported, not judged: its policy side is the mean over the upright trajectories commanded the
+// skill throughout (null when there are none), its reference side the mean over the skill's
+// clips, and its joint the one that swings most in them.
 nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
                                   const rl::ReferenceMotions& references, const MotionTolerance& tolerance);
 

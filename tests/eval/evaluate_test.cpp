@@ -1,11 +1,13 @@
 // csi-match and csi-apd on hand-built trajectories with known answers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "core/error.h"
 #include "eval/evaluate.h"
 #include "eval/matching.h"
+#include "eval/skill_motion.h"
 #include "rl/env/reference.h"
 #include "skills/label.h"
 #include "test_util.h"
@@ -208,6 +210,51 @@ TEST(SkillMotion, FallsAndDriftAreCounted) {
   EXPECT_FALSE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
   protocol.motion.stand_radius = 0.31;
   EXPECT_TRUE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
+}
+
+TEST(Gait, ASineGivesItsSpreadAndRateAndNoiseAroundTheMeanDoesNotCount) {
+  // Two joints at q_offset 1 of 3-float states, 4 s at 50 Hz: joint 0 swings 0.4 rad at 1.5 Hz
+  // under a small alternating jitter, joint 1 holds still.
+  const int rows = 200, ds = 3;
+  std::vector<float> states(rows * ds, 0.f);
+  for (int r = 0; r < rows; ++r) {
+    states[r * ds + 1] = 0.4f * std::sin(2 * M_PI * 1.5 * r / 50.0) + (r % 2 ? 0.01f : -0.01f);
+    states[r * ds + 2] = 0.3f;
+  }
+  const Gait gait = MeasureGait(states.data(), rows, ds, 1, 2, 0, 50.0);
+  EXPECT_NEAR(gait.amplitude, 0.2, 0.005);  // sqrt((0.4^2 / 2 + 0) / 2)
+  EXPECT_NEAR(gait.cycles_per_s, 1.5, 0.13);
+  EXPECT_EQ(MeasureGait(states.data(), 1, ds, 1, 2, 0, 50.0).amplitude, 0.0);         // one row: no spread
+  EXPECT_EQ(MeasureGait(states.data(), rows, ds, 1, 2, 1, 50.0).cycles_per_s, 0.0);  // a still joint does not cycle
+}
+
+TEST(SkillMotion, AShuffleAtTheReferenceSpeedShowsInItsGait) {
+  // The walk's own frames, and the same frames with every joint's swing cut to a fifth: the root
+  // rates are the same (both pass), the amplitude ratio is not.
+  std::vector<std::pair<int, int>> plan = {{0, 0}, {0, 0}};
+  robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
+  int q = 0;
+  for (const auto& segment : rl::StateLayout(robot)) {
+    if (segment["name"] == "q") q = segment["offset"];
+  }
+  rl::ReferenceMotions refs(robot, Dataset());
+  const auto& clip = refs.clips()[0];
+  std::vector<float> mean(robot.model.nq(), 0.f), state(rl::DiscriminatorStateSize(robot));
+  for (int f = clip.start; f < clip.start + clip.length; ++f) {
+    rl::DiscriminatorState(robot, refs.frames()[f], state.data());
+    for (int j = 0; j < robot.model.nq(); ++j) mean[j] += state[q + j] / clip.length;
+  }
+  auto shuffle = [&](float* s) {
+    for (int j = 0; j < robot.model.nq(); ++j) s[q + j] = mean[j] + 0.2f * (s[q + j] - mean[j]);
+  };
+  const auto walk = MatchMetrics(Trajectories(plan, plan, 120), Dataset(), kRobot)["motion"]["skills"][0];
+  const auto shuffled = MatchMetrics(Trajectories(plan, plan, 120, shuffle), Dataset(), kRobot)["motion"]["skills"][0];
+  const double ratio = walk["gait"]["amplitude"]["ratio"].get<double>();
+  EXPECT_NEAR(ratio, 1.0, 0.25) << walk["gait"].dump();
+  EXPECT_NEAR(shuffled["gait"]["amplitude"]["ratio"].get<double>(), 0.2 * ratio, 0.01) << shuffled["gait"].dump();
+  EXPECT_NEAR(walk["gait"]["cycles_per_s"]["policy"].get<double>(), walk["gait"]["cycles_per_s"]["reference"].get<double>(),
+              0.5) << walk["gait"].dump();
+  EXPECT_TRUE(shuffled["passed"].get<bool>());  // reported, not judged
 }
 
 TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {
