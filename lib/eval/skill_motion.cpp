@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.h"
 
@@ -17,6 +18,30 @@ int SegmentOffset(const nlohmann::json& layout, const std::string& name) {
 
 nlohmann::json RatesJson(const RootRates& r) {
   return {{"forward", r.forward}, {"lateral", r.lateral}, {"yaw_rate", r.yaw_rate}, {"samples", r.samples}};
+}
+
+// Mean and variance of each joint position over the rows `use` selects (every row without it).
+struct JointMoments {
+  std::vector<double> mean, variance;
+};
+JointMoments MomentsOf(const float* states, int64_t rows, int ds, int q_offset, int joints,
+                       const uint8_t* use = nullptr) {
+  JointMoments m{std::vector<double>(joints, 0.0), std::vector<double>(joints, 0.0)};
+  long count = 0;
+  for (int64_t r = 0; r < rows; ++r) {
+    if (use && !use[r]) continue;
+    for (int j = 0; j < joints; ++j) {
+      const double x = states[r * ds + q_offset + j];
+      m.mean[j] += x;
+      m.variance[j] += x * x;
+    }
+    ++count;
+  }
+  for (int j = 0; j < joints && count > 0; ++j) {
+    m.mean[j] /= count;
+    m.variance[j] = std::max(0.0, m.variance[j] / count - m.mean[j] * m.mean[j]);
+  }
+  return m;
 }
 
 }  // namespace
@@ -45,18 +70,10 @@ RootRates MeanRootRates(const std::vector<float>& states, int ds, const nlohmann
 Gait MeasureGait(const float* states, int64_t rows, int ds, int q_offset, int joints, int joint, double fps) {
   Gait gait;
   if (rows < 2) return gait;
-  double variance_sum = 0, joint_mean = 0, joint_std = 0;
-  for (int j = 0; j < joints; ++j) {
-    double sum = 0, square = 0;
-    for (int64_t r = 0; r < rows; ++r) {
-      const double x = states[r * ds + q_offset + j];
-      sum += x;
-      square += x * x;
-    }
-    const double mean = sum / rows, variance = std::max(0.0, square / rows - mean * mean);
-    variance_sum += variance;
-    if (j == joint) joint_mean = mean, joint_std = std::sqrt(variance);
-  }
+  const JointMoments moments = MomentsOf(states, rows, ds, q_offset, joints);
+  double variance_sum = 0;
+  for (double v : moments.variance) variance_sum += v;
+  const double joint_mean = moments.mean[joint], joint_std = std::sqrt(moments.variance[joint]);
   gait.amplitude = std::sqrt(variance_sum / joints);
   // Sign changes of the joint's deviation from its mean, each counted once the deviation has
   // passed the hysteresis on the other side (so that noise around the mean does not count).
@@ -148,21 +165,9 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
     }
     // The gait: the reference's per clip (a clip's own mean, not the skill's), the policy's per
     // upright trajectory commanded the skill throughout, after the settling steps.
-    int swing_joint = 0;
-    {
-      double widest = -1;
-      for (int j = 0; j < nq; ++j) {
-        double sum = 0, square = 0;
-        long frames = 0;
-        for (size_t f = 0; f < ref_use.size(); ++f) {
-          if (!ref_use[f]) continue;
-          const double x = ref_states[f * ds + q_offset + j];
-          sum += x, square += x * x, ++frames;
-        }
-        const double variance = frames ? square / frames - (sum / frames) * (sum / frames) : 0.0;
-        if (variance > widest) widest = variance, swing_joint = j;
-      }
-    }
+    const std::vector<double> spread =
+        MomentsOf(ref_states.data(), int64_t(ref_use.size()), ds, q_offset, nq, ref_use.data()).variance;
+    const int swing_joint = static_cast<int>(std::max_element(spread.begin(), spread.end()) - spread.begin());
     Gait reference_gait, policy_gait;
     long reference_clips = 0, policy_trajectories = 0;
     for (const auto& clip : references.clips()) {
