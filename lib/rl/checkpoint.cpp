@@ -91,16 +91,17 @@ void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discri
   int64_t ds = 0;
   for (const auto& segment : header["state_layout"]) ds += segment["size"].get<int64_t>();
   const std::string method = header.value("method", std::string("csi"));
+  const int64_t window = header.value("discriminator_states", int64_t{2}) * ds;  // older checkpoints: (s_t, s_t+1)
   if (method == "calm") {
     CalmOptions calm;
     calm.latent = header.value("latent_size", calm.latent);
     calm.window = header.value("window", calm.window);
     *model = ActorCritic(no, calm.latent, na, /*one_hot_conditions=*/true, 8, calm.hidden);
-    *discriminator = Mlp(2 * ds + calm.latent, calm.hidden, 1);
+    *discriminator = Mlp(window + calm.latent, calm.hidden, 1);
     *encoder = MotionEncoder(calm.window * ds, calm);
   } else {
     *model = ActorCritic(no, labels, na, method == "camp");
-    *discriminator = Mlp(2 * ds + labels, std::vector<int64_t>{512, 256}, 1);
+    *discriminator = Mlp(window + labels, std::vector<int64_t>{512, 256}, 1);
   }
 }
 

@@ -22,6 +22,7 @@
 #include "formats/artifact.h"
 #include "rl/calm.h"
 #include "rl/checkpoint.h"
+#include "rl/discriminator_windows.h"
 #include "rl/distributed.h"
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
@@ -38,28 +39,6 @@ namespace {
 
 torch::Tensor FromVector(const std::vector<float>& v, int64_t rows, int64_t cols) {
   return torch::from_blob(const_cast<float*>(v.data()), {rows, cols}, torch::kFloat).clone();
-}
-
-// Reference transitions (s_t, s_t+1) inside each clip, with their labels.
-void ReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& refs, torch::Tensor* transitions,
-                          torch::Tensor* labels, torch::Tensor* frames) {
-  const int ds = DiscriminatorStateSize(robot);
-  std::vector<float> data, s(ds), n(ds);
-  std::vector<int64_t> label, frame;
-  for (const ReferenceClip& clip : refs.clips()) {
-    for (int f = clip.start; f + 1 < clip.start + clip.length; ++f) {
-      frame.push_back(f);
-      DiscriminatorState(robot, refs.frames()[f], s.data());
-      DiscriminatorState(robot, refs.frames()[f + 1], n.data());
-      data.insert(data.end(), s.begin(), s.end());
-      data.insert(data.end(), n.begin(), n.end());
-      label.push_back(clip.label);
-    }
-  }
-  if (label.empty()) throw core::FormatError("the dataset holds no transitions (clips of one frame?)");
-  *transitions = torch::from_blob(data.data(), {static_cast<int64_t>(label.size()), 2 * ds}, torch::kFloat).clone();
-  *labels = torch::tensor(label, torch::kLong);
-  *frames = torch::tensor(frame, torch::kLong);
 }
 
 // A ring buffer of policy transitions for the discriminator's fake samples.
@@ -117,6 +96,8 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
   app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
   app.add_option("--replay_size", replay_size, "policy transitions kept for the discriminator");
+  app.add_option("--discriminator_states", discriminator_states,
+                 "consecutive states the discriminator sees (2: the paper's transition; ASE and CALM use 10)");
   app.add_option("--w_style", w_style, "style reward weight");
   app.add_option("--w_joint_velocity", w_joint_velocity, "joint-velocity change penalty weight");
   app.add_option("--w_energy", w_energy, "energy penalty weight");
@@ -178,6 +159,8 @@ void TrainOptions::Check() const {
            {"replay_size", replay_size}, {"checkpoint_every", checkpoint_every}}) {
     Require(count >= 1, option, count, "must be >= 1");
   }
+  Require(discriminator_states >= 2 && discriminator_states <= 600, "discriminator_states", discriminator_states,
+          "must be in [2, 600] (2: the paper's (s_t, s_t+1))");
   Require(learning_rate > 0, "learning_rate", learning_rate, "must be > 0");
   Require(gamma > 0 && gamma <= 1, "gamma", gamma, "must be in (0, 1]");
   Require(lambda >= 0 && lambda <= 1, "lambda", lambda, "must be in [0, 1]");
@@ -288,10 +271,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   ReferenceMotions refs(robot, dataset);
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());
-  torch::Tensor real, real_labels, real_frames;
-  ReferenceTransitions(robot, refs, &real, &real_labels, &real_frames);
+  const int window_states = options.discriminator_states;
+  ReferenceTransitions reference = BuildReferenceTransitions(robot, refs, window_states);
+  const torch::Tensor real = reference.windows, real_labels = reference.labels, real_frames = reference.frames;
   const torch::Tensor skill_rates = SkillRootRates(robot, refs, labels);
-  core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference transitions");
+  core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference windows of ", window_states, " states");
 
   EnvOptions env_options;
   env_options.max_episode_steps = options.max_episode_steps;
@@ -305,7 +289,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   // the encoder for CSI and its baselines) or, for CALM, a motion latent.
   nlohmann::json sizes = {{"observation_size", no}, {"action_size", na}, {"label_names", refs.label_names()},
                           {"state_layout", StateLayout(robot)}, {"method", options.method},
-                          {"env", EnvOptionsToJson(env_options)}, {"blind_policy", options.blind_policy}};
+                          {"env", EnvOptionsToJson(env_options)}, {"blind_policy", options.blind_policy},
+                          {"discriminator_states", window_states}};
   if (calm) {
     sizes["latent_size"] = calm_options.latent;
     sizes["window"] = calm_options.window;
@@ -335,19 +320,23 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   const DiscriminatorWeights weights = DiscriminatorWeights::For(method);
   RunningNormalizer obs_norm(no), state_norm(ds);
   state_norm.Update(real.slice(1, 0, ds));
-  Replay replay(options.replay_size, 2 * ds + (calm ? cond_width : 0));  // CALM keeps each transition's latent
+  const int64_t window_width = window_states * ds;
+  Replay replay(options.replay_size, window_width + (calm ? cond_width : 0));  // CALM keeps each window's latent
+  StateHistory history(n, ds, window_states);
 
   long env_steps = 0;
   if (options.resume) {
     Checkpoint saved = LoadCheckpoint(resume_from.first);
     const nlohmann::json& h = saved.header;
     if (h.value("method", std::string()) != options.method || h.value("robot", std::string()) != robot.config.name ||
-        h["label_names"] != nlohmann::json(refs.label_names()) || h["observation_size"] != no || h["action_size"] != na) {
+        h["label_names"] != nlohmann::json(refs.label_names()) || h["observation_size"] != no || h["action_size"] != na ||
+        h.value("discriminator_states", 2) != window_states) {
       throw core::UsageError(resume_from.first + " is a " + h.value("method", std::string("?")) + " run of " +
                                  h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
                                  "; this command trains " + options.method + " on " + robot.config.name + " with " +
-                                 nlohmann::json(refs.label_names()).dump(),
-                             "resume with the run's own --dataset and --method");
+                                 nlohmann::json(refs.label_names()).dump() + " (or another --discriminator_states: it was " +
+                                 std::to_string(h.value("discriminator_states", 2)) + ")",
+                             "resume with the run's own --dataset, --method and --discriminator_states");
     }
     if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc_optimizer,
                               calm ? &encoder : nullptr)) {
@@ -390,9 +379,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                               options.dataset, robot_path, refs.label_names());
   if (ranks.is_root()) evaluator.Start(options.resume, resume_from.second);
 
-  auto normalize_transition = [&](const torch::Tensor& t) {
-    return torch::cat({state_norm.Normalize(t.slice(1, 0, ds)), state_norm.Normalize(t.slice(1, ds, 2 * ds))}, -1);
-  };
+  auto normalize_transition = [&](const torch::Tensor& t) { return NormalizeWindows(t, state_norm); };
   auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), labels).to(torch::kFloat); };
 
   // CALM: every environment holds a latent (an encoded random reference window) for a random
@@ -433,6 +420,10 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     st.replay = replay.data.slice(0, 0, replay.size).clone();
     st.replay_labels = replay.labels.slice(0, 0, replay.size).clone();
     st.replay_next = replay.next;
+    if (window_states > 2) {  // K = 2 needs no history: each window is (s_t, s_t+1)
+      st.history = history.history().clone();
+      st.history_fresh = history.fresh();
+    }
     if (calm) {
       st.latents = latents.clone();
       st.hold.assign(hold.begin(), hold.end());
@@ -452,6 +443,9 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     if (st.replay.size(1) != replay.data.size(1)) return "the replay width differs";
     if (st.replay.size(0) > options.replay_size) return "it holds more replay rows than --replay_size";
     if (calm != st.latents.defined()) return "the method differs";
+    if (window_states > 2 && (!st.history.defined() || st.history.sizes() != history.history().sizes())) {
+      return "it holds no state history of this --discriminator_states";
+    }
     return "";
   };
   auto restore_state = [&](const TrainState& st) {
@@ -464,6 +458,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     replay.labels.slice(0, 0, st.replay.size(0)).copy_(st.replay_labels);
     replay.size = st.replay.size(0);
     replay.next = st.replay_next;
+    if (window_states > 2) history.Restore(st.history, st.history_fresh);
     if (calm) {
       latents.copy_(st.latents);
       for (int64_t i = 0; i < n; ++i) {
@@ -607,7 +602,9 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         torch::Tensor next_obs = obs_norm.Normalize(FromVector(envs.next_observations(), n, no));
         bootstrap = options.gamma * model->Value(next_obs, policy_cond) * timed_out;
       }
-      for (int i = 0; i < n; ++i) episodes += envs.terminated()[i] || envs.timed_out()[i];
+      std::vector<uint8_t> ended(n);
+      for (int i = 0; i < n; ++i) ended[i] = envs.terminated()[i] || envs.timed_out()[i];
+      for (int i = 0; i < n; ++i) episodes += ended[i];
       if (calm) {
         std::vector<int64_t> expired;
         for (int i = 0; i < n; ++i) {
@@ -621,7 +618,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       act_t.push_back(action);
       logp_t.push_back(log_prob);
       val_t.push_back(value);
-      trans_t.push_back(torch::cat({state, next_state}, -1));
+      trans_t.push_back(history.Step(state, next_state, ended));
       lab_t.push_back(label);
       reg_t.push_back(FromVector(envs.regularizers(), n, 4));
       done_t.push_back(torch::clamp_max(terminated + timed_out, 1.0));
@@ -646,7 +643,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
     const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);
     torch::Tensor velocity_reward =
-        SkillVelocityReward(robot, transitions, transition_labels, skill_rates).view({options.horizon, n});
+        SkillVelocityReward(robot, LastTransition(transitions, ds), transition_labels, skill_rates).view({options.horizon, n});
     for (auto [term, values] : {std::pair<const char*, torch::Tensor>{"reward_style", style},
                                 {"reward_skill_velocity", velocity_reward}, {"reward_joint_velocity", reg.select(2, 0)},
                                 {"reward_energy", reg.select(2, 1)}, {"reward_action_rate", reg.select(2, 2)},
@@ -679,7 +676,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     t_update = clock();
     // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
     replay.Add(calm ? torch::cat({transitions, transition_conditions}, -1) : transitions, transition_labels);
-    state_norm.Update(transitions.slice(1, ds, 2 * ds), ranks);
+    state_norm.Update(transitions.slice(1, window_width - ds, window_width), ranks);
     const int64_t disc_batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
     DiscriminatorLoss last;
     for (int k = 0; k < options.discriminator_updates; ++k) {
@@ -689,7 +686,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       torch::Tensor fake = replay.data.index_select(0, fi);
       torch::Tensor real_cond, fake_cond, encoder_loss;
       if (calm) {
-        // Real transitions are conditioned on the latent of the window ending at their s_t+1.
+        // Real windows are conditioned on the latent of the encoder window ending at their s_t+1.
         torch::Tensor ends = real_frames.index_select(0, ri) + 1;
         real_cond = encoder->forward(windows->Windows(ends, state_norm));
         torch::Tensor shifts = torch::randint(1, calm_options.window / 2, {disc_batch}, generator, torch::kLong);
@@ -698,13 +695,13 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         const int64_t* end = ends.data_ptr<int64_t>();  // a fresh contiguous tensor
         for (int64_t k = 0; k < disc_batch; ++k) clip_ids[k] = windows->clip_of(end[k]);
         encoder_loss = EncoderRegularization(real_cond, overlap, torch::tensor(clip_ids, torch::kLong));
-        fake_cond = fake.slice(1, 2 * ds);
+        fake_cond = fake.slice(1, window_width);
       } else {
         real_cond = one_hot(rl);
         fake_cond = one_hot(replay.labels.index_select(0, fi));
       }
       last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), real_cond,
-                                      normalize_transition(fake.slice(1, 0, 2 * ds)), fake_cond,
+                                      normalize_transition(fake.slice(1, 0, window_width)), fake_cond,
                                       calm ? torch::Tensor() : MismatchedLabels(rl, labels, generator), method, weights);
       torch::Tensor total = calm ? last.total + calm_options.encoder_coefficient * encoder_loss : last.total;
       require_finite(total.detach(), "discriminator_loss", it + 1);

@@ -37,6 +37,9 @@ struct TrainOptions {
   int64_t discriminator_batch = 512;
   int discriminator_updates = 4;  // discriminator minibatches per iteration
   int64_t replay_size = 1000000;
+  // Ours (the paper's D sees (s_t, s_t+1)): the discriminator's samples are windows of this many
+  // consecutive states (rl/discriminator_windows.h); the replay then holds windows.
+  int discriminator_states = 2;
   double w_style = 1.0, w_joint_velocity = -1e-4, w_energy = -2e-5, w_action_rate = -1e-2, w_torque = -1e-4;
   int checkpoint_every = 50;
   int max_episode_steps = 300;

@@ -132,6 +132,10 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
     archive.write("latent_labels", LongTensor(s.latent_labels));
     archive.write("latent_rng", c10::IValue(s.latent_rng));
   }
+  if (s.history.defined()) {
+    archive.write("history", s.history);
+    archive.write("history_fresh", s.history_fresh);
+  }
   archive.save_to(path + ".tmp");
   fs::rename(path + ".tmp", path);
 }
@@ -168,6 +172,7 @@ TrainState LoadTrainState(const std::string& path) {
       s.latent_labels = LongVector(t);
       s.latent_rng = ReadString(archive, "latent_rng");
     }
+    if (archive.try_read("history", s.history)) archive.read("history_fresh", s.history_fresh);
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the training state (" + std::string(e.what_without_backtrace()) + ")",
                             "the file is truncated; delete it to resume approximately from the checkpoint alone");

@@ -29,6 +29,9 @@ struct TrainState {
   torch::Tensor latents;
   std::vector<int64_t> hold, latent_labels;
   std::string latent_rng;
+  // --discriminator_states K > 2 only: each env's last K - 1 states and whether its next window
+  // starts afresh (rl/discriminator_windows.h).
+  torch::Tensor history, history_fresh;
 };
 
 // The state file of checkpoint `iteration` for `rank` of `ranks`.

@@ -1,5 +1,6 @@
 // csi-train --resume continues exactly: N iterations straight equal K iterations, then a resume
-// to N, to the last bit of every network, normaliser and environment (one thread). Without the
+// to N, to the last bit of every network, normaliser and environment (one thread), for CSI,
+// CALM and CSI with a discriminator over windows of states. Without the
 // checkpoint's training state the continuation differs, which is what makes the test bite.
 #include <gtest/gtest.h>
 
@@ -34,7 +35,10 @@ class Resume : public ::testing::TestWithParam<std::string> {
     o.dataset = (*dir_) / "demo.npz";
     o.robot = csi::testing::SourcePath("data/robots/bruce/bruce.yaml");
     o.run_dir = (*dir_) / (GetParam() + "_" + run);
-    o.method = GetParam();
+    // "csi+window": CSI with a discriminator over windows of 4 states (the state history resumes too).
+    const bool window = GetParam() == "csi+window";
+    o.method = window ? "csi" : GetParam();
+    if (window) o.discriminator_states = 4;
     o.iterations = iterations;
     o.num_envs = 8;
     o.horizon = 8;
@@ -69,7 +73,10 @@ bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) 
   TrainState sa = LoadTrainState(TrainStatePath(a_dir, iteration, 0, 1));
   TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
   same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator) &&
-         sa.envs.size() == 8 && sb.envs.size() == 8;
+         sa.envs.size() == 8 && sb.envs.size() == 8 && sa.history.defined() == sb.history.defined();
+  if (sa.history.defined()) {
+    same = same && torch::equal(sa.history, sb.history) && torch::equal(sa.history_fresh, sb.history_fresh);
+  }
   for (size_t i = 0; i < sa.envs.size(); ++i) {
     same = same && sa.envs[i].robot.q == sb.envs[i].robot.q && sa.envs[i].rng == sb.envs[i].rng &&
            sa.envs[i].steps == sb.envs[i].steps;
@@ -98,7 +105,10 @@ TEST_P(Resume, WithoutTheTrainingStateItIsOnlyClose) {
   EXPECT_FALSE(SameRun(Options("reference", 4).run_dir, more.run_dir, 4));
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("csi", "calm"));
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("csi", "calm", "csi+window"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param == "csi+window" ? std::string("csi_window") : info.param;
+                         });
 
 }  // namespace
 }  // namespace csi::rl

@@ -20,6 +20,13 @@ grep -q '"latent_size": 64' "$tmp/run_calm/checkpoint_2.pt.json" || fail "calm: 
 # CALM's rollouts command a skill by encoding a window of one of its clips.
 run 0 "calm rollout with switches" - -- "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/run_calm/checkpoint_2.pt" \
   --dataset "$tmp/demo.npz" -o "$tmp/calm_switch.npz" --num_trajectories 12 --steps 20 --schedule switch
+# A discriminator over windows of 4 states: the sidecar records it, rollouts load the checkpoint.
+run 0 "smoke training: --discriminator_states 4" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_window" --iterations 2 --discriminator_states 4 "${small[@]}"
+grep -q '"discriminator_states": 4' "$tmp/run_window/checkpoint_2.pt.json" || fail "window: the sidecar lacks discriminator_states"
+run 0 "rollout of a window run" - -- "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/run_window/checkpoint_2.pt" \
+  --dataset "$tmp/demo.npz" -o "$tmp/window.npz" --num_trajectories 2 --steps 5
+run 2 "windows longer than a skill's clips" "$tmp/run_long" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_long" --iterations 1 --discriminator_states 600 "${small[@]}"
+grep -q "lower --discriminator_states" "$tmp/stderr" || fail "long windows: no hint: $(cat "$tmp/stderr")"
 # --resume continues from the latest checkpoint: rows 3..4 follow rows 1..2, counters carry on.
 run 0 "resume to 4 iterations" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 grep -q "optimiser" "$tmp/stderr" && fail "resume: the Adam states did not come back"
@@ -35,9 +42,10 @@ steps4=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_4.
 grep -q "resuming approximately" "$tmp/stderr" && fail "resume: did not continue from the training state"
 run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--discriminator_states 1"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
