@@ -38,6 +38,11 @@ double AdaptLearningRate(double learning_rate, double kl, double desired_kl) {
   return learning_rate;
 }
 
+double ApproxKl(const torch::Tensor& log_ratio) {
+  torch::NoGradGuard no_grad;
+  return (log_ratio.exp() - 1 - log_ratio).mean().item<double>();
+}
+
 double PpoLearner::learning_rate() {
   return static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups().front().options()).lr();
 }
@@ -56,7 +61,8 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::Tensor obs = batch.observations.index_select(0, index), cond = batch.conditions.index_select(0, index);
       torch::Tensor mean = model_->Mean(obs, cond);
       torch::Tensor log_prob = model_->policy->LogProb(mean, batch.actions.index_select(0, index));
-      torch::Tensor ratio = (log_prob - batch.log_probs.index_select(0, index)).exp();
+      torch::Tensor log_ratio = log_prob - batch.log_probs.index_select(0, index);
+      torch::Tensor ratio = log_ratio.exp();
       torch::Tensor adv = advantages.index_select(0, index);
       torch::Tensor surrogate = torch::min(ratio * adv, ratio.clamp(1 - options_.clip, 1 + options_.clip) * adv);
       torch::Tensor policy_loss = -surrogate.mean();
@@ -64,9 +70,8 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::Tensor entropy = (model_->policy->log_std + 0.5 * std::log(2 * M_PI * M_E)).sum();
       torch::Tensor loss = policy_loss + options_.value_coefficient * value_loss - options_.entropy_coefficient * entropy;
       if (options_.desired_kl > 0) {
-        // KL(acting policy || current) by the always-positive estimator (r - 1) - log r, over
-        // every rank's rows so that all ranks keep the same rate.
-        std::vector<double> kl{((ratio - 1) - ratio.log()).mean().item<double>() / ranks_.size()};
+        // Over every rank's rows, so that all ranks keep the same rate.
+        std::vector<double> kl{ApproxKl(log_ratio) / ranks_.size()};
         ranks_.Sum(&kl);
         const double rate = AdaptLearningRate(learning_rate(), kl[0], options_.desired_kl);
         for (auto& group : optimizer_.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
@@ -82,7 +87,7 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
       torch::NoGradGuard no_grad;
       stats.policy_loss += policy_loss.item<double>();
       stats.value_loss += value_loss.item<double>();
-      stats.approx_kl += ((ratio - 1) - ratio.log()).mean().item<double>();  // as the schedule measures it
+      stats.approx_kl += ApproxKl(log_ratio);  // as the schedule measures it
       stats.clip_fraction += ((ratio - 1).abs() > options_.clip).to(torch::kFloat).mean().item<double>();
       ++updates;
     }

@@ -3,6 +3,8 @@
 // reward near its starting value; the threshold is far below what chance reaches.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rl/losses.h"
 #include "rl/ppo.h"
 
@@ -67,6 +69,16 @@ TEST(Ppo, AdaptiveScheduleStepsTheRateTowardsTheDesiredKl) {
 
 // With the schedule on, the optimiser's rate moves off its start (3e-3 overshoots the desired
 // KL on this bandit, so it falls) and learning still works.
+TEST(Ppo, ApproxKlStaysFiniteWhenTheRatioUnderflows) {
+  // (r - 1) - log r by hand: r = e^0.5 -> 0.14872, r = e^-0.5 -> 0.10653; mean 0.12763.
+  EXPECT_NEAR(ApproxKl(torch::tensor({0.5f, -0.5f})), 0.5 * (std::exp(0.5) - 1.5 + std::exp(-0.5) - 0.5), 1e-6);
+  EXPECT_NEAR(ApproxKl(torch::zeros({4})), 0.0, 1e-12);
+  // exp(-200) is 0 in float: through the ratio this was inf, through the log-ratio it is 199.
+  const double kl = ApproxKl(torch::tensor({-200.0f}));
+  EXPECT_TRUE(std::isfinite(kl));
+  EXPECT_NEAR(kl, 199.0, 1e-3);
+}
+
 TEST(Ppo, AdaptiveLearningRateChangesTheOptimizersRateAndStillLearns) {
   const TrainResult r = Train(true, 0.01);
   std::printf("  adaptive: reward %.4f, final rate %.2e\n", r.reward, r.rate);
