@@ -123,7 +123,14 @@ Eigen::VectorXd Robot::DefaultPose() const {
   return q;
 }
 
-std::string ShippedRobotPath(const std::string& name) { return "data/robots/" + name + "/" + name + ".yaml"; }
+std::string ShippedRobotPath(const std::string& name) {
+  const std::string relative = "data/robots/" + name + "/" + name + ".yaml";
+  if (core::FileExists(relative)) return relative;
+  // Run from outside the repository (a run directory, a Makefile elsewhere): this build's own
+  // source tree. Neither there: the relative path, so that the error names what was looked for.
+  const std::string in_source = std::string(CSI_SOURCE_DIR) + "/" + relative;
+  return core::FileExists(in_source) ? in_source : relative;
+}
 
 double Robot::TorqueLimit(int q) const {
   const double yaml = config.joints.at(q).torque_limit, urdf = model.actuated_joint(q).limits.effort;

@@ -40,8 +40,9 @@ struct RobotConfig {
   std::vector<std::string> termination_contacts;  // links whose ground contact ends an episode
 };
 
-// Where a shipped robot's yaml lies, relative to the repository root: data/robots/NAME/NAME.yaml
-// (the default of every tool's --robot, from the robot name an artifact or checkpoint records).
+// Where a shipped robot's yaml lies: data/robots/NAME/NAME.yaml under the working directory, or
+// else under the source tree this build came from (the default of every tool's --robot, from
+// the robot name an artifact or checkpoint records; tools run from any directory).
 std::string ShippedRobotPath(const std::string& name);
 
 // Parses a robot yaml; FormatError (exit 4) on a bad key or value, InputError when missing.

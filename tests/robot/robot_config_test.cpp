@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 
@@ -13,6 +14,18 @@ namespace csi::robot {
 namespace {
 
 std::string Yaml(const std::string& name) { return csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"); }
+
+TEST(RobotConfig, ShippedRobotPathWorksFromAnyDirectory) {
+  const std::filesystem::path before = std::filesystem::current_path();
+  csi::testing::TempDir elsewhere;
+  std::filesystem::current_path(elsewhere.path());
+  const std::string path = ShippedRobotPath("bruce");
+  const std::string missing = ShippedRobotPath("no_such_robot");
+  std::filesystem::current_path(before);
+  EXPECT_TRUE(std::filesystem::exists(path)) << path;
+  EXPECT_EQ(LoadRobot(path, {}).config.name, "bruce");
+  EXPECT_EQ(missing, "data/robots/no_such_robot/no_such_robot.yaml");  // the error names the usual place
+}
 
 TEST(RobotConfig, ShippedRobotsAreConsistent) {
   for (const char* name : {"h1", "bruce", "aliengo"}) {
