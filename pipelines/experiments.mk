@@ -1,15 +1,16 @@
 # The paper's experiments, one target each (pipelines/task.mk per task):
-#   make h_locomotion | h_walkstyle | q_locomotion | h_interaction   CSI, Baseline-I, Baseline-II, CAMP:
+#   make h_locomotion | h_walkstyle | q_locomotion | h_interaction   CSI, Baseline-I, Baseline-II, CAMP, CALM:
 #        train -> rollouts -> coverage, transitions, APD -> videos -> report with the paper's APD
 #   make scalability                                                 CSI on the 26-skill H1 set (2.5x the budget)
 #   make language                                                    language-directed control on H-Interaction
 #   make experiments                                                 all of them
 # SCALE=full (default): the paper's budgets (4096 environments, 2e9 environment steps per
-# training, 2000 x 200-step rollouts, APD over 10 samplings); SCALE=smoke: seconds per stage.
+# training, 2000 x 200-step rollouts, APD over 10 separate rollouts); SCALE=smoke: seconds per stage.
 # The CMU and dog mocap come from `make data` into DATA_DIR (default data/external).
 DATA_DIR ?= data/external
 EXP_DIR := $(OUT)/experiments
-EXP_METHODS := csi baseline-i baseline-ii camp
+# CALM too: the paper's coverage figure has it in every task.
+EXP_METHODS := csi baseline-i baseline-ii camp calm
 EXP_TASKS := h_locomotion h_walkstyle q_locomotion h_interaction scalability_h1
 
 ifeq ($(SCALE),smoke)
@@ -18,6 +19,8 @@ EXP_TRAIN := $(SMOKE_TRAIN)
 EXP_TRAJ := $(SMOKE_TRAJ)
 EXP_STEPS := $(SMOKE_STEPS)
 EXP_APD := $(SMOKE_APD)
+EXP_APD_ROLLOUTS := 2
+EXP_APD_TRAJ := $(SMOKE_TRAJ)
 else
 # 2e9 steps = 15259 iterations of 4096 environments x 32 steps; the rest from
 # data/train/paper.yaml: the paper's table plus our penalty ramp (its comments say why).
@@ -27,6 +30,10 @@ EXP_TRAIN := --num_envs 4096 --horizon 32 --checkpoint_every 100 --threads $(JOB
 EXP_TRAJ := 2000
 EXP_STEPS := 200
 EXP_APD := --samplings 10 --sample_size 1000
+# The paper's APD "over 10 different samples": 10 separate rollouts of 1000 trajectories (seeds
+# 1..10); apd_subsets.json keeps the other reading, 10 random halves of the 2000 above.
+EXP_APD_ROLLOUTS := 10
+EXP_APD_TRAJ := 1000
 endif
 
 .PHONY: data experiments scalability language $(filter-out scalability_h1,$(EXP_TASKS))
@@ -44,6 +51,8 @@ $(1)_TRAIN := $(EXP_TRAIN)
 $(1)_TRAJ := $(EXP_TRAJ)
 $(1)_STEPS := $(EXP_STEPS)
 $(1)_APD := $(EXP_APD)
+$(1)_APD_ROLLOUTS := $(EXP_APD_ROLLOUTS)
+$(1)_APD_TRAJ := $(EXP_APD_TRAJ)
 $(1)_TITLE := $(2)
 $(1)_PAPER := $(3)
 $$($(1)_DATASET): data/skills/$(1).yaml $$(wildcard data/maps/*.yaml) $$(BIN)/csi-label

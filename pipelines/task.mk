@@ -8,6 +8,9 @@
 #   T_ITERATIONS  training iterations              T_TRAIN     further csi-train options (envs, horizon, rates)
 #   T_TRAJ        rollout trajectories             T_STEPS     steps per trajectory (switch rollouts: twice that)
 #   T_APD         csi-apd options                  T_TITLE     report title; T_PAPER: the paper's task name (APD column)
+#   T_APD_ROLLOUTS  empty: APD over random subsets of the one rollout (rollouts.npz); N: the paper's "10
+#                 different samples" read as N separate rollouts of T_APD_TRAJ trajectories (csi-rollout
+#                 --seed 1..N), one APD sample each, into apd.json, and the subsets' APD into apd_subsets.json
 #   T_SELECT      best: roll out run/checkpoint_best.pt (the checkpoint csi-train's evaluation
 #                 measured best, needs --eval_trajectories) instead of the last one
 # Every stage writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
@@ -40,13 +43,29 @@ $$($(1)_DIR)/$(2)/coverage.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-matc
 $$($(1)_DIR)/$(2)/transitions.json: $$($(1)_DIR)/$(2)/switches.npz $$(BIN)/csi-match
 	$$(BIN)/csi-match --trajectories $$< --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --plots $$(@:.json=) --log_level warning
 
-$$($(1)_DIR)/$(2)/apd.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-apd
-	$$(BIN)/csi-apd --trajectories $$< -o $$@ $$($(1)_APD) --log_level warning
+$(1)_$(2)_APD_SEEDS := $$(if $$($(1)_APD_ROLLOUTS),$$(shell seq 1 $$($(1)_APD_ROLLOUTS)))
+$(1)_$(2)_APD_FILES := $$(foreach k,$$($(1)_$(2)_APD_SEEDS),$$($(1)_DIR)/$(2)/apd_rollouts/seed_$$(k).npz)
+$$(if $$($(1)_$(2)_APD_FILES),$$(eval $$(call task_apd_rollout_rules,$(1),$(2))))
+$$($(1)_DIR)/$(2)/apd.json: $$(or $$($(1)_$(2)_APD_FILES),$$($(1)_DIR)/$(2)/rollouts.npz) $$(BIN)/csi-apd
+	$$(BIN)/csi-apd --trajectories $$(filter %.npz,$$^) -o $$@ $$($(1)_APD) --log_level warning
 
 $$($(1)_DIR)/$(2)/rollout.mp4: $$($(1)_DIR)/$(2)/switches.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning
 
 $(1)_ARTIFACTS += $$(addprefix $$($(1)_DIR)/$(2)/,coverage.json transitions.json apd.json rollout.mp4)
+endef
+
+# The separate APD rollouts of method $(2) of task $(1), and the subsets' APD beside them.
+define task_apd_rollout_rules
+$$($(1)_$(2)_APD_FILES): $$($(1)_DIR)/$(2)/apd_rollouts/seed_%.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
+	@mkdir -p $$(@D)
+	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
+	  --num_trajectories $$($(1)_APD_TRAJ) --steps $$($(1)_STEPS) --seed $$* --log_level warning
+
+$$($(1)_DIR)/$(2)/apd_subsets.json: $$($(1)_DIR)/$(2)/rollouts.npz $$(BIN)/csi-apd
+	$$(BIN)/csi-apd --trajectories $$< -o $$@ $$($(1)_APD) --log_level warning
+
+$(1)_ARTIFACTS += $$($(1)_DIR)/$(2)/apd_subsets.json
 endef
 
 define task_rules

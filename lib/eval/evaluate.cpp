@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -85,7 +86,8 @@ cv::Mat Heatmap(const std::vector<std::string>& names, const std::vector<std::ve
 }  // namespace
 
 void MatchOptions::Register(CLI::App& app) {
-  app.add_option("--trajectories", trajectories, "trajectories .npz (csi-rollout)")->required();
+  app.add_option("--trajectories", trajectories,
+                 "trajectories .npz (csi-rollout); several files: one APD sample per file")->required();
   app.add_option("--dataset", dataset, "the reference dataset .npz")->required();
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
   app.add_option("-o,--output", output, "metrics .json to write")->required();
@@ -118,10 +120,11 @@ void MatchOptions::Check() const {
 }
 
 void ApdOptions::Register(CLI::App& app) {
-  app.add_option("--trajectories", trajectories, "trajectories .npz (csi-rollout)")->required();
+  app.add_option("--trajectories", trajectories,
+                 "trajectories .npz (csi-rollout); several files: one APD sample per file")->required();
   app.add_option("-o,--output", output, "metrics .json to write")->required();
-  app.add_option("--samplings", samplings, "random samplings averaged");
-  app.add_option("--sample_size", sample_size, "trajectories per sampling (0: all)");
+  app.add_option("--samplings", samplings, "random subsets of one file averaged (several files: one sample each)");
+  app.add_option("--sample_size", sample_size, "trajectories per sample (0: all)");
   app.add_option("--seed", seed, "random seed");
 }
 
@@ -254,35 +257,109 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   return out;
 }
 
-nlohmann::json ApdMetrics(const formats::Artifact& trajectories, int samplings, int sample_size, uint64_t seed) {
+namespace {
+
+// One file's trajectories as rows [N, T * ds], and which of them fell (terminated at any step).
+struct TrajectoryRows {
+  Matrix rows;
+  std::vector<int64_t> all, standing;  // row indices: every trajectory, those that never fell
+};
+
+TrajectoryRows RowsOf(const formats::Artifact& trajectories) {
   const auto& shape = trajectories.Get("states").shape;
-  const int64_t n = shape[0], width = shape[1] * shape[2];
-  if (n < 2) throw core::FormatError("APD needs at least 2 trajectories, the file has " + std::to_string(n));
+  const int64_t n = shape[0], steps = shape[1], width = shape[1] * shape[2];
   auto states = trajectories.Get("states").Values<float>();
-  Matrix all = Eigen::Map<Matrix>(states.data(), n, width);
-  const int64_t size = sample_size > 0 ? std::min<int64_t>(sample_size, n) : n;
-  std::mt19937_64 rng(seed);
-  std::vector<double> values;
-  std::vector<int64_t> index(n);
-  for (int s = 0; s < samplings; ++s) {
-    std::iota(index.begin(), index.end(), 0);
-    std::shuffle(index.begin(), index.end(), rng);
-    Matrix x(size, width);
-    for (int64_t i = 0; i < size; ++i) x.row(i) = all.row(index[i]);
-    // Pairwise distances from the Gram matrix (one BLAS product): ||a - b||^2 = |a|^2 + |b|^2 - 2 a.b.
-    Eigen::MatrixXf gram = x * x.transpose();
-    Eigen::VectorXd norms = gram.diagonal().cast<double>();
-    double sum = 0;
-    for (int64_t i = 0; i < size; ++i)
-      for (int64_t j = 0; j < size; ++j)
-        if (i != j) sum += std::sqrt(std::max(0.0, norms[i] + norms[j] - 2.0 * gram(i, j)));
-    values.push_back(sum / (size * (size - 1)));
+  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  TrajectoryRows out{Eigen::Map<Matrix>(states.data(), n, width), {}, {}};
+  for (int64_t i = 0; i < n; ++i) {
+    out.all.push_back(i);
+    bool fell = false;
+    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
+    if (!fell) out.standing.push_back(i);
   }
+  return out;
+}
+
+// Mean over i != j of ||x_i - x_j|| of the chosen rows, from the Gram matrix (one BLAS product):
+// ||a - b||^2 = |a|^2 + |b|^2 - 2 a.b.
+double MeanPairwiseDistance(const Matrix& all, const std::vector<int64_t>& chosen) {
+  const int64_t size = static_cast<int64_t>(chosen.size());
+  Matrix x(size, all.cols());
+  for (int64_t i = 0; i < size; ++i) x.row(i) = all.row(chosen[i]);
+  Eigen::MatrixXf gram = x * x.transpose();
+  Eigen::VectorXd norms = gram.diagonal().cast<double>();
+  double sum = 0;
+  for (int64_t i = 0; i < size; ++i)
+    for (int64_t j = 0; j < size; ++j)
+      if (i != j) sum += std::sqrt(std::max(0.0, norms[i] + norms[j] - 2.0 * gram(i, j)));
+  return sum / (size * (size - 1));
+}
+
+// `sample_size` (0: all) of `candidates`, drawn without replacement.
+std::vector<int64_t> Draw(std::vector<int64_t> candidates, int sample_size, std::mt19937_64& rng) {
+  std::shuffle(candidates.begin(), candidates.end(), rng);
+  if (sample_size > 0 && static_cast<size_t>(sample_size) < candidates.size()) candidates.resize(sample_size);
+  return candidates;
+}
+
+nlohmann::json Spread(const std::vector<double>& values, const std::vector<int64_t>& sizes) {
   double mean = 0, var = 0;
   for (double v : values) mean += v / values.size();
   for (double v : values) var += (v - mean) * (v - mean) / values.size();
-  return {{"apd_mean", mean}, {"apd_std", std::sqrt(var)}, {"samplings", values}, {"sample_size", size},
-          {"trajectories", n}};
+  return {{"apd_mean", mean}, {"apd_std", std::sqrt(var)}, {"samplings", values}, {"sample_sizes", sizes}};
+}
+
+}  // namespace
+
+nlohmann::json ApdMetrics(const std::vector<formats::Artifact>& files, int samplings, int sample_size, uint64_t seed) {
+  if (files.empty()) throw core::UsageError("APD of no trajectories file");
+  std::vector<TrajectoryRows> rows;
+  int64_t trajectories = 0, falls = 0;
+  for (const formats::Artifact& f : files) {
+    rows.push_back(RowsOf(f));
+    trajectories += static_cast<int64_t>(rows.back().all.size());
+    falls += static_cast<int64_t>(rows.back().all.size() - rows.back().standing.size());
+    if (rows.back().all.size() < 2) {
+      throw core::FormatError(f.source() + ": APD needs at least 2 trajectories, the file has " +
+                              std::to_string(rows.back().all.size()));
+    }
+    if (rows.back().rows.cols() != rows.front().rows.cols()) {
+      throw core::FormatError(f.source() + ": its trajectories have another length or state size than " +
+                                  files.front().source() + "'s",
+                              "compare rollouts of one policy with the same --steps");
+    }
+  }
+  // One file: `samplings` random subsets of it; several: one sample per file (the paper's "10
+  // different samples" read as separate rollouts), each a random subset when sample_size > 0.
+  const bool per_file = files.size() > 1;
+  const int samples = per_file ? static_cast<int>(files.size()) : samplings;
+  std::mt19937_64 rng(seed);
+  std::vector<double> all_values, standing_values;
+  std::vector<int64_t> all_sizes, standing_sizes;
+  for (int s = 0; s < samples; ++s) {
+    const TrajectoryRows& r = rows[per_file ? s : 0];
+    std::vector<int64_t> chosen = Draw(r.all, sample_size, rng);
+    all_values.push_back(MeanPairwiseDistance(r.rows, chosen));
+    all_sizes.push_back(static_cast<int64_t>(chosen.size()));
+    // Without falls: a fallen trajectory (lying, then restarted from a reference state) is far
+    // from every other and would buy diversity; the same draw minus its fallen trajectories.
+    std::vector<int64_t> standing;
+    for (int64_t i : chosen)
+      if (std::binary_search(r.standing.begin(), r.standing.end(), i)) standing.push_back(i);
+    if (standing.size() >= 2) {
+      standing_values.push_back(MeanPairwiseDistance(r.rows, standing));
+      standing_sizes.push_back(static_cast<int64_t>(standing.size()));
+    }
+  }
+  nlohmann::json out = Spread(all_values, all_sizes);
+  out["protocol"] = per_file ? "files" : "subsets";
+  out["files"] = static_cast<int64_t>(files.size());
+  out["trajectories"] = trajectories;
+  out["falls"] = falls;
+  out["fall_rate"] = double(falls) / trajectories;
+  // null when fewer than 2 trajectories of every sample stood.
+  out["without_falls"] = standing_values.empty() ? nlohmann::json() : Spread(standing_values, standing_sizes);
+  return out;
 }
 
 void RunMatch(const MatchOptions& options) {
@@ -320,9 +397,14 @@ void RunMatch(const MatchOptions& options) {
 
 void RunApd(const ApdOptions& options) {
   options.Check();
-  formats::Artifact trajectories = formats::ReadArtifact(options.trajectories, "trajectories");
-  nlohmann::json metrics = ApdMetrics(trajectories, options.samplings, options.sample_size, options.seed);
-  core::LogInfo("APD ", metrics["apd_mean"].get<double>(), " +- ", metrics["apd_std"].get<double>());
+  std::vector<formats::Artifact> files;
+  for (const std::string& path : options.trajectories) files.push_back(formats::ReadArtifact(path, "trajectories"));
+  nlohmann::json metrics = ApdMetrics(files, options.samplings, options.sample_size, options.seed);
+  const nlohmann::json& standing = metrics["without_falls"];
+  core::LogInfo("APD ", metrics["apd_mean"].get<double>(), " +- ", metrics["apd_std"].get<double>(), " over ",
+                metrics["protocol"].get<std::string>(), "; without falls ",
+                standing.is_null() ? std::string("-") : std::to_string(standing["apd_mean"].get<double>()),
+                "; fall rate ", metrics["fall_rate"].get<double>());
   core::WriteFileAtomically(options.output, metrics.dump(2) + "\n");
   std::printf("%s\n", options.output.c_str());
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -39,7 +40,8 @@ struct MatchOptions {
 };
 
 struct ApdOptions {
-  std::string trajectories, output;
+  std::vector<std::string> trajectories;
+  std::string output;
   int samplings = 10;
   int sample_size = 0;  // trajectories per sampling; 0: all of them
   uint64_t seed = 1;
@@ -52,9 +54,14 @@ struct ApdOptions {
 // artifacts.
 nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats::Artifact& dataset,
                             const std::string& robot_path, const MatchProtocol& protocol = {});
-// APD of trajectories [N, T, ds]: mean over i != j of ||tau_i - tau_j||, over `samplings` random
-// subsets of `sample_size`; {mean, std, samplings}.
-nlohmann::json ApdMetrics(const formats::Artifact& trajectories, int samplings, int sample_size, uint64_t seed);
+// APD of trajectories [N, T, ds]: the mean over i != j of ||tau_i - tau_j|| of a sample, then the
+// mean and std over samples. One file: `samplings` random subsets of `sample_size` (0: all) of it
+// (protocol "subsets"); several (rollouts of one policy with different seeds): one sample per
+// file (protocol "files"). {apd_mean, apd_std, samplings, sample_sizes, protocol, files,
+// trajectories, falls, fall_rate, without_falls: the same over each sample's trajectories that
+// never terminated, null when fewer than 2 stood}. FormatError on a file of fewer than 2
+// trajectories or of another trajectory shape.
+nlohmann::json ApdMetrics(const std::vector<formats::Artifact>& files, int samplings, int sample_size, uint64_t seed);
 
 void RunMatch(const MatchOptions& options);
 void RunApd(const ApdOptions& options);

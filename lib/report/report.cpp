@@ -95,8 +95,9 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
   md << "Written by csi-report " << core::kVersion << ". Accuracy: share of trajectories whose matched skill (csi-match) is "
         "the commanded one; coverage entropy: normalised entropy of the matched skills (1 = every skill equally often); "
         "transitions: ordered skill pairs (c1 -> c2) that a switch rollout performs, of all L(L-1); APD: average pairwise "
-        "distance of trajectories (csi-apd), mean +- std over samplings; falls: share of trajectories that "
-        "terminated.\n\n";
+        "distance of trajectories (csi-apd), mean +- std over samples (separate rollouts, or random subsets of one: "
+        "the protocol beside the value); without falls: the same over the trajectories that never fell, so that "
+        "falling buys no diversity; falls: share of trajectories that terminated.\n\n";
   // The matching protocol behind the accuracies: csi-match's distance (files before it say
   // "standardized": true/false).
   std::set<std::string> protocols;
@@ -113,12 +114,14 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
     md << " distance (csi-match --distance)" << (protocols.size() > 1 ? "; the runs differ, so their accuracies do not compare" : "")
        << ".\n\n";
   }
-  md << "| method | accuracy | falls | coverage entropy | skills covered | transitions | APD |" << (paper.empty() ? "" : " paper APD |") << "\n";
-  md << "|---|---|---|---|---|---|---|" << (paper.empty() ? "" : "---|") << "\n";
+  md << "| method | accuracy | falls | coverage entropy | skills covered | transitions | APD | APD without falls |"
+     << (paper.empty() ? "" : " paper APD |") << "\n";
+  md << "|---|---|---|---|---|---|---|---|" << (paper.empty() ? "" : "---|") << "\n";
   auto dash = std::string("-");
   for (const auto& [method, dir] : runs) {
     const nlohmann::json& m = metrics[method];
-    std::string accuracy = dash, falls = dash, entropy = dash, covered = dash, transitions = dash, apd = dash;
+    std::string accuracy = dash, falls = dash, entropy = dash, covered = dash, transitions = dash, apd = dash,
+                standing = dash;
     if (m.contains("coverage")) {
       const auto& c = m["coverage"];
       if (c.contains("accuracy") && c["accuracy"].is_number()) accuracy = Fixed(100.0 * c["accuracy"].get<double>(), 1) + " %";
@@ -135,8 +138,17 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
       const auto& t = m["transitions"]["transitions"];
       transitions = std::to_string(t.value("occurring", 0)) + " / " + std::to_string(t.value("possible", 0));
     }
-    if (m.contains("apd")) apd = Fixed(m["apd"]["apd_mean"].get<double>(), 2) + " +- " + Fixed(m["apd"].value("apd_std", 0.0), 2);
-    md << "| " << method << " | " << accuracy << " | " << falls << " | " << entropy << " | " << covered << " | " << transitions << " | " << apd << " |";
+    if (m.contains("apd")) {
+      const nlohmann::json& a = m["apd"];
+      apd = Fixed(a["apd_mean"].get<double>(), 2) + " +- " + Fixed(a.value("apd_std", 0.0), 2);
+      if (a.contains("protocol")) apd += " (" + a["protocol"].get<std::string>() + ")";
+      if (a.contains("without_falls") && a["without_falls"].is_object()) {
+        const nlohmann::json& w = a["without_falls"];
+        standing = Fixed(w.value("apd_mean", 0.0), 2) + " +- " + Fixed(w.value("apd_std", 0.0), 2);
+      }
+    }
+    md << "| " << method << " | " << accuracy << " | " << falls << " | " << entropy << " | " << covered << " | " << transitions
+       << " | " << apd << " | " << standing << " |";
     if (!paper.empty()) md << " " << (paper.count(method) ? Fixed(paper.at(method), 2) : dash) << " |";
     md << "\n";
   }

@@ -272,7 +272,7 @@ TEST(Apd, IdenticalTrajectoriesGiveZeroAndTwoKnownOnesTheirDistance) {
   same.Set("labels", formats::Array::From<int32_t>({3, 4}, std::vector<int32_t>(12, 0)));
   same.Set("terminated", formats::Array::From<bool>({3, 4}, std::vector<bool>(12, false)));
   same.Set("seeds", formats::Array::From<uint64_t>({3}, {1, 2, 3}));
-  EXPECT_NEAR(ApdMetrics(same, 10, 0, 1)["apd_mean"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(ApdMetrics({same}, 10, 0, 1)["apd_mean"].get<double>(), 0.0, 1e-9);
   // Two trajectories whose every state differs by (3, 4): distance 5 per step, sqrt(T) * 5 in all.
   std::vector<float> two(2 * 4 * 2, 0.0f);
   for (int t = 0; t < 4; ++t) {
@@ -284,12 +284,60 @@ TEST(Apd, IdenticalTrajectoriesGiveZeroAndTwoKnownOnesTheirDistance) {
   pair.Set("labels", formats::Array::From<int32_t>({2, 4}, std::vector<int32_t>(8, 0)));
   pair.Set("terminated", formats::Array::From<bool>({2, 4}, std::vector<bool>(8, false)));
   pair.Set("seeds", formats::Array::From<uint64_t>({2}, {1, 2}));
-  nlohmann::json apd = ApdMetrics(pair, 3, 0, 1);
+  nlohmann::json apd = ApdMetrics({pair}, 3, 0, 1);
   EXPECT_NEAR(apd["apd_mean"].get<double>(), 5.0 * 2.0, 1e-6);
   EXPECT_NEAR(apd["apd_std"].get<double>(), 0.0, 1e-9);
   formats::Artifact one = same;
   one.Set("states", formats::Array::From<float>({1, 4, 2}, std::vector<float>(8, 0.f)));
-  EXPECT_THROW(ApdMetrics(one, 1, 0, 1), core::FormatError);
+  EXPECT_THROW(ApdMetrics({one}, 1, 0, 1), core::FormatError);
+}
+
+// Trajectories of T = 4 steps of a 2-D state, trajectory i at the constant state (x_i, 0), with
+// the given ones terminated at their last step.
+formats::Artifact ConstantTrajectories(const std::vector<float>& x, const std::vector<int>& fallen = {}) {
+  const int64_t n = static_cast<int64_t>(x.size());
+  formats::Artifact a("trajectories");
+  a.meta() = {{"robot", "x"}, {"fps", 50}, {"label_names", {"a"}}};
+  a.meta()["state_layout"] = {{{"name", "h"}, {"offset", 0}, {"size", 2}}};
+  std::vector<float> states(n * 4 * 2, 0.0f);
+  std::vector<bool> terminated(n * 4, false);
+  for (int64_t i = 0; i < n; ++i)
+    for (int t = 0; t < 4; ++t) states[(i * 4 + t) * 2] = x[i];
+  for (int i : fallen) terminated[i * 4 + 3] = true;
+  a.Set("states", formats::Array::From<float>({n, 4, 2}, states));
+  a.Set("labels", formats::Array::From<int32_t>({n, 4}, std::vector<int32_t>(n * 4, 0)));
+  a.Set("terminated", formats::Array::From<bool>({n, 4}, terminated));
+  a.Set("seeds", formats::Array::From<uint64_t>({n}, std::vector<uint64_t>(n, 1)));
+  return a;
+}
+
+TEST(Apd, AFallenTrajectoryBuysNoDiversityWithoutFalls) {
+  // Two standing trajectories 1 apart (distance sqrt(4) * 1 = 2 over T = 4) and one fallen 100
+  // away: with it the mean over the 6 ordered pairs is (2 + 2 * 200 + 2 * 198) / 6 = 133.
+  nlohmann::json apd = ApdMetrics({ConstantTrajectories({0, 1, 100}, {2})}, 2, 0, 1);
+  EXPECT_NEAR(apd["apd_mean"].get<double>(), (2.0 * 2 + 2 * 200 + 2 * 198) / 6, 1e-4);
+  EXPECT_NEAR(apd["without_falls"]["apd_mean"].get<double>(), 2.0, 1e-5);
+  EXPECT_EQ(apd["falls"].get<int>(), 1);
+  EXPECT_NEAR(apd["fall_rate"].get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_EQ(apd["protocol"], "subsets");
+  // Everyone fell but one: no APD without falls.
+  EXPECT_TRUE(ApdMetrics({ConstantTrajectories({0, 1, 100}, {0, 2})}, 2, 0, 1)["without_falls"].is_null());
+}
+
+TEST(Apd, SeveralFilesAreOneSampleEach) {
+  // Pairs 1 and 2 apart: per-file APD 2 and 4 (sqrt(T) = 2), mean 3, std 1.
+  nlohmann::json apd = ApdMetrics({ConstantTrajectories({0, 1}), ConstantTrajectories({5, 7})}, 10, 0, 1);
+  EXPECT_EQ(apd["protocol"], "files");
+  EXPECT_EQ(apd["files"].get<int>(), 2);
+  EXPECT_EQ(apd["samplings"].size(), 2u);
+  EXPECT_NEAR(apd["apd_mean"].get<double>(), 3.0, 1e-5);
+  EXPECT_NEAR(apd["apd_std"].get<double>(), 1.0, 1e-5);
+  EXPECT_EQ(apd["trajectories"].get<int>(), 4);
+  // Files of other trajectory lengths are not one policy's comparable samples.
+  formats::Artifact longer = ConstantTrajectories({0, 1});
+  longer.Set("states", formats::Array::From<float>({2, 3, 2}, std::vector<float>(12, 0.f)));
+  longer.Set("terminated", formats::Array::From<bool>({2, 3}, std::vector<bool>(6, false)));
+  EXPECT_THROW(ApdMetrics({ConstantTrajectories({0, 1}), longer}, 1, 0, 1), core::FormatError);
 }
 
 }  // namespace

@@ -67,6 +67,9 @@ run 4 "curves of a damaged eval.csv" "$tmp/out.png" -- "$bin/csi-curves" "$tmp/c
 tool_name=csi-apd
 run 0 "apd" - -- "$bin/csi-apd" --trajectories "$tmp/random.npz" -o "$tmp/a.json" --sample_size 6
 grep -q '"apd_mean"' "$tmp/a.json" || fail "no APD in the output"
+run 0 "apd over two rollouts" - -- "$bin/csi-apd" --trajectories "$tmp/random.npz" "$tmp/switch.npz" -o "$tmp/a2.json"
+grep -q '"protocol": "files"' "$tmp/a2.json" && grep -q '"without_falls"' "$tmp/a2.json" && grep -q '"fall_rate"' "$tmp/a2.json" ||
+  fail "apd over two rollouts: no files protocol, without_falls or fall_rate in $(cat "$tmp/a2.json")"
 run 4 "apd of an empty file" "$tmp/out.json" -- "$bin/csi-apd" --trajectories "$tmp/empty.npz" -o "$tmp/out.json"
 run 2 "apd with a bad output name" - -- "$bin/csi-apd" --trajectories "$tmp/random.npz" -o "$tmp/a.txt"
 finish

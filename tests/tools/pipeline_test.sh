@@ -13,11 +13,15 @@ mk=(make --no-print-directory BUILD="$build" OUT="$tmp/out")
 for task in h_locomotion h_walkstyle q_locomotion h_interaction; do
   "${mk[@]}" -n "$task" SCALE=full > "$tmp/plan" 2>&1 || fail "make -n $task"
   count() { grep -c "bin/$1 " "$tmp/plan"; }
-  [ "$(count csi-label)" -eq 1 ] && [ "$(count csi-train)" -eq 4 ] && [ "$(count csi-rollout)" -eq 8 ] &&
-    [ "$(count csi-match)" -eq 8 ] && [ "$(count csi-apd)" -eq 4 ] && [ "$(count csi-render)" -eq 4 ] &&
-    [ "$(count csi-report)" -eq 1 ] || fail "$task: make -n does not list label, 4 trainings, 8 rollouts, 8 matches, 4 APD, 4 videos, 1 report"
-  for method in csi baseline-i baseline-ii camp; do
+  # Five methods; per method a uniform and a switch rollout plus the 10 separate APD rollouts,
+  # two matches, APD over the 10 (apd.json) and over subsets of the one (apd_subsets.json).
+  [ "$(count csi-label)" -eq 1 ] && [ "$(count csi-train)" -eq 5 ] && [ "$(count csi-rollout)" -eq 60 ] &&
+    [ "$(count csi-match)" -eq 10 ] && [ "$(count csi-apd)" -eq 10 ] && [ "$(count csi-render)" -eq 5 ] &&
+    [ "$(count csi-report)" -eq 1 ] || fail "$task: make -n does not list label, 5 trainings, 60 rollouts, 10 matches, 10 APD, 5 videos, 1 report"
+  for method in csi baseline-i baseline-ii camp calm; do
     grep -q -- "--method $method --iterations 15259 --num_envs 4096" "$tmp/plan" || fail "$task: no full-budget training of $method"
+    grep -q -- "bin/csi-apd --trajectories [^ ]*/$method/apd_rollouts/seed_1.npz .*seed_10.npz -o [^ ]*/$method/apd.json" "$tmp/plan" ||
+      fail "$task: $method's APD is not over the 10 separate rollouts"
   done
   grep -q -- "--paper_task" "$tmp/plan" || fail "$task: the report lacks the paper's APD column"
 done
