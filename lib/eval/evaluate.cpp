@@ -208,7 +208,9 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     int best = static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin());
     return v[best] > 0 ? label_of_clip(best) : -1;
   };
-  std::vector<double> counts(labels, 0);
+  // Coverage also over the trajectories that never fell: a fallen one's states after the fall
+  // and the reset would otherwise count as coverage.
+  std::vector<double> counts(labels, 0), standing_counts(labels, 0);
   std::vector<std::vector<double>> confusion(labels, std::vector<double>(labels, 0)), switches = confusion;
   int correct = 0, classified = 0;
   bool two_labels = false;
@@ -216,6 +218,9 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     int matched = winner(votes[i]);
     if (matched < 0) continue;
     counts[matched] += 1;
+    bool fell = false;
+    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
+    if (!fell) standing_counts[matched] += 1;
     int first = commanded[i * steps], last = commanded[i * steps + steps - 1];
     two_labels = two_labels || first != last;
     confusion[first][matched] += 1;
@@ -233,6 +238,13 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   out["reference_transitions"] = clip_of.size();
   out["distance"] = DistanceName(protocol.distance);
   out["coverage"] = {{"counts", counts}, {"fractions", fractions}, {"normalized_entropy", NormalizedEntropy(fractions)}};
+  double standing = 0;
+  for (double c : standing_counts) standing += c;
+  std::vector<double> standing_fractions(labels);
+  for (int l = 0; l < labels; ++l) standing_fractions[l] = standing > 0 ? standing_counts[l] / standing : 0.0;
+  out["coverage"]["without_falls"] = {{"counts", standing_counts}, {"fractions", standing_fractions},
+                                      {"normalized_entropy", NormalizedEntropy(standing_fractions)},
+                                      {"trajectories", standing}};
   for (auto& row : confusion) {
     double total = 0;
     for (double x : row) total += x;

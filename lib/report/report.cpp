@@ -126,6 +126,9 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
       const auto& c = m["coverage"];
       if (c.contains("accuracy") && c["accuracy"].is_number()) accuracy = Fixed(100.0 * c["accuracy"].get<double>(), 1) + " %";
       entropy = Fixed(c["coverage"].value("normalized_entropy", 0.0), 3);
+      if (c["coverage"].contains("without_falls")) {
+        entropy += " (" + Fixed(c["coverage"]["without_falls"].value("normalized_entropy", 0.0), 3) + " without falls)";
+      }
       if (c.contains("motion")) falls = Fixed(100.0 * c["motion"].value("fall_rate", 0.0), 1) + " %";
       int n = 0, total = 0;
       for (const auto& f : c["coverage"]["fractions"]) {

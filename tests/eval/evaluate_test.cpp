@@ -74,6 +74,20 @@ TEST(Match, ATrajectoryCopiedFromClipKMatchesClipK) {
   EXPECT_EQ(w["confusion"][1][0], 1.0);
 }
 
+TEST(Match, CoverageWithoutFallsLeavesOutTrajectoriesThatFell) {
+  // Walk, march, stand, turn, and a fallen march: coverage counts 1 2 1 1, without falls 1 1 1 1.
+  std::vector<std::pair<int, int>> plan = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {1, 1}};
+  formats::Artifact t = Trajectories(plan, plan);
+  std::vector<bool> terminated(5 * 40, false);
+  terminated[4 * 40 + 39] = true;
+  t.Set("terminated", formats::Array::From<bool>({5, 40}, terminated));
+  nlohmann::json c = MatchMetrics(t, Dataset(), kRobot, {Distance::kRaw})["coverage"];
+  EXPECT_EQ(c["counts"], nlohmann::json::array({1.0, 2.0, 1.0, 1.0}));
+  EXPECT_EQ(c["without_falls"]["counts"], nlohmann::json::array({1.0, 1.0, 1.0, 1.0}));
+  EXPECT_EQ(c["without_falls"]["trajectories"], 4.0);
+  EXPECT_NEAR(c["without_falls"]["normalized_entropy"].get<double>(), 1.0, 1e-9);
+}
+
 TEST(Match, SwitchesGiveTheConstructedTransitionMatrix) {
   std::vector<std::pair<int, int>> first = {{0, 0}, {0, 0}, {1, 1}, {2, 2}}, second = {{1, 1}, {2, 2}, {0, 0}, {3, 3}};
   nlohmann::json m = MatchMetrics(Trajectories(first, second), Dataset(), kRobot);
