@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/json.h"
 #include "core/version.h"
+#include "report/claims.h"
 #include "formats/artifact.h"
 
 namespace csi::report {
@@ -160,6 +161,9 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
        << " (Isaac Gym, 2e9 environment steps); ours come from this run's budget, so compare the order of the methods "
           "more than the values.\n";
   }
+  // The paper's claims, judged from these numbers (report/claims.h).
+  md << "\n## The paper's claims against these numbers\n\n| claim | verdict | evidence |\n|---|---|---|\n";
+  for (const ClaimVerdict& v : CheckClaims(metrics)) md << "| " << v.claim << " | " << v.verdict << " | " << v.evidence << " |\n";
   // Per-skill coverage, skills as rows.
   std::vector<std::string> names;
   for (const auto& [method, dir] : runs) {
@@ -264,7 +268,8 @@ void RunReport(const ReportOptions& options) {
   const std::string report_dir = fs::absolute(options.output).parent_path().string();
   std::string md = RenderReport(options, runs, metrics, report_dir);
   std::string json_path = options.json.empty() ? options.output.substr(0, options.output.size() - 3) + ".json" : options.json;
-  nlohmann::json summary = {{"title", options.title}, {"paper_task", options.paper_task}, {"methods", metrics}};
+  nlohmann::json summary = {{"title", options.title}, {"paper_task", options.paper_task}, {"methods", metrics},
+                            {"claims", ToJson(CheckClaims(metrics))}};
   if (!options.paper_task.empty()) summary["paper_apd"] = PaperApd(options.paper_task);
   core::WriteFileAtomically(json_path, summary.dump(2) + "\n");
   core::WriteFileAtomically(options.output, md);
