@@ -30,10 +30,11 @@ EXP_TRAIN := --num_envs 4096 --horizon 32 --checkpoint_every 100 --threads $(JOB
 EXP_TRAJ := 2000
 EXP_STEPS := 200
 EXP_APD := --samplings 10 --sample_size 1000
-# The paper's APD "over 10 different samples": 10 separate rollouts of 1000 trajectories (seeds
-# 1..10); apd_subsets.json keeps the other reading, 10 random halves of the 2000 above.
+# The paper's APD ("collect a total of 2000 motion trajectories ... 10 different samples"): 10
+# separate rollouts of 2000 trajectories (seeds 1..10), all of each; apd_subsets.json keeps the
+# other reading, 10 random halves of the one rollout above.
 EXP_APD_ROLLOUTS := 10
-EXP_APD_TRAJ := 1000
+EXP_APD_TRAJ := 2000
 endif
 
 .PHONY: data experiments scalability language $(filter-out scalability_h1,$(EXP_TASKS))

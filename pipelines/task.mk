@@ -10,7 +10,8 @@
 #   T_APD         csi-apd options                  T_TITLE     report title; T_PAPER: the paper's task name (APD column)
 #   T_APD_ROLLOUTS  empty: APD over random subsets of the one rollout (rollouts.npz); N: the paper's "10
 #                 different samples" read as N separate rollouts of T_APD_TRAJ trajectories (csi-rollout
-#                 --seed 1..N), one APD sample each, into apd.json, and the subsets' APD into apd_subsets.json
+#                 --seed 1..N), one APD sample each of all its trajectories, into apd.json, and the subsets'
+#                 APD (T_APD) into apd_subsets.json
 #   T_SELECT      best: roll out run/checkpoint_best.pt (the checkpoint csi-train's evaluation
 #                 measured best, needs --eval_trajectories) instead of the last one
 # Every stage writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
@@ -47,7 +48,7 @@ $(1)_$(2)_APD_SEEDS := $$(if $$($(1)_APD_ROLLOUTS),$$(shell seq 1 $$($(1)_APD_RO
 $(1)_$(2)_APD_FILES := $$(foreach k,$$($(1)_$(2)_APD_SEEDS),$$($(1)_DIR)/$(2)/apd_rollouts/seed_$$(k).npz)
 $$(if $$($(1)_$(2)_APD_FILES),$$(eval $$(call task_apd_rollout_rules,$(1),$(2))))
 $$($(1)_DIR)/$(2)/apd.json: $$(or $$($(1)_$(2)_APD_FILES),$$($(1)_DIR)/$(2)/rollouts.npz) $$(BIN)/csi-apd
-	$$(BIN)/csi-apd --trajectories $$(filter %.npz,$$^) -o $$@ $$($(1)_APD) --log_level warning
+	$$(BIN)/csi-apd --trajectories $$(filter %.npz,$$^) -o $$@ $$(if $$($(1)_$(2)_APD_FILES),,$$($(1)_APD)) --log_level warning
 
 $$($(1)_DIR)/$(2)/rollout.mp4: $$($(1)_DIR)/$(2)/switches.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning

@@ -34,7 +34,8 @@ seed: 1                     # [ours] bookkeeping
 # robot's base height (lib/rl/env/env.h), policy, value and discriminator MLPs [512, 256] (AMP_for_hardware's;
 # lib/rl/ppo.h, checkpoint.cpp), initial action std 0.3; CALM's networks follow its table. The discriminator's loss weights
 # (imitation 1.0, condition-aware 1.0, weight decay 1e-4, gradient penalty 5.0) are [table]
-# (lib/rl/losses.h). The table's "Adjust Ratio 0.5" has no counterpart here (issue 21).
+# (lib/rl/losses.h), for every method but Baseline-II (CAMP too: "the same hyper-parameter
+# settings as CSI"). The table's "Adjust Ratio 0.5" has no counterpart here (issue 21).
 #
 # [ours] the penalty ramp. With the paper's weights the energy and torque penalties cost about
 # 0.13 a step against a style reward of about 0.01 in the first iterations, and standing still

@@ -16,7 +16,10 @@ Method ParseMethod(const std::string& name) {
 DiscriminatorWeights DiscriminatorWeights::For(Method method) {
   DiscriminatorWeights w;
   if (method == Method::kBaselineI || method == Method::kCamp || method == Method::kCalm) w.condition_aware = 0.0;
-  if (method == Method::kBaselineII || method == Method::kCamp) w.weight_decay = 0.0;
+  // CAMP keeps L_WD: the paper gives CAMP "the same hyper-parameter settings as CSI" (its
+  // table's weight decay 1e-4), and AMP_for_hardware, which it builds on, decays its
+  // discriminator's weights too. Baseline-II is CSI without it by definition.
+  if (method == Method::kBaselineII) w.weight_decay = 0.0;
   return w;
 }
 

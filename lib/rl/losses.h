@@ -16,7 +16,7 @@ Method ParseMethod(const std::string& name);  // csi, baseline-i, baseline-ii, c
 struct DiscriminatorWeights {
   double imitation = 1.0;         // w_i
   double condition_aware = 1.0;   // w_ca (0 for Baseline-I)
-  double weight_decay = 1e-4;     // w_wd (0 for Baseline-II)
+  double weight_decay = 1e-4;     // w_wd (0 for Baseline-II; csi-train --w_weight_decay)
   double gradient_penalty = 5.0;  // w_gp
   static DiscriminatorWeights For(Method method);
 };
@@ -26,7 +26,8 @@ struct DiscriminatorLoss {
   torch::Tensor real_logit, fake_logit, mismatched_logit;  // for the log
 };
 
-// Inputs: [B, 2 ds] transitions (s_t, s_t+1) already normalised, [B, L] one-hot labels.
+// Inputs: [B, K ds] windows of states (K = 2: transitions (s_t, s_t+1)) already normalised,
+// [B, L] one-hot labels (or CALM's latents).
 // `mismatched` are one-hot labels that differ from `real_labels` row by row.
 DiscriminatorLoss ComputeDiscriminatorLoss(Mlp& discriminator, const torch::Tensor& real, const torch::Tensor& real_labels,
                                            const torch::Tensor& fake, const torch::Tensor& fake_labels,

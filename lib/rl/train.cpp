@@ -99,6 +99,8 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--discriminator_states", discriminator_states,
                  "consecutive states the discriminator sees (2: the paper's transition; ASE and CALM use 10)");
   app.add_option("--w_style", w_style, "style reward weight");
+  app.add_option("--w_weight_decay", w_weight_decay,
+                 "discriminator weight-decay loss weight (the paper's 1e-4; Baseline-II has none)");
   app.add_option("--w_joint_velocity", w_joint_velocity, "joint-velocity change penalty weight");
   app.add_option("--w_energy", w_energy, "energy penalty weight");
   app.add_option("--w_action_rate", w_action_rate, "action-rate penalty weight");
@@ -161,6 +163,11 @@ void TrainOptions::Check() const {
   }
   Require(discriminator_states >= 2 && discriminator_states <= 600, "discriminator_states", discriminator_states,
           "must be in [2, 600] (2: the paper's (s_t, s_t+1))");
+  Require(w_weight_decay >= 0, "w_weight_decay", w_weight_decay, "must be >= 0");
+  if (method == "baseline-ii" && app_ && app_->count("--w_weight_decay") > 0 && w_weight_decay > 0) {
+    throw core::UsageError("--w_weight_decay " + std::to_string(w_weight_decay) + " with --method baseline-ii",
+                           "Baseline-II is CSI without the weight decay: use --method csi for a weight");
+  }
   Require(learning_rate > 0, "learning_rate", learning_rate, "must be > 0");
   Require(gamma > 0 && gamma <= 1, "gamma", gamma, "must be in (0, 1]");
   Require(lambda >= 0 && lambda <= 1, "lambda", lambda, "must be in [0, 1]");
@@ -317,7 +324,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     for (const auto& p : encoder->parameters()) disc_parameters.push_back(p);
   }
   torch::optim::Adam disc_optimizer(disc_parameters, torch::optim::AdamOptions(options.learning_rate));
-  const DiscriminatorWeights weights = DiscriminatorWeights::For(method);
+  DiscriminatorWeights weights = DiscriminatorWeights::For(method);
+  if (method != Method::kBaselineII) weights.weight_decay = options.w_weight_decay;
   RunningNormalizer obs_norm(no), state_norm(ds);
   state_norm.Update(real.slice(1, 0, ds));
   const int64_t window_width = window_states * ds;

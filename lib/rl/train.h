@@ -40,6 +40,9 @@ struct TrainOptions {
   // Ours (the paper's D sees (s_t, s_t+1)): the discriminator's samples are windows of this many
   // consecutive states (rl/discriminator_windows.h); the replay then holds windows.
   int discriminator_states = 2;
+  // The weight of the discriminator's L_WD (the paper's table, for every method but Baseline-II,
+  // which is CSI without it): `--method camp --w_weight_decay 0` is CAMP as AMP's loss alone.
+  double w_weight_decay = 1e-4;
   double w_style = 1.0, w_joint_velocity = -1e-4, w_energy = -2e-5, w_action_rate = -1e-2, w_torque = -1e-4;
   int checkpoint_every = 50;
   int max_episode_steps = 300;

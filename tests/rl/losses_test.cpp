@@ -51,6 +51,7 @@ TEST(DiscriminatorLoss, WeightDecayIsTheSumOfSquaredWeights) {
   }
   EXPECT_NEAR(loss.weight_decay.item<double>(), sum, 1e-4 * sum);
   EXPECT_EQ(DiscriminatorWeights::For(Method::kBaselineII).weight_decay, 0.0);
+  EXPECT_EQ(DiscriminatorWeights::For(Method::kCamp).weight_decay, 1e-4);  // the shared table (issue 21)
   EXPECT_EQ(DiscriminatorWeights::For(Method::kBaselineI).condition_aware, 0.0);
   EXPECT_GT(DiscriminatorWeights::For(Method::kCsi).condition_aware, 0.0);
 }
