@@ -85,6 +85,7 @@ set_tests_properties(tools/learning-check-humanoid PROPERTIES LABELS "locomotion
 add_test(NAME tools/locomotion-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/locomotion_smoke_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(tools/locomotion-smoke PROPERTIES LABELS shared-data TIMEOUT 900)
 csi_test(rl calm SOURCES rl/calm_test.cpp LIBS csi_rl csi_skills csi_rl_features)
+csi_test(rl skill_sampling SOURCES rl/skill_sampling_test.cpp LIBS csi_rl csi_rl_env)
 csi_test(rl discriminator_windows SOURCES rl/discriminator_windows_test.cpp LIBS csi_rl csi_skills csi_rl_features)
 # csi-export: the exported graphs against csi's own policy (OpenCV DNN, torch::jit), and the tool.
 find_package(OpenCV REQUIRED COMPONENTS core dnn)

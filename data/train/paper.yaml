@@ -35,7 +35,10 @@ seed: 1                     # [ours] bookkeeping
 # lib/rl/ppo.h, checkpoint.cpp), initial action std 0.3; CALM's networks follow its table. The discriminator's loss weights
 # (imitation 1.0, condition-aware 1.0, weight decay 1e-4, gradient penalty 5.0) are [table]
 # (lib/rl/losses.h), for every method but Baseline-II (CAMP too: "the same hyper-parameter
-# settings as CSI"). The table's "Adjust Ratio 0.5" has no counterpart here (issue 21).
+# settings as CSI"). The table's "Adjust Ratio 0.5" is unexplained in the text; our reading
+# (csi-train --adjust_ratio, lib/rl/skill_sampling.h: skill draws weighted to the skills the
+# discriminator scores lowest) is left out here because it is a guess and CALM, which shares
+# this file in `make experiments`, has no labels to weight.
 #
 # [ours] the penalty ramp. With the paper's weights the energy and torque penalties cost about
 # 0.13 a step against a style reward of about 0.01 in the first iterations, and standing still

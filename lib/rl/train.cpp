@@ -28,6 +28,7 @@
 #include "rl/losses.h"
 #include "rl/numerical_health.h"
 #include "rl/ppo.h"
+#include "rl/skill_sampling.h"
 #include "rl/skill_velocity.h"
 #include "rl/train_state.h"
 #include "rl/training_eval.h"
@@ -116,6 +117,9 @@ void TrainOptions::Register(CLI::App& app) {
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
                  "iterations over which it fades to 0 (0: it never fades)");
+  app.add_option("--adjust_ratio", adjust_ratio,
+                 "the paper's Adjust Ratio as we read it: share of episode skill draws weighted to the skills the "
+                 "discriminator scores lowest (0: uniform)");
   app.add_flag("--blind_policy", blind_policy,
                "a control: policy and value get a zero skill input (the discriminator keeps the label)");
   app.add_option("--action_scale", action_scale, "PD target = default pose + action_scale * action");
@@ -164,6 +168,11 @@ void TrainOptions::Check() const {
   Require(discriminator_states >= 2 && discriminator_states <= 600, "discriminator_states", discriminator_states,
           "must be in [2, 600] (2: the paper's (s_t, s_t+1))");
   Require(w_weight_decay >= 0, "w_weight_decay", w_weight_decay, "must be >= 0");
+  Require(adjust_ratio >= 0 && adjust_ratio <= 1, "adjust_ratio", adjust_ratio, "must be in [0, 1] (0: uniform skills)");
+  if (method == "calm" && adjust_ratio > 0) {
+    throw core::UsageError("--adjust_ratio " + std::to_string(adjust_ratio) + " with --method calm",
+                           "CALM commands latents, not labels: its skill draw cannot be weighted");
+  }
   if (method == "baseline-ii" && app_ && app_->count("--w_weight_decay") > 0 && w_weight_decay > 0) {
     throw core::UsageError("--w_weight_decay " + std::to_string(w_weight_decay) + " with --method baseline-ii",
                            "Baseline-II is CSI without the weight decay: use --method csi for a weight");
@@ -331,6 +340,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   const int64_t window_width = window_states * ds;
   Replay replay(options.replay_size, window_width + (calm ? cond_width : 0));  // CALM keeps each window's latent
   StateHistory history(n, ds, window_states);
+  std::vector<double> label_weights;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
 
   long env_steps = 0;
   if (options.resume) {
@@ -428,6 +438,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     st.replay = replay.data.slice(0, 0, replay.size).clone();
     st.replay_labels = replay.labels.slice(0, 0, replay.size).clone();
     st.replay_next = replay.next;
+    st.label_weights = label_weights;
     if (window_states > 2) {  // K = 2 needs no history: each window is (s_t, s_t+1)
       st.history = history.history().clone();
       st.history_fresh = history.fresh();
@@ -467,6 +478,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     replay.size = st.replay.size(0);
     replay.next = st.replay_next;
     if (window_states > 2) history.Restore(st.history, st.history_fresh);
+    label_weights = st.label_weights;
+    envs.SetLabelWeights(label_weights);
     if (calm) {
       latents.copy_(st.latents);
       for (int64_t i = 0; i < n; ++i) {
@@ -647,6 +660,12 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     for (int64_t l = 0; l < labels; ++l) {
       torch::Tensor mask = transition_labels == l;
       skill_d[l] = mask.any().item<bool>() ? policy_d.masked_select(mask).mean().item<double>() : 0.0;
+    }
+    if (options.adjust_ratio > 0) {  // episodes from the next reset on
+      std::vector<double> scores = skill_d;  // CAMP's least-squares D aims at -1 (fake) .. 1 (real)
+      if (method == Method::kCamp) for (double& d : scores) d = (d + 1) / 2;
+      label_weights = SkillSamplingWeights(scores, options.adjust_ratio);
+      envs.SetLabelWeights(label_weights);
     }
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
     const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);

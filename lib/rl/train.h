@@ -59,6 +59,10 @@ struct TrainOptions {
   // skill_velocity_fade_iterations (0 there: it never fades).
   double w_skill_velocity = 0.0;
   int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
+  // The paper's "Adjust Ratio" as we read it (rl/skill_sampling.h): episodes draw their skill
+  // with probability (1 - r) / L + r x the skill's share of the discriminator's shortfall on
+  // the policy. 0: uniform (the default; the paper's table says 0.5). Not for CALM.
+  double adjust_ratio = 0.0;
   // A control experiment: policy and value see a zero skill input (rollouts too, from the
   // checkpoint header), so a run that still scores above chance measures something else.
   bool blind_policy = false;

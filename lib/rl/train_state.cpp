@@ -132,6 +132,7 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
     archive.write("latent_labels", LongTensor(s.latent_labels));
     archive.write("latent_rng", c10::IValue(s.latent_rng));
   }
+  if (!s.label_weights.empty()) archive.write("label_weights", torch::tensor(s.label_weights, torch::kDouble));
   if (s.history.defined()) {
     archive.write("history", s.history);
     archive.write("history_fresh", s.history_fresh);
@@ -173,6 +174,10 @@ TrainState LoadTrainState(const std::string& path) {
       s.latent_rng = ReadString(archive, "latent_rng");
     }
     if (archive.try_read("history", s.history)) archive.read("history_fresh", s.history_fresh);
+    if (archive.try_read("label_weights", t)) {
+      t = t.to(torch::kDouble).contiguous();
+      s.label_weights.assign(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+    }
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the training state (" + std::string(e.what_without_backtrace()) + ")",
                             "the file is truncated; delete it to resume approximately from the checkpoint alone");

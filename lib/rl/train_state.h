@@ -32,6 +32,8 @@ struct TrainState {
   // --discriminator_states K > 2 only: each env's last K - 1 states and whether its next window
   // starts afresh (rl/discriminator_windows.h).
   torch::Tensor history, history_fresh;
+  // --adjust_ratio > 0 only: the skill probabilities the environments draw from.
+  std::vector<double> label_weights;
 };
 
 // The state file of checkpoint `iteration` for `rank` of `ranks`.

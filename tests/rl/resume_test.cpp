@@ -35,10 +35,14 @@ class Resume : public ::testing::TestWithParam<std::string> {
     o.dataset = (*dir_) / "demo.npz";
     o.robot = csi::testing::SourcePath("data/robots/bruce/bruce.yaml");
     o.run_dir = (*dir_) / (GetParam() + "_" + run);
-    // "csi+window": CSI with a discriminator over windows of 4 states (the state history resumes too).
+    // "csi+window": CSI with a discriminator over windows of 4 states and weighted skill draws
+    // (the state history and the skill weights resume too).
     const bool window = GetParam() == "csi+window";
     o.method = window ? "csi" : GetParam();
-    if (window) o.discriminator_states = 4;
+    if (window) {
+      o.discriminator_states = 4;
+      o.adjust_ratio = 0.5;  // and weighted skill draws (their weights resume too)
+    }
     o.iterations = iterations;
     o.num_envs = 8;
     o.horizon = 8;
@@ -73,7 +77,8 @@ bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) 
   TrainState sa = LoadTrainState(TrainStatePath(a_dir, iteration, 0, 1));
   TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
   same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator) &&
-         sa.envs.size() == 8 && sb.envs.size() == 8 && sa.history.defined() == sb.history.defined();
+         sa.envs.size() == 8 && sb.envs.size() == 8 && sa.history.defined() == sb.history.defined() &&
+         sa.label_weights == sb.label_weights;
   if (sa.history.defined()) {
     same = same && torch::equal(sa.history, sb.history) && torch::equal(sa.history_fresh, sb.history_fresh);
   }

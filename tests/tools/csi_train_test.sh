@@ -27,6 +27,7 @@ run 0 "rollout of a window run" - -- "$(dirname "$tool")/csi-rollout" --checkpoi
   --dataset "$tmp/demo.npz" -o "$tmp/window.npz" --num_trajectories 2 --steps 5
 run 2 "windows longer than a skill's clips" "$tmp/run_long" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_long" --iterations 1 --discriminator_states 600 "${small[@]}"
 grep -q "lower --discriminator_states" "$tmp/stderr" || fail "long windows: no hint: $(cat "$tmp/stderr")"
+run 2 "weighted skill draws for CALM" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --method calm --adjust_ratio 0.5
 run 2 "a weight decay for Baseline-II" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --method baseline-ii --w_weight_decay 1e-3
 # --resume continues from the latest checkpoint: rows 3..4 follow rows 1..2, counters carry on.
 run 0 "resume to 4 iterations" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
@@ -46,7 +47,7 @@ run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --m
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--discriminator_states 1" "--w_weight_decay -1"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done

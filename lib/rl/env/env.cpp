@@ -96,7 +96,9 @@ void Env::Reset() {
   }
   sim_->SetState(start);
   // The label is drawn independently of the start state: this is what teaches switching.
-  label_ = std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_);
+  label_ = label_weights_.empty()
+               ? std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_)
+               : std::discrete_distribution<int>(label_weights_.begin(), label_weights_.end())(rng_);
   previous_action_.setZero();
   steps_ = 0;
   state_ = ReadKinematicState(robot_, *sim_);

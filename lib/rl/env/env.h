@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +61,9 @@ class Env {
   int label() const { return label_; }
   // Commands another skill from now on (rollout schedules, language commands).
   void set_label(int label) { label_ = label; }
+  // The probabilities (summing to 1, one per label) with which later episodes draw their
+  // skill; empty: uniform (csi-train --adjust_ratio).
+  void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
   int steps() const { return steps_; }
   const KinematicState& state() const { return state_; }
   void Observation(float* out) const { PolicyObservation(robot_, state_, previous_action_, out); }
@@ -84,6 +88,7 @@ class Env {
   KinematicState state_;
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;
+  std::vector<double> label_weights_;
 };
 
 }  // namespace csi::rl

@@ -73,6 +73,10 @@ void VecEnv::SetLabels(const std::vector<int>& labels) {
   }
 }
 
+void VecEnv::SetLabelWeights(const std::vector<double>& weights) {
+  for (auto& env : envs_) env->set_label_weights(weights);
+}
+
 void VecEnv::Step(const float* actions) {
   pool_.ParallelFor(num_envs(), [&](int begin, int end) {
     Eigen::VectorXd action(nq_);

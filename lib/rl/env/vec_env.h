@@ -27,6 +27,8 @@ class VecEnv {
   void ResetAll();
   // Commands skill labels[i] in env i (observations follow at the next Step).
   void SetLabels(const std::vector<int>& labels);
+  // The skill probabilities of every later episode start (empty: uniform).
+  void SetLabelWeights(const std::vector<double>& weights);
 
   // Every environment's snapshot, and the continuation from them (worlds rebuilt, in parallel).
   std::vector<EnvSnapshot> Snapshot() const;
