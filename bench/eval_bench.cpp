@@ -2,6 +2,7 @@
 // transitions, and APD over 2000 trajectories of 200 steps, with H1's state size (66 features,
 // 132 per transition). Goals: each < 10 s on 2 cores.
 #include <chrono>
+#include <vector>
 #include <cstdio>
 #include <random>
 
@@ -32,8 +33,9 @@ int main() {
   t.Set("labels", formats::Array::From<int32_t>({trajectories, steps}, std::vector<int32_t>(trajectories * steps, 0)));
   t.Set("terminated", formats::Array::From<bool>({trajectories, steps}, std::vector<bool>(trajectories * steps, false)));
   t.Set("seeds", formats::Array::From<uint64_t>({trajectories}, std::vector<uint64_t>(trajectories, 1)));
+  const std::vector<formats::Artifact> files = {t};  // one rollout: 10 random subsets of it
   start = std::chrono::steady_clock::now();
-  eval::ApdMetrics(t, 10, 0, 1);
+  eval::ApdMetrics(files, 10, 0, 1);
   double apd_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("APD of %d trajectories x %d steps, 10 samplings: %.2f s (goal < 10 s)%s\n", trajectories, steps, apd_s,
               apd_s < 10 ? "" : "  NOT met");
