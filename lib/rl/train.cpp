@@ -135,7 +135,15 @@ void TrainOptions::Register(CLI::App& app) {
 
 TrainOptions TrainOptions::WithMethodDefaults() const {
   TrainOptions o = *this;
-  auto given = [&](const char* name) { return app_ && app_->count(name) > 0; };
+  // Given on the command line: a config file's value does not count, or `--config
+  // data/train/paper.yaml` (CSI's table) would silently replace CALM's own table. CLI11 lists
+  // only command-line options in parse_order().
+  auto given = [&](const char* name) {
+    if (!app_) return false;
+    for (const CLI::Option* option : app_->parse_order())
+      if (option->check_name(name)) return true;
+    return false;
+  };
   if (ParseMethod(method) == Method::kCalm) {  // CALM's table (the paper's supplementary)
     if (!given("--learning_rate")) o.learning_rate = 2e-5;
     if (!given("--minibatch_size")) o.minibatch_size = 16384;

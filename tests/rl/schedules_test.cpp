@@ -2,7 +2,9 @@
 // and its fade, and the environment options a checkpoint records for rollouts.
 #include <gtest/gtest.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/options.h"
 #include "rl/env/env.h"
 #include "rl/skill_velocity.h"
 #include "rl/train.h"
@@ -24,6 +26,37 @@ TEST(PenaltyRamp, OffBeforeTheStartThenLinearToFull) {
   EXPECT_DOUBLE_EQ(PenaltyScale(o, 11), 0.5);
   EXPECT_DOUBLE_EQ(PenaltyScale(o, 13), 1.0);
   EXPECT_DOUBLE_EQ(PenaltyScale(o, 1000), 1.0);
+}
+
+TEST(MethodDefaults, CalmsTableBeatsAConfigFileButNotTheCommandLine) {
+  csi::testing::TempDir dir;
+  core::WriteFileAtomically(dir / "paper.yaml", "learning_rate: 5.0e-5\ngamma: 0.95\nminibatch_size: 32768\n");
+  auto parse = [&](std::vector<std::string> args) {
+    CLI::App app;
+    std::string log_level;
+    core::AddCommonOptions(app, &log_level);
+    TrainOptions o;
+    o.Register(app);
+    args.insert(args.begin(), "csi-train");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    app.parse(static_cast<int>(argv.size()), argv.data());
+    return o.WithMethodDefaults();
+  };
+  const std::string config = dir / "paper.yaml";
+  // The config file's values are CSI's table: CALM's own table replaces them.
+  TrainOptions calm = parse({"--dataset", "d.npz", "-o", "run", "--method", "calm", "--config", config});
+  EXPECT_EQ(calm.learning_rate, 2e-5);
+  EXPECT_EQ(calm.gamma, 0.99);
+  EXPECT_EQ(calm.minibatch_size, 16384);
+  // A value on the command line wins.
+  calm = parse({"--dataset", "d.npz", "-o", "run", "--method", "calm", "--config", config, "--learning_rate", "1e-4"});
+  EXPECT_EQ(calm.learning_rate, 1e-4);
+  EXPECT_EQ(calm.gamma, 0.99);
+  // CSI keeps the file's values.
+  TrainOptions csi = parse({"--dataset", "d.npz", "-o", "run", "--config", config});
+  EXPECT_EQ(csi.learning_rate, 5e-5);
+  EXPECT_EQ(csi.gamma, 0.95);
 }
 
 TEST(LearningRateSchedule, FixedBeforeItsStartThenAdaptive) {
