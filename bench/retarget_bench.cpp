@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "mocap/mocap_io.h"
+#include "motion/retarget_clip.h"
 #include "motion/quadruped_ik.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
     int total_frames = 0;
     double total_seconds = 0;
     for (const char* clip_name : {"walk", "march", "wave", "stand", "turn"}) {
-      mocap::Clip clip = mocap::Resample(mocap::LoadMocap(root + "/data/mocap/demo/" + clip_name + ".bvh", map.import), 50);
+      mocap::Clip clip = mocap::Resample(
+          motion::LoadSourceClip(root + "/data/mocap/demo/" + clip_name + ".bvh", map.path, robot_name).clip, 50);
       motion::Targets targets = motion::ComputeTargets(clip, robot, map);
       motion::Quality quality;
       std::vector<double> runs;

@@ -37,6 +37,7 @@ add_test(NAME tools/csi-inspect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/c
 
 csi_test(mocap mocap SOURCES mocap/mocap_test.cpp LIBS csi_mocap)
 csi_test(motion retarget SOURCES motion/retarget_test.cpp LIBS csi_motion)
+csi_test(motion families SOURCES motion/skeleton_families_test.cpp LIBS csi_motion)
 csi_test(motion shared SOURCES motion/shared_data_test.cpp LIBS csi_motion LABELS shared-data)
 add_test(NAME tools/csi-retarget COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_retarget_test.sh
   $<TARGET_FILE:csi-retarget> ${PROJECT_SOURCE_DIR})

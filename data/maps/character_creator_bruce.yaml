@@ -2,10 +2,8 @@
 name: character_creator_bruce
 robot: bruce
 method: humanoid
-source:
-  units_m: 0.01
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: character_creator
 root:
   position: [CC_Base_L_Thigh, CC_Base_R_Thigh]   # the hip centre
   left: [[CC_Base_L_Thigh, CC_Base_R_Thigh]]
@@ -24,3 +22,4 @@ keypoints:
   - {link: ankle_pitch_link_r, source: CC_Base_R_Foot, parent: CC_Base_R_Calf, weight: 1.5}
   - {link: ankle_pitch_link_r, offset: [0.055, 0, -0.02], source: CC_Base_R_ToeBase, parent: CC_Base_R_Foot, weight: 0.7}
 floor_joints: [CC_Base_L_MidToe1, CC_Base_R_MidToe1, CC_Base_L_Foot, CC_Base_R_Foot]
+feet: [[CC_Base_L_Foot, CC_Base_L_ToeBase], [CC_Base_R_Foot, CC_Base_R_ToeBase]]   # [ankle, toe]: toes point forward (mirror gate)

@@ -3,10 +3,8 @@
 name: character_creator_h1
 robot: h1
 method: humanoid
-source:
-  units_m: 0.01
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: character_creator
 root:
   position: [CC_Base_L_Thigh, CC_Base_R_Thigh]   # the hip centre
   left: [[CC_Base_L_Thigh, CC_Base_R_Thigh]]
@@ -32,3 +30,4 @@ keypoints:
   - {link: right_elbow_link, offset: [0.26, 0, -0.015], source: CC_Base_R_Hand, parent: CC_Base_R_Forearm, weight: 0.5}
   - {link: torso_link, offset: [0.03, 0, 0.62], source: CC_Base_Head, weight: 0.3}
 floor_joints: [CC_Base_L_MidToe1, CC_Base_R_MidToe1, CC_Base_L_Foot, CC_Base_R_Foot]
+feet: [[CC_Base_L_Foot, CC_Base_L_ToeBase], [CC_Base_R_Foot, CC_Base_R_ToeBase]]   # [ankle, toe]: toes point forward (mirror gate)

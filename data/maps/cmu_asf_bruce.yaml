@@ -2,10 +2,8 @@
 name: cmu_asf_bruce
 robot: bruce
 method: humanoid
-source:
-  units_m: 1.0
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_asf
 root:
   position: [lfemur, rfemur]   # the hip centre
   left: [[lfemur, rfemur]]
@@ -24,3 +22,4 @@ keypoints:
   - {link: ankle_pitch_link_r, source: rfoot, parent: rtibia, weight: 1.5}
   - {link: ankle_pitch_link_r, offset: [0.055, 0, -0.02], source: rtoes, parent: rfoot, weight: 0.7}
 floor_joints: [ltoes_end, rtoes_end, lfoot, rfoot]
+feet: [[lfoot, ltoes], [rfoot, rtoes]]   # [ankle, toe]: toes point forward (mirror gate)

@@ -3,10 +3,8 @@
 name: cmu_asf_h1
 robot: h1
 method: humanoid
-source:
-  units_m: 1.0
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_asf
 root:
   position: [lfemur, rfemur]   # the hip centre
   left: [[lfemur, rfemur]]
@@ -32,3 +30,4 @@ keypoints:
   - {link: right_elbow_link, offset: [0.26, 0, -0.015], source: rwrist, parent: rradius, weight: 0.5}
   - {link: torso_link, offset: [0.03, 0, 0.62], source: head, weight: 0.3}
 floor_joints: [ltoes_end, rtoes_end, lfoot, rfoot]
+feet: [[lfoot, ltoes], [rfoot, rtoes]]   # [ankle, toe]: toes point forward (mirror gate)

@@ -2,10 +2,8 @@
 name: cmu_cgspeed_bvh_bruce
 robot: bruce
 method: humanoid
-source:
-  units_m: 0.056444
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_cgspeed_bvh
 root:
   position: [LeftHip, RightHip]   # the hip centre
   left: [[LeftHip, RightHip]]
@@ -24,3 +22,4 @@ keypoints:
   - {link: ankle_pitch_link_r, source: RightAnkle, parent: RightKnee, weight: 1.5}
   - {link: ankle_pitch_link_r, offset: [0.055, 0, -0.02], source: RightToe, parent: RightAnkle, weight: 0.7}
 floor_joints: [EndSite_LeftToe, EndSite_RightToe, LeftAnkle, RightAnkle]
+feet: [[LeftAnkle, LeftToe], [RightAnkle, RightToe]]   # [ankle, toe]: toes point forward (mirror gate)

@@ -3,10 +3,8 @@
 name: cmu_cgspeed_bvh_h1
 robot: h1
 method: humanoid
-source:
-  units_m: 0.056444
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_cgspeed_bvh
 root:
   position: [LeftHip, RightHip]   # the hip centre
   left: [[LeftHip, RightHip]]
@@ -32,3 +30,4 @@ keypoints:
   - {link: right_elbow_link, offset: [0.26, 0, -0.015], source: RightWrist, parent: RightElbow, weight: 0.5}
   - {link: torso_link, offset: [0.03, 0, 0.62], source: Head, weight: 0.3}
 floor_joints: [EndSite_LeftToe, EndSite_RightToe, LeftAnkle, RightAnkle]
+feet: [[LeftAnkle, LeftToe], [RightAnkle, RightToe]]   # [ankle, toe]: toes point forward (mirror gate)

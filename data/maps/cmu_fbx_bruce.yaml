@@ -1,11 +1,10 @@
-# CMU mocap as FBX (cgspeed skeleton) -> Westwood BRUCE (legs only: the arms are not mapped).
+# CMU mocap in the MotionBuilder-friendly naming (LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase): the IsaacGymEnvs
+# FBX export and the cgspeed MotionBuilder BVH release -> Westwood BRUCE (legs only: the arms are not mapped).
 name: cmu_fbx_bruce
 robot: bruce
 method: humanoid
-source:
-  units_m: 0.00056444
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_motionbuilder
 root:
   position: [LeftUpLeg, RightUpLeg]   # the hip centre
   left: [[LeftUpLeg, RightUpLeg]]
@@ -24,3 +23,4 @@ keypoints:
   - {link: ankle_pitch_link_r, source: RightFoot, parent: RightLeg, weight: 1.5}
   - {link: ankle_pitch_link_r, offset: [0.055, 0, -0.02], source: RightToeBase, parent: RightFoot, weight: 0.7}
 floor_joints: [LeftToeBase_end, RightToeBase_end, LeftFoot, RightFoot]
+feet: [[LeftFoot, LeftToeBase], [RightFoot, RightToeBase]]   # [ankle, toe]: toes point forward (mirror gate)

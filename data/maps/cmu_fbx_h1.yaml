@@ -1,12 +1,11 @@
-# CMU mocap as FBX (IsaacGymEnvs poselib export of the cgspeed skeleton: LeftUpLeg/LeftLeg/LeftFoot); the armature's x100 scale is baked in -> Unitree H1.
+# CMU mocap in the MotionBuilder-friendly naming (LHipJoint, LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase, Spine1): the
+# IsaacGymEnvs FBX export (armature x100 baked in) and the cgspeed MotionBuilder BVH release -> Unitree H1.
 # Keypoints: robot link (+ offset in the link frame, m) <- source joint; weights per metre.
 name: cmu_fbx_h1
 robot: h1
 method: humanoid
-source:
-  units_m: 0.00056444
-  up_axis: '+y'
-  forward_axis: '+z'
+source:   # units and axes found from the data (motion/source_frame.h)
+  skeleton: cmu_motionbuilder
 root:
   position: [LeftUpLeg, RightUpLeg]   # the hip centre
   left: [[LeftUpLeg, RightUpLeg]]
@@ -32,3 +31,4 @@ keypoints:
   - {link: right_elbow_link, offset: [0.26, 0, -0.015], source: RightHand, parent: RightForeArm, weight: 0.5}
   - {link: torso_link, offset: [0.03, 0, 0.62], source: Head, weight: 0.3}
 floor_joints: [LeftToeBase_end, RightToeBase_end, LeftFoot, RightFoot]
+feet: [[LeftFoot, LeftToeBase], [RightFoot, RightToeBase]]   # [ankle, toe]: toes point forward (mirror gate)

@@ -5,10 +5,9 @@
 name: motion_imitation_dog_aliengo
 robot: aliengo
 method: quadruped
-source:
-  units_m: 1.0
-  up_axis: '+y'
-  forward_axis: '+x'
+source:   # units and up axis found from the data (motion/source_frame.h)
+  skeleton: motion_imitation_dog
+  forward_axis: '+x'   # keypoint files have no rest pose; frame 0 says where the dog starts, not the file's axes
   amc_fps: 60
 root:
   position: [kp0, kp3]

@@ -3,10 +3,9 @@
 name: zhang2018_dog_aliengo
 robot: aliengo
 method: quadruped
-source:
-  units_m: 0.01
-  up_axis: '+y'
-  forward_axis: '+x'
+source:   # units and up axis found from the data (motion/source_frame.h)
+  skeleton: zhang2018_dog
+  forward_axis: '+x'   # the rest pose is a T-pose (legs along +x): the data cannot say
 root:
   position: [LeftUpLeg, RightUpLeg, LeftArm, RightArm]
   left: [[LeftUpLeg, RightUpLeg], [LeftArm, RightArm]]

@@ -13,6 +13,8 @@
 #include "formats/artifact.h"
 #include "formats/schema.h"
 #include "mocap/mocap_io.h"
+#include "motion/map_choice.h"
+#include "motion/source_frame.h"
 #include "robot/kinematics.h"
 #include "robot/robot_config.h"
 
@@ -143,15 +145,43 @@ void InspectNpz(const Options& options) {
   std::printf("\nvalid\n");
 }
 
-void InspectMocap(const Options& options) {
+// The skeleton family, units and axes a mocap file's own data show (through the most specific
+// shipped map that fits); the options' values, where given, win.
+mocap::ImportOptions DescribeSourceFrame(const Options& options, const mocap::Clip& file_clip) {
   mocap::ImportOptions import;
   import.units_m = options.units_m;
   import.up_axis = options.up_axis;
   import.forward_axis = options.forward_axis;
-  import.asf_path = options.asf;
-  mocap::Clip clip = mocap::LoadMocap(options.path, import);
+  motion::SkeletonMap map;
+  std::vector<std::string> families = motion::FittingFamilies(file_clip.skeleton);
+  if (!motion::AnyFittingMap(file_clip.skeleton, &map)) {
+    std::printf("skeleton family: none of the shipped maps fits (see csi-retarget --map auto for the joints each lacks)\n");
+  } else {
+    std::string all;
+    for (const auto& f : families) all += (all.empty() ? "" : ", ") + f;
+    std::printf("skeleton family: %s (shipped maps fit: %s)\n", map.family.c_str(), all.c_str());
+    motion::SourceFrame frame = motion::DetectSourceFrame(file_clip, map);
+    std::printf("units: %s, %g m per unit (a leg of %.4g units)\n", frame.units_name.c_str(), frame.units_m,
+                frame.leg_length);
+    std::printf("axes: up %s, forward %s (read from %s)\n", frame.up_axis.c_str(), frame.forward_axis.c_str(),
+                frame.forward_from.c_str());
+    if (import.units_m <= 0) import.units_m = frame.units_m;
+    if (import.up_axis.empty()) import.up_axis = frame.up_axis;
+    if (import.forward_axis.empty()) import.forward_axis = frame.forward_axis;
+  }
+  if (import.up_axis.empty()) import.up_axis = "+y";
+  if (import.forward_axis.empty()) import.forward_axis = import.up_axis[1] == 'z' ? "+x" : "+z";
+  return import;
+}
+
+void InspectMocap(const Options& options) {
+  mocap::ImportOptions read;
+  read.asf_path = options.asf;
+  mocap::Clip clip = mocap::ReadMocapFile(options.path, read);
   std::printf("%s: %d joints, %d frames at %.3f fps (%.2f s)\n", options.path.c_str(), clip.skeleton.size(),
               clip.num_frames, clip.fps, clip.duration_s());
+  mocap::ImportOptions import = DescribeSourceFrame(options, clip);
+  mocap::ConvertToWorld(import.units_m, import.up_axis, import.forward_axis, &clip);
   std::vector<Eigen::Isometry3d> rest, first;
   mocap::RestPose(clip.skeleton, &rest);
   mocap::GlobalPose(clip, 0, &first);
@@ -166,9 +196,9 @@ void InspectMocap(const Options& options) {
                 joint.parent >= 0 ? clip.skeleton.joints[joint.parent].name.c_str() : "-", r.x(), r.y(), r.z(), p.x(),
                 p.y(), p.z());
   }
-  std::printf("\nframe 0 extent  x %.3f  y %.3f  z %.3f m (Z up after --up_axis %s, --units_m %g)\n",
-              upper.x() - lower.x(), upper.y() - lower.y(), upper.z() - lower.z(), options.up_axis.c_str(),
-              options.units_m);
+  std::printf("\nframe 0 extent  x %.3f  y %.3f  z %.3f m (Z up after up axis %s, %g m per unit)\n",
+              upper.x() - lower.x(), upper.y() - lower.y(), upper.z() - lower.z(), import.up_axis.c_str(),
+              import.units_m);
 }
 
 // An ONNX file: its interface, opset and producer, then the deploy config it carries (csi-export
@@ -210,9 +240,10 @@ void Options::Register(CLI::App& app) {
   app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
   app.add_flag("--validate", validate, "exit 4 when the file has any problem");
   app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
-  app.add_option("--units_m", units_m, "mocap: metres per file unit (0: the format's default)");
-  app.add_option("--up_axis", up_axis, "mocap: the file's up axis (+x -x +y -y +z -z)");
-  app.add_option("--forward_axis", forward_axis, "mocap: the subject's facing axis in the file's rest pose");
+  app.add_option("--units_m", units_m, "mocap: metres per file unit (0: found from the data)");
+  app.add_option("--up_axis", up_axis, "mocap: the file's up axis (+x -x +y -y +z -z; default: found from the data)");
+  app.add_option("--forward_axis", forward_axis,
+                 "mocap: the subject's facing axis in the file's rest pose (default: found from the data)");
   app.add_option("--asf", asf, "mocap: the ASF skeleton of an AMC file (default SUBJECT.asf beside it)");
 }
 

@@ -14,9 +14,10 @@ struct Options {
   bool validate = false;                   // exit 4 when the file has any problem
   bool skip_meshes = false;                // do not load mesh files (faster; no geometry bounds)
   // Mocap files: the file's units and axes (a skeleton map gives them for retargeting).
+  // (0 / empty: found from the data through the shipped map that fits, motion/source_frame.h).
   double units_m = 0.0;
-  std::string up_axis = "+y";
-  std::string forward_axis = "+z";
+  std::string up_axis;
+  std::string forward_axis;
   std::string asf;
 
   void Register(CLI::App& app);

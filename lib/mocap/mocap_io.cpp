@@ -36,7 +36,7 @@ Eigen::Matrix3d FileToWorld(const std::string& up_axis, const std::string& forwa
   return world_from_file;
 }
 
-Clip LoadMocap(const std::string& path, const ImportOptions& options) {
+Clip ReadMocapFile(const std::string& path, const ImportOptions& options) {
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (!core::FileExists(path)) {
@@ -62,8 +62,14 @@ Clip LoadMocap(const std::string& path, const ImportOptions& options) {
     throw core::UsageError("unsupported mocap file '" + path + "'",
                            "csi reads .bvh, .fbx, .asf/.amc and motion_imitation keypoint .txt files");
   }
-  double units = options.units_m > 0 ? options.units_m : 1.0;  // ASF/AMC and keypoint files are metres
-  Eigen::Matrix3d world_from_file = FileToWorld(options.up_axis, options.forward_axis);
+  return clip;
+}
+
+void ConvertToWorld(double units_m, const std::string& up_axis, const std::string& forward_axis, Clip* clip_to_convert) {
+  Clip& clip = *clip_to_convert;
+  const std::string& path = clip.source;
+  double units = units_m > 0 ? units_m : 1.0;  // ASF/AMC and keypoint files are metres
+  Eigen::Matrix3d world_from_file = FileToWorld(up_axis, forward_axis);
   Eigen::Quaterniond rotation(world_from_file);
   const int n = clip.skeleton.size();
   for (int j = 0; j < n; ++j) {
@@ -88,6 +94,11 @@ Clip LoadMocap(const std::string& path, const ImportOptions& options) {
       }
     }
   }
+}
+
+Clip LoadMocap(const std::string& path, const ImportOptions& options) {
+  Clip clip = ReadMocapFile(path, options);
+  ConvertToWorld(options.units_m, options.up_axis, options.forward_axis, &clip);
   return clip;
 }
 

@@ -18,7 +18,15 @@ struct ImportOptions {
   double amc_fps = 120.0;  // rate of files that carry none (AMC, keypoint .txt)
 };
 
-// .bvh and .fbx through assimp, .amc with its .asf, motion_imitation keypoint .txt. Throws InputError (missing), FormatError
+// The file as it is: lengths in its units, its own axes (units_m, up_axis and forward_axis are
+// not applied). InputError (missing), FormatError (malformed).
+Clip ReadMocapFile(const std::string& path, const ImportOptions& options);
+
+// Lengths times `units_m` (0: 1), the file's up axis to +Z and forward to +X. UsageError (bad
+// axes), FormatError naming the frame and joint of any non-finite value.
+void ConvertToWorld(double units_m, const std::string& up_axis, const std::string& forward_axis, Clip* clip);
+
+// ReadMocapFile then ConvertToWorld: .bvh and .fbx through assimp, .amc with its .asf, motion_imitation keypoint .txt. Throws InputError (missing), FormatError
 // (malformed), UsageError (bad axes). Every joint position is finite or FormatError.
 Clip LoadMocap(const std::string& path, const ImportOptions& options);
 

@@ -1,6 +1,7 @@
 #include "motion/skeleton_map.h"
 
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -45,7 +46,7 @@ namespace {
 // The walk over the parsed file; the public loader below guards it (core::YamlGuard).
 SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   YAML::Node root = core::LoadYamlFile(path, kHint);
-  CheckKeys(root, {"name", "robot", "method", "source", "root", "scale", "keypoints", "legs", "floor_joints"},
+  CheckKeys(root, {"name", "robot", "method", "source", "root", "scale", "keypoints", "legs", "floor_joints", "feet"},
             "the map", path);
   SkeletonMap map;
   map.path = path;
@@ -59,9 +60,14 @@ SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   if (!root["source"]) Bad(path, "missing key 'source' (units_m, up_axis, forward_axis of the mocap)");
   const YAML::Node source = root["source"];
   CheckKeys(source, {"skeleton", "units_m", "up_axis", "forward_axis", "amc_fps"}, "source", path);
+  map.family = Get<std::string>(source, "skeleton", map.name, path);
   map.import.units_m = Get<double>(source, "units_m", 0.0, path);
-  map.import.up_axis = Get<std::string>(source, "up_axis", "+y", path);
-  map.import.forward_axis = Get<std::string>(source, "forward_axis", "+z", path);
+  map.import.up_axis = Get<std::string>(source, "up_axis", "", path);
+  map.import.forward_axis = Get<std::string>(source, "forward_axis", "", path);
+  for (const std::string* axis : {&map.import.up_axis, &map.import.forward_axis}) {
+    static const std::set<std::string> kAxes = {"", "+x", "-x", "+y", "-y", "+z", "-z"};
+    if (!kAxes.count(*axis)) Bad(path, "source axis '" + *axis + "' is none of +x -x +y -y +z -z (or leave it out: found from the data)");
+  }
   map.import.amc_fps = Get<double>(source, "amc_fps", 120.0, path);
   if (map.import.units_m < 0) Bad(path, "source units_m must be positive");
 
@@ -139,10 +145,34 @@ SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   }
   map.floor_joints = Get<std::vector<std::string>>(root, "floor_joints", {}, path);
   if (map.floor_joints.empty()) Bad(path, "floor_joints must name each foot's lowest source joint");
+  if (root["feet"]) {
+    if (!root["feet"].IsSequence()) Bad(path, "feet must be a list of [ankle, toe] pairs");
+    for (const auto& pair : root["feet"]) {
+      auto two = pair.as<std::vector<std::string>>();
+      if (two.size() != 2) Bad(path, "feet entries are [ankle_joint, toe_joint] pairs");
+      map.feet.emplace_back(two[0], two[1]);
+    }
+  }
   return map;
 }
 
 }  // namespace
+
+std::vector<std::string> SourceJoints(const SkeletonMap& map) {
+  std::vector<std::string> joints;
+  auto add = [&](const std::string& name) {
+    if (!name.empty() && std::find(joints.begin(), joints.end(), name) == joints.end()) joints.push_back(name);
+  };
+  for (const auto& j : map.root_position) add(j);
+  for (const auto& [l, r] : map.root_left) add(l), add(r);
+  add(map.root_up.first), add(map.root_up.second), add(map.root_forward.first), add(map.root_forward.second);
+  for (const auto& j : map.scale_source) add(j);
+  for (const auto& k : map.keypoints) add(k.source);
+  for (const auto& leg : map.legs) add(leg.source_hip), add(leg.source_toe);
+  for (const auto& j : map.floor_joints) add(j);
+  for (const auto& [a, t] : map.feet) add(a), add(t);
+  return joints;
+}
 
 SkeletonMap LoadSkeletonMap(const std::string& path) {
   return core::YamlGuard(path, kHint, [&] { return LoadSkeletonMapUnguarded(path); });

@@ -32,9 +32,11 @@ struct Leg {
 struct SkeletonMap {
   std::string path;
   std::string name;
+  std::string family;              // the skeleton family it reads (source.skeleton), e.g. cmu_cgspeed_bvh
   std::string robot;               // robot name it is written for
   std::string method = "humanoid"; // humanoid | quadruped
-  mocap::ImportOptions import;     // the source's units and axes
+  // The source's units and axes; units_m 0 and empty axes: found from the data (source_frame.h).
+  mocap::ImportOptions import;
   // Root: position at the mean of `root_position` joints, lateral axis from `root_left`
   // (left minus right, averaged over pairs), up axis from `root_up` (from -> to).
   std::vector<std::string> root_position;
@@ -50,7 +52,13 @@ struct SkeletonMap {
   std::vector<Leg> legs;            // quadrupeds
   // Source joints whose lowest marks the floor (each foot's lowest joint, e.g. toe tips).
   std::vector<std::string> floor_joints;
+  // Humanoids: [heel or ankle, toe] source joints per foot. Toes point forward, which the
+  // mirror gate (quality_gates.h) checks against the root frame; optional.
+  std::vector<std::pair<std::string, std::string>> feet;
 };
+
+// Every source joint the map names, each once, in the order the map names them.
+std::vector<std::string> SourceJoints(const SkeletonMap& map);
 
 // Parses a map; FormatError (exit 4) naming the key on anything malformed.
 SkeletonMap LoadSkeletonMap(const std::string& path);

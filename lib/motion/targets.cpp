@@ -1,15 +1,17 @@
 #include "motion/targets.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
+#include "mocap/joint_names.h"
 #include "robot/kinematics.h"
 
 namespace csi::motion {
 namespace {
 
 int SourceJoint(const mocap::Clip& clip, const std::string& name, const SkeletonMap& map) {
-  int j = clip.skeleton.Find(name);
+  int j = mocap::FindJoint(clip.skeleton, name);
   if (j < 0) {
     throw core::FormatError("map '" + map.path + "' names joint '" + name + "', which the skeleton of '" + clip.source +
                                 "' lacks",
@@ -46,6 +48,30 @@ Eigen::Matrix3d Frame(const Eigen::Vector3d& left_raw, const Eigen::Vector3d& ot
   return r;
 }
 
+// Cosine between the source's own facing and the root target's (see Targets): horizontal
+// ankle-to-toe directions against the root's forward (humanoids), or the left-right pairs
+// against world up x the root's forward (quadrupeds, whose root takes its up from them).
+double FacingAgreement(const std::vector<Eigen::Isometry3d>& pose, const Eigen::Isometry3d& root,
+                       const std::vector<std::pair<int, int>>& feet, const std::vector<std::pair<int, int>>& left,
+                       bool quadruped) {
+  Eigen::Vector3d forward = root.linear().col(0);
+  forward.z() = 0;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero(), reference = forward;
+  if (quadruped) {
+    for (const auto& [l, r] : left) direction += pose[l].translation() - pose[r].translation();
+    reference = Eigen::Vector3d::UnitZ().cross(forward);
+  } else {
+    for (const auto& [ankle, toe] : feet) {
+      Eigen::Vector3d d = pose[toe].translation() - pose[ankle].translation();
+      d.z() = 0;
+      if (d.norm() > 1e-9) direction += d.normalized();
+    }
+  }
+  direction.z() = 0;
+  if (!(direction.norm() > 1e-9) || !(reference.norm() > 1e-9)) return NAN;
+  return direction.normalized().dot(reference.normalized());
+}
+
 }  // namespace
 
 Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const SkeletonMap& map) {
@@ -80,6 +106,8 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
       if (map.keypoints[i].source == k.parent) parent = static_cast<int>(i);
     keypoint_parent.push_back(parent);
   }
+  std::vector<std::pair<int, int>> feet;
+  for (const auto& [ankle, toe] : map.feet) feet.emplace_back(SourceJoint(clip, ankle, map), SourceJoint(clip, toe, map));
   std::vector<int> toe_joints, hip_joints;
   for (const auto& leg : map.legs) {
     toe_joints.push_back(SourceJoint(clip, leg.source_toe, map));
@@ -162,6 +190,13 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
     }
     targets.toes.push_back(toes);
     targets.hips.push_back(hips);
+
+    double lowest_floor = INFINITY, lowest = INFINITY, highest = -INFINITY;
+    for (int j : floor) lowest_floor = std::min(lowest_floor, pose[j].translation().z());
+    for (const auto& p : pose) lowest = std::min(lowest, p.translation().z()), highest = std::max(highest, p.translation().z());
+    targets.source_foot_height_m.push_back(s * (lowest_floor - targets.source_floor_m));
+    targets.source_extent_m.push_back(s * (highest - lowest));
+    targets.facing_agreement.push_back(FacingAgreement(pose, root, feet, left, up.first < 0));
   }
   return targets;
 }

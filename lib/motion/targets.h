@@ -17,6 +17,11 @@ struct Targets {
   std::vector<Eigen::Isometry3d> root;                    // [frame] root pose target
   std::vector<std::vector<Eigen::Vector3d>> keypoints;    // [frame][map keypoint]
   std::vector<std::vector<Eigen::Vector3d>> toes, hips;   // [frame][map leg] (quadrupeds)
+  // What the quality gates compare the robot with, per frame, scaled (m): the source's lowest
+  // floor joint above the floor, its height extent (highest minus lowest joint), and how well
+  // its facing agrees with the root target's (cosine: humanoids' toes against the root's
+  // forward, quadrupeds' left-right pairs against up x forward; NaN where not measured).
+  std::vector<double> source_foot_height_m, source_extent_m, facing_agreement;
   int num_frames() const { return static_cast<int>(root.size()); }
 };
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
+#include "motion/retarget_clip.h"
 #include "motion/robot_motion.h"
 #include "motion/skeleton_map.h"
 
@@ -136,15 +137,16 @@ Track FromMotion(const formats::Artifact& a, const InputOptions& options) {
 }
 
 Track FromMocap(const std::string& path, const InputOptions& options) {
-  mocap::ImportOptions import;
+  mocap::Clip clip;
   if (!options.map.empty()) {
-    import = motion::LoadSkeletonMap(options.map).import;
+    clip = motion::LoadSourceClip(path, options.map, "").clip;  // the map's units and axes, or the data's
   } else {
+    mocap::ImportOptions import;
     import.units_m = options.units_m;
     import.up_axis = options.up_axis;
     import.forward_axis = options.forward_axis;
+    clip = mocap::LoadMocap(path, import);
   }
-  mocap::Clip clip = mocap::LoadMocap(path, import);
   std::vector<int> parents;
   for (const auto& j : clip.skeleton.joints) parents.push_back(j.parent);
   Track track(fs::path(path).filename().string(), clip.fps, nullptr, parents);

@@ -9,10 +9,7 @@
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
-#include "motion/quadruped_ik.h"
-#include "motion/spacetime_ik.h"
-#include "motion/skeleton_map.h"
-#include "motion/targets.h"
+#include "motion/retarget_clip.h"
 
 namespace csi::retarget {
 using namespace motion;  // the retargeting algorithms live one layer down
@@ -23,7 +20,10 @@ void Options::Register(CLI::App& app) {
                  "(AMP_for_hardware / motion_imitation .json)")
       ->required();
   app.add_option("--robot", robot, "robot .yaml (or .urdf with its .yaml beside it)")->required();
-  app.add_option("--map", map, "skeleton map .yaml (data/maps/); not needed to import a .json motion");
+  app.add_option("--map", map,
+                 "skeleton map .yaml, or auto: the shipped map (data/maps/) of the robot that fits the clip's joints");
+  app.add_flag("--accept_quality_warnings", accept_quality_warnings,
+               "write the motion even when a quality gate fails (meta.json lists them under quality_warnings)");
   app.add_option("-o,--output", output, "motion .npz to write")->required();
   app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
   app.add_option("--asf", asf, "ASF skeleton of an AMC clip (default SUBJECT.asf beside it)");
@@ -86,13 +86,9 @@ void Run(const Options& options) {
     ImportMotion(options, robot);
     return;
   }
-  if (options.map.empty()) {
-    throw core::UsageError("--map is required to retarget mocap", "pass a skeleton map from data/maps/");
-  }
-  SkeletonMap map = LoadSkeletonMap(options.map);
-  mocap::ImportOptions import = map.import;
-  import.asf_path = options.asf;
-  mocap::Clip clip = mocap::LoadMocap(options.input, import);
+  SourceClip source = LoadSourceClip(options.input, options.map, robot.config.name, options.asf);
+  mocap::Clip& clip = source.clip;
+  const SkeletonMap& map = source.map;
   core::LogInfo("'", options.input, "': ", clip.skeleton.size(), " joints, ", clip.num_frames, " frames at ", clip.fps,
                 " fps");
   int first = mocap::FrameAtSeconds(options.start_s, clip.fps);
@@ -102,39 +98,59 @@ void Run(const Options& options) {
                                " s is outside the clip (" + std::to_string(clip.duration_s()) + " s)",
                            "pass --start/--end within the clip");
   }
-  clip = mocap::Resample(mocap::Crop(clip, first, last), options.fps);
-  Targets targets = ComputeTargets(clip, robot, map);
-  core::LogInfo("scale ", targets.scale, ", source floor at ", targets.source_floor_m, " m, ", targets.num_frames(),
-                " frames at ", options.fps, " fps");
+  clip = mocap::Crop(clip, first, last);
 
   core::LogHeading(map.method == "humanoid" ? "spacetime inverse kinematics" : "quadruped inverse kinematics");
   auto start = std::chrono::steady_clock::now();
-  Quality quality;
-  RobotMotion motion;
-  if (map.method == "humanoid") {
-    SpacetimeOptions ik;
-    ik.iterations = options.iterations;
-    motion = SolveSpacetimeIk(robot, map, targets, options.fps, ik, &quality);
-  } else {
-    motion = SolveQuadrupedIk(robot, map, targets, options.fps, QuadrupedOptions(), &quality);
-  }
+  RetargetedClip solved = RetargetClip(robot, map, clip, options.fps, options.iterations);
+  const Quality& quality = solved.quality;
+  const RobotMotion& motion = solved.motion;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  core::LogInfo("solved ", motion.num_frames(), " frames in ", seconds, " s (", motion.num_frames() / seconds,
-                " frames/s)");
+  core::LogInfo("scale ", solved.targets.scale, ", source floor at ", solved.targets.source_floor_m, " m; solved ",
+                motion.num_frames(), " frames in ", seconds, " s (", motion.num_frames() / seconds, " frames/s)");
   core::LogHeading("quality");
   core::LogInfo("keypoint error mean ", quality.keypoint_error_mean_m * 100, " cm, max ",
                 quality.keypoint_error_max_m * 100, " cm");
   core::LogInfo("joint-limit violations ", quality.joint_limit_violations, ", foot penetration max ",
                 quality.foot_penetration_max_m * 100, " cm, foot sliding ", quality.foot_sliding_mean_m_s,
                 " m/s, contact ", quality.contact_fraction * 100, " %, jerk ", quality.jerk_mean_rad_s3, " rad/s^3");
+  std::string failed_details;
+  nlohmann::json gates = nlohmann::json::array();
+  for (const auto& g : solved.gates) {
+    gates.push_back(g.ToJson());
+    const char* verdict = !g.checked ? "not checked" : g.passed ? "passed" : "FAILED";
+    core::LogInfo("gate ", g.name, ": ", verdict, " (", g.detail, "; ", g.threshold, ")");
+    if (g.checked && !g.passed) failed_details += (failed_details.empty() ? "" : "; ") + g.name + ": " + g.detail;
+  }
+  const std::string failed = FailedGates(solved.gates);
+  if (!failed.empty() && !options.accept_quality_warnings) {
+    throw core::FormatError("quality gate failed for '" + options.input + "' with map '" + map.name + "': " +
+                                failed_details,
+                            "check the map's axes, units and left/right joints (csi-inspect " + options.input +
+                                "); --accept_quality_warnings writes the motion anyway, marked");
+  }
+  if (!failed.empty()) core::LogWarning("writing '", options.output, "' with failed quality gates: ", failed);
 
   formats::Artifact artifact = MotionArtifact(robot, motion, quality);
   artifact.meta()["source"] = options.input;
   artifact.meta()["map"] = map.name;
-  artifact.meta()["scale"] = targets.scale;
+  artifact.meta()["skeleton_family"] = map.family;
+  artifact.meta()["scale"] = solved.targets.scale;
+  artifact.meta()["source_frame"] = {{"units_m", source.import.units_m},
+                                     {"up_axis", source.import.up_axis},
+                                     {"forward_axis", source.import.forward_axis},
+                                     {"detected_units_m", source.detected.units_m},
+                                     {"detected_up_axis", source.detected.up_axis},
+                                     {"detected_forward_axis", source.detected.forward_axis},
+                                     {"warnings", source.warnings}};
+  artifact.meta()["quality"]["gates"] = gates;
+  std::vector<std::string> failed_list;
+  for (const auto& g : solved.gates)
+    if (g.checked && !g.passed) failed_list.push_back(g.name);
+  artifact.meta()["quality_warnings"] = failed_list;
   artifact.AddInput(options.input);
   if (!options.asf.empty()) artifact.AddInput(options.asf);
-  artifact.AddInput(options.map);
+  artifact.AddInput(map.path);
   artifact.AddInput(robot.config.yaml_path.empty() ? robot.config.urdf : robot.config.yaml_path);
   artifact.AddInput(robot.config.urdf);
   formats::WriteArtifact(options.output, artifact);

@@ -12,7 +12,7 @@ namespace csi::retarget {
 struct Options {
   std::string input;                       // .bvh, .fbx or .amc
   std::string robot;                       // robot .yaml (or .urdf with its .yaml beside it)
-  std::string map;                         // skeleton map .yaml
+  std::string map = "auto";                // skeleton map .yaml, or auto (motion/map_choice.h)
   std::string output;                      // motion .npz
   std::vector<std::string> package_paths;  // for the robot's package:// URIs
   std::string asf;                         // ASF of an AMC input (default SUBJECT.asf beside it)
@@ -20,6 +20,7 @@ struct Options {
   double start_s = 0.0;                    // crop start, s
   double end_s = -1.0;                     // crop end, s (negative: to the end)
   int iterations = 12;                     // spacetime LM iterations per pass
+  bool accept_quality_warnings = false;    // write despite failed quality gates (marked in meta.json)
   std::string amp_json;                    // also write AMP_for_hardware's JSON (61 values a frame)
   std::string motion_imitation_json;       // also write motion_imitation's JSON (19 values a frame)
 

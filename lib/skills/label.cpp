@@ -14,6 +14,7 @@
 #include "motion/interop.h"
 #include "motion/quadruped_ik.h"
 #include "motion/robot_motion.h"
+#include "motion/retarget_clip.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
 #include "skills/cmu_index.h"
@@ -86,16 +87,8 @@ motion::RobotMotion LoadEntry(const Manifest& manifest, const ManifestEntry& e, 
     auto [first, last] = CropRange(e, m.fps, m.num_frames());
     return motion::ResampleMotion(CropMotion(m, first, last, where), manifest.fps);
   }
-  if (e.map.empty()) {
-    throw core::FormatError(where + ": mocap source '" + e.source + "' needs a 'map'",
-                            "name a skeleton map from data/maps/ (robot motions in AMP_for_hardware or motion_imitation "
-                            "JSON need none)");
-  }
-  motion::SkeletonMap map = motion::LoadSkeletonMap(e.map);
-  mocap::ImportOptions import = map.import;
-  import.asf_path = e.asf;
-  if (e.amc_fps > 0) import.amc_fps = e.amc_fps;
-  mocap::Clip clip = mocap::LoadMocap(e.source, import);
+  motion::SourceClip source = motion::LoadSourceClip(e.source, e.map, robot.config.name, e.asf, e.amc_fps);
+  mocap::Clip& clip = source.clip;
   auto [first, last] = CropRange(e, clip.fps, clip.num_frames);
   if (first < 0 || last >= clip.num_frames || first > last) {
     throw core::FormatError(where + ": crop frames [" + std::to_string(first) + ", " + std::to_string(last) +
@@ -103,13 +96,21 @@ motion::RobotMotion LoadEntry(const Manifest& manifest, const ManifestEntry& e, 
                                 std::to_string(clip.duration_s()) + " s)",
                             "crop within the clip; end -1 means its last frame");
   }
-  clip = mocap::Resample(mocap::Crop(clip, first, last), manifest.fps);
-  motion::Targets targets = motion::ComputeTargets(clip, robot, map);
-  motion::Quality quality;
-  if (map.method == "humanoid") {
-    return motion::SolveSpacetimeIk(robot, map, targets, manifest.fps, motion::SpacetimeOptions(), &quality);
+  motion::RetargetedClip solved =
+      motion::RetargetClip(robot, source.map, mocap::Crop(clip, first, last), manifest.fps, motion::SpacetimeOptions().iterations);
+  const std::string failed = motion::FailedGates(solved.gates);
+  if (!failed.empty()) {
+    std::string details;
+    for (const auto& g : solved.gates)
+      if (g.checked && !g.passed) details += "; " + g.name + ": " + g.detail;
+    if (!e.accept_quality_warnings) {
+      throw core::FormatError(where + ": quality gate failed for '" + e.source + "' with map '" + source.map.name + "'" +
+                                  details,
+                              "check the map (csi-retarget shows every gate); accept_quality_warnings: true keeps the clip");
+    }
+    core::LogWarning(where, ": keeping '", e.source, "' with failed quality gates", details);
   }
-  return motion::SolveQuadrupedIk(robot, map, targets, manifest.fps, motion::QuadrupedOptions(), &quality);
+  return solved.motion;
 }
 
 struct Clip {

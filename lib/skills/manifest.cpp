@@ -57,7 +57,7 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     Bad(path, 0, "the manifest lists no clips");
   }
   const std::set<std::string> keys = {"name", "source", "map", "asf", "start", "end", "start_frame", "end_frame", "reverse", "amc_fps",
-                                      "label", "captions", "loop", "mirror"};
+                                      "label", "captions", "loop", "mirror", "accept_quality_warnings"};
   for (const auto& node : root["clips"]) {
     ManifestEntry e;
     e.line = node.Mark().line + 1;
@@ -70,7 +70,8 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     e.source = resolve(source);
     e.name = Get<std::string>(node, "name", fs::path(source).stem().string(), path);
     std::string map = Get<std::string>(node, "map", "", path);
-    if (!map.empty()) e.map = resolve(map);
+    if (!map.empty()) e.map = map == "auto" ? map : resolve(map);
+    e.accept_quality_warnings = Get<bool>(node, "accept_quality_warnings", false, path);
     std::string asf = Get<std::string>(node, "asf", "", path);
     if (!asf.empty()) e.asf = resolve(asf);
     e.amc_fps = Get<double>(node, "amc_fps", 0.0, path);

@@ -9,7 +9,8 @@ namespace csi::skills {
 struct ManifestEntry {
   std::string name;                   // clip name (default: the source's stem)
   std::string source;                 // resolved path: a motion .npz, or a mocap file (+ map)
-  std::string map;                    // resolved skeleton map for mocap sources
+  std::string map;                    // resolved skeleton map for mocap sources; "auto" or empty: chosen
+  bool accept_quality_warnings = false;  // keep the clip although a quality gate fails
   std::string asf;                    // ASF skeleton of an AMC source (optional)
   double amc_fps = 0.0;               // rate of an AMC source; 0 takes the map's (CMU: 120, some 60)
   // Crop, inclusive; seconds or frames (of the source). Negative end: to the clip's end.

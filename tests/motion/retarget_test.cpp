@@ -9,6 +9,7 @@
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
+#include "motion/retarget_clip.h"
 #include "motion/quadruped_ik.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
@@ -24,7 +25,7 @@ robot::Robot Robot(const std::string& name) {
 SkeletonMap Map(const std::string& name) { return LoadSkeletonMap(csi::testing::SourcePath("data/maps/" + name + ".yaml")); }
 
 RobotMotion RetargetDemo(const std::string& clip_name, const robot::Robot& robot, const SkeletonMap& map, Quality* quality) {
-  mocap::Clip clip = mocap::Resample(mocap::LoadMocap(csi::testing::SourcePath("data/mocap/demo/" + clip_name + ".bvh"), map.import), 50);
+  mocap::Clip clip = mocap::Resample(LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/" + clip_name + ".bvh"), map.path, map.robot).clip, 50);
   return SolveSpacetimeIk(robot, map, ComputeTargets(clip, robot, map), 50, SpacetimeOptions(), quality);
 }
 
@@ -87,7 +88,7 @@ TEST(Retarget, DemoClipsOntoBruce) {
 TEST(Retarget, MapAndSkeletonMismatchesAreFormatErrors) {
   robot::Robot h1 = Robot("h1"), bruce = Robot("bruce");
   SkeletonMap map = Map("cmu_cgspeed_bvh_h1");
-  mocap::Clip clip = mocap::LoadMocap(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), map.import);
+  mocap::Clip clip = LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), map.path, "h1").clip;
   EXPECT_THROW(ComputeTargets(clip, bruce, map), core::FormatError);  // written for another robot
   SkeletonMap missing_joint = map;
   missing_joint.keypoints[1].source = "LeftShin";
@@ -108,7 +109,8 @@ TEST(Retarget, MapAndSkeletonMismatchesAreFormatErrors) {
            {"robot: h1", "robot: h1\ncolour: red"},
            {"parent: LeftHip,", "parent: LeftElbow,"},
            {"weight: 1.5", "weight: -1"},
-           {"units_m: 0.056444", "units_m: -2"},
+           {"skeleton: cmu_cgspeed_bvh", "skeleton: cmu_cgspeed_bvh\n  units_m: -2"},
+           {"skeleton: cmu_cgspeed_bvh", "skeleton: cmu_cgspeed_bvh\n  up_axis: up"},
        }) {
     std::string edited = std::regex_replace(text, std::regex(from), to, std::regex_constants::format_first_only);
     ASSERT_NE(edited, text) << from;
@@ -140,7 +142,7 @@ TEST(Interop, AmpForHardwareLayoutRoundTrips) {
     for (size_t i = 0; i < kp.size(); ++i) txt << kp[i] << (i + 1 < kp.size() ? ", " : "\n");
   }
   txt.close();
-  mocap::Clip clip = mocap::LoadMocap(dir / "dog.txt", map.import);
+  mocap::Clip clip = LoadSourceClip(dir / "dog.txt", map.path, "aliengo").clip;
   Quality quality;
   RobotMotion motion = SolveQuadrupedIk(aliengo, map, ComputeTargets(clip, aliengo, map), 60, QuadrupedOptions(), &quality);
   EXPECT_LT(quality.keypoint_error_mean_m, 0.01);

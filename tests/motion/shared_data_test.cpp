@@ -14,6 +14,7 @@
 
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
+#include "motion/retarget_clip.h"
 #include "motion/quadruped_ik.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
@@ -43,7 +44,7 @@ Result Retarget(const Case& c) {
   Result r{robot::LoadRobot(csi::testing::SourcePath(std::string("data/robots/") + c.robot + "/" + c.robot + ".yaml"), {},
                             false),
            {}, {}, {}, LoadSkeletonMap(csi::testing::SourcePath(std::string("data/maps/") + c.map + ".yaml"))};
-  mocap::Clip clip = mocap::LoadMocap(csi::testing::SharedData(c.mocap), r.map.import);
+  mocap::Clip clip = LoadSourceClip(csi::testing::SharedData(c.mocap), r.map.path, c.robot).clip;
   if (c.end_s > 0) clip = mocap::Crop(clip, 0, std::min(clip.num_frames - 1, static_cast<int>(c.end_s * clip.fps)));
   clip = mocap::Resample(clip, c.fps);
   r.targets = ComputeTargets(clip, r.robot, r.map);

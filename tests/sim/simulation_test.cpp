@@ -3,6 +3,7 @@
 #include <random>
 
 #include "mocap/mocap_io.h"
+#include "motion/retarget_clip.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
 #include "robot/kinematics.h"
@@ -74,7 +75,7 @@ TEST(Stand, AlienGoStandsTenSecondsUnderPdAndFallsWithoutGains) { CheckStands("a
 TEST(Simulation, PdTracksARetargetedWalkWithTheRootHeld) {
   robot::Robot robot = Load("h1");
   motion::SkeletonMap map = motion::LoadSkeletonMap(csi::testing::SourcePath("data/maps/cmu_cgspeed_bvh_h1.yaml"));
-  mocap::Clip clip = mocap::Resample(mocap::LoadMocap(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), map.import), 50);
+  mocap::Clip clip = mocap::Resample(motion::LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), map.path, "h1").clip, 50);
   motion::Quality quality;
   motion::RobotMotion walk =
       motion::SolveSpacetimeIk(robot, map, motion::ComputeTargets(clip, robot, map), 50, motion::SpacetimeOptions(), &quality);

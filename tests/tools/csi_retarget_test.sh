@@ -50,7 +50,29 @@ grep -q "lacks" "$tmp/stderr" || fail "the error does not say which link the rob
 run 0 "import a motion_imitation motion" "$tmp/imported.npz" -- "$tool" "$tmp/bruce_mi.txt" --robot "$src/data/robots/bruce/bruce.yaml" -o "$tmp/imported.npz"
 [ -s "$tmp/imported.npz" ] || fail "no imported motion written"
 run 4 "import onto a robot with more joints" "$tmp/a.npz" -- "$tool" "$tmp/bruce_mi.txt" --robot "$robot" -o "$tmp/a.npz"
-run 2 "mocap without a map" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" -o "$tmp/a.npz"
+
+# --map auto (the default): the shipped map of the robot whose joints the clip has.
+run 0 "mocap without a map: auto" "$tmp/auto.npz" -- "$tool" "$walk" --robot "$robot" -o "$tmp/auto.npz" --end 1.5
+grep -q "skeleton family cmu_cgspeed_bvh" "$tmp/stderr" || fail "auto did not name the detected family"
+python3 -c "import zipfile,json,sys; m=json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json')); assert m['skeleton_family']=='cmu_cgspeed_bvh' and m['quality_warnings']==[] and len(m['quality']['gates'])==5, m" "$tmp/auto.npz" || fail "meta.json lacks the family or the gates"
+sed -E 's/\b(Left|Right)Hip\b/\1Thigh/g' "$walk" > "$tmp/unknown.bvh"
+run 4 "a skeleton no shipped map fits" "$tmp/a.npz" -- "$tool" "$tmp/unknown.bvh" --robot "$robot" -o "$tmp/a.npz"
+grep -q "cmu_cgspeed_bvh (lacks LeftHip" "$tmp/stderr" || fail "the error does not say which joints each family lacks"
+
+# Quality gates: a wrong map moves the targets, so the keypoint error stays small; each gate
+# must fail (exit 4, named), and --accept_quality_warnings writes the motion marked.
+sed 's/  skeleton: cmu_cgspeed_bvh/  skeleton: cmu_cgspeed_bvh\n  up_axis: "+z"\n  forward_axis: "+x"/' "$map" > "$tmp/wrong_axis.yaml"
+run 4 "a map with the wrong up axis" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$tmp/wrong_axis.yaml" -o "$tmp/a.npz" --end 1.5
+grep -q "root_tilt" "$tmp/stderr" || fail "the wrong axis did not fail the root_tilt gate"
+grep -q "says up_axis +z but" "$tmp/stderr" || fail "no warning that the data stand along another axis"
+sed 's/  left: \[\[LeftHip, RightHip\]\]/  left: [[RightHip, LeftHip]]/' "$map" > "$tmp/swapped.yaml"
+run 4 "a map with left and right swapped" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$tmp/swapped.yaml" -o "$tmp/a.npz" --end 1.5
+grep -q "gate failed.*mirror" "$tmp/stderr" || fail "swapped sides did not fail the mirror gate"
+sed -e 's/  skeleton: cmu_cgspeed_bvh/  skeleton: cmu_cgspeed_bvh\n  units_m: 0.56444/' -e '/^scale:/,/^  robot:/c scale: 1.0' "$map" > "$tmp/wrong_units.yaml"
+run 4 "a fixed-scale map with units 10x off" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$tmp/wrong_units.yaml" -o "$tmp/a.npz" --end 1.5
+grep -q "gate failed.*height" "$tmp/stderr" || fail "wrong units did not fail the height gate"
+run 0 "a failed gate accepted" "$tmp/marked.npz" -- "$tool" "$walk" --robot "$robot" --map "$tmp/swapped.yaml" -o "$tmp/marked.npz" --end 1.5 --accept_quality_warnings
+python3 -c "import zipfile,json,sys; m=json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json')); assert 'mirror' in m['quality_warnings'], m['quality_warnings']" "$tmp/marked.npz" || fail "the accepted motion is not marked"
 
 echo "existing" > "$tmp/keep.npz"
 "$tool" "$tmp/truncated.bvh" --robot "$robot" --map "$map" -o "$tmp/keep.npz" 2>/dev/null

@@ -1,0 +1,54 @@
+#include "motion/retarget_clip.h"
+
+#include "core/log.h"
+#include "mocap/mocap_io.h"
+#include "motion/map_choice.h"
+#include "motion/quadruped_ik.h"
+#include "motion/spacetime_ik.h"
+
+namespace csi::motion {
+
+SourceClip LoadSourceClip(const std::string& path, const std::string& map_path, const std::string& robot_name,
+                          const std::string& asf, double amc_fps) {
+  SourceClip source;
+  mocap::ImportOptions read;
+  read.asf_path = asf;
+  const bool automatic = map_path.empty() || map_path == "auto";
+  if (!automatic) source.map = LoadSkeletonMap(map_path);
+  read.amc_fps = amc_fps > 0 ? amc_fps : automatic ? read.amc_fps : source.map.import.amc_fps;
+  source.clip = mocap::ReadMocapFile(path, read);
+  if (automatic) {
+    source.map = ChooseMap(source.clip.skeleton, robot_name, path);
+    core::LogInfo("'", path, "': skeleton family ", source.map.family, ", map ", source.map.path);
+    if (amc_fps <= 0 && source.map.import.amc_fps != read.amc_fps) {  // the map's rate for files that carry none
+      read.amc_fps = source.map.import.amc_fps;
+      source.clip = mocap::ReadMocapFile(path, read);
+    }
+  }
+  source.detected = DetectSourceFrame(source.clip, source.map);
+  source.import = ResolveImport(source.map, source.detected, path, &source.warnings);
+  source.import.asf_path = asf;
+  source.import.amc_fps = read.amc_fps;
+  core::LogInfo("units ", source.import.units_m, " m (the data: ", source.detected.units_name, ", a leg of ",
+                source.detected.leg_length, " units), up ",
+                source.import.up_axis, ", forward ", source.import.forward_axis);
+  mocap::ConvertToWorld(source.import.units_m, source.import.up_axis, source.import.forward_axis, &source.clip);
+  return source;
+}
+
+RetargetedClip RetargetClip(const robot::Robot& robot, const SkeletonMap& map, const mocap::Clip& clip, double fps,
+                            int iterations) {
+  RetargetedClip out;
+  out.targets = ComputeTargets(mocap::Resample(clip, fps), robot, map);
+  if (map.method == "humanoid") {
+    SpacetimeOptions ik;
+    ik.iterations = iterations;
+    out.motion = SolveSpacetimeIk(robot, map, out.targets, fps, ik, &out.quality);
+  } else {
+    out.motion = SolveQuadrupedIk(robot, map, out.targets, fps, QuadrupedOptions(), &out.quality);
+  }
+  out.gates = CheckQualityGates(robot, out.motion, out.targets);
+  return out;
+}
+
+}  // namespace csi::motion

@@ -1,0 +1,296 @@
+// --map auto, units and axes from the data, and the quality gates, on files the test writes:
+// the shipped demo walk (CMU cgspeed naming, CMU units, Y up, facing +Z) rewritten as each
+// supported skeleton family would spell it (names, prefixes, end sites), in other units and
+// with other axes, and a procedural dog in the Zhang et al. 2018 naming.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "mocap/joint_names.h"
+#include "mocap/mocap_io.h"
+#include "motion/map_choice.h"
+#include "motion/retarget_clip.h"
+#include "test_util.h"
+
+namespace csi::motion {
+namespace {
+
+using Rename = std::map<std::string, std::string>;
+
+// A signed axis permutation (a proper rotation) taking the demo's file axes to another file's.
+Eigen::Matrix3d Turn(const std::string& up, const std::string& forward) {
+  // The demo is Y up, facing +Z: FileToWorld gives world_from_demo; world_from_other likewise.
+  return mocap::FileToWorld(up, forward).transpose() * mocap::FileToWorld("+y", "+z");
+}
+
+// Writes `clip` (file coordinates, as ReadMocapFile gives it) as BVH: joint names through
+// `rename` (then `prefix`), lengths times `scale`, every coordinate turned by `turn`. A leaf
+// named EndSite_* by the reader goes back as an End Site unless it is renamed, then it becomes
+// a joint of its own (how FBX-born skeletons carry `LeftToe_End`).
+void WriteBvh(const std::string& path, const mocap::Clip& clip, const Rename& rename, const std::string& prefix,
+              double scale, const Eigen::Matrix3d& turn) {
+  const int n = clip.skeleton.size();
+  std::vector<std::vector<int>> children(n);
+  for (int j = 1; j < n; ++j) children[clip.skeleton.joints[j].parent].push_back(j);
+  auto name = [&](int j) {
+    const std::string& original = clip.skeleton.joints[j].name;
+    auto it = rename.find(original);
+    return prefix + (it == rename.end() ? original : it->second);
+  };
+  auto end_site = [&](int j) {
+    return clip.skeleton.joints[j].name.rfind("EndSite_", 0) == 0 && !rename.count(clip.skeleton.joints[j].name);
+  };
+  std::ostringstream out;
+  out.precision(9);
+  std::vector<int> channels;  // joints with rotation channels, in file order
+  std::function<void(int, int)> write = [&](int j, int depth) {
+    std::string pad(2 * depth, ' ');
+    Eigen::Vector3d offset = j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(scale * (turn * clip.translation(0, j)));
+    if (end_site(j)) {
+      out << pad << "End Site\n" << pad << "{\n" << pad << "  OFFSET " << offset.transpose() << "\n" << pad << "}\n";
+      return;
+    }
+    out << pad << (j == 0 ? "ROOT " : "JOINT ") << name(j) << "\n" << pad << "{\n";
+    out << pad << "  OFFSET " << offset.transpose() << "\n";
+    out << pad << "  CHANNELS " << (j == 0 ? "6 Xposition Yposition Zposition " : "3 ") << "Zrotation Yrotation Xrotation\n";
+    channels.push_back(j);
+    for (int c : children[j]) write(c, depth + 1);
+    if (children[j].empty()) out << pad << "  End Site\n" << pad << "  {\n" << pad << "    OFFSET 0 0 0\n" << pad << "  }\n";
+    out << pad << "}\n";
+  };
+  out << "HIERARCHY\n";
+  write(0, 0);
+  out << "MOTION\nFrames: " << clip.num_frames << "\nFrame Time: " << 1.0 / clip.fps << "\n";
+  const Eigen::Quaterniond turn_q(turn);
+  for (int f = 0; f < clip.num_frames; ++f) {
+    for (int j : channels) {
+      if (j == 0) out << (scale * (turn * clip.translation(f, 0))).transpose() << " ";
+      Eigen::Matrix3d r = (turn_q * clip.rotation(f, j) * turn_q.conjugate()).toRotationMatrix();
+      Eigen::Vector3d zyx = r.eulerAngles(2, 1, 0) * 180.0 / M_PI;
+      out << zyx.transpose() << " ";
+    }
+    out << "\n";
+  }
+  core::WriteFileAtomically(path, out.str());
+}
+
+mocap::Clip DemoWalk() {
+  return mocap::ReadMocapFile(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), mocap::ImportOptions());
+}
+
+Rename Sides(const Rename& left) {  // the Left* renames and their Right* twins
+  Rename both = left;
+  auto swap_side = [](std::string s) {
+    for (auto [l, r] : {std::pair<std::string, std::string>{"Left", "Right"}, {"_L_", "_R_"}, {"LHip", "RHip"}}) {
+      size_t at = s.find(l);
+      if (at != std::string::npos) s.replace(at, l.size(), r);
+    }
+    return s;
+  };
+  for (const auto& [from, to] : left) both[swap_side(from)] = swap_side(to);
+  return both;
+}
+
+const Rename kMotionBuilder = Sides({{"LeftHip", "LeftUpLeg"}, {"LeftKnee", "LeftLeg"}, {"LeftAnkle", "LeftFoot"},
+                                     {"LeftToe", "LeftToeBase"}, {"lowerback", "LowerBack"}, {"Chest", "Spine"},
+                                     {"Chest2", "Spine1"}, {"lowerneck", "Neck"}, {"Neck", "Neck1"},
+                                     {"LeftCollar", "LeftShoulder"}, {"LeftShoulder", "LeftArm"},
+                                     {"LeftElbow", "LeftForeArm"}, {"LeftWrist", "LeftHand"}});
+const Rename kLafan1 = Sides({{"LeftHip", "LeftUpLeg"}, {"LeftKnee", "LeftLeg"}, {"LeftAnkle", "LeftFoot"},
+                              {"lowerback", "Spine"}, {"Chest", "Spine1"}, {"Chest2", "Spine2"},
+                              {"lowerneck", "Neck"}, {"Neck", "Neck1"}, {"LeftCollar", "LeftShoulder"},
+                              {"LeftShoulder", "LeftArm"}, {"LeftElbow", "LeftForeArm"}, {"LeftWrist", "LeftHand"}});
+const Rename kMixamo = Sides({{"LeftHip", "LeftUpLeg"}, {"LeftKnee", "LeftLeg"}, {"LeftAnkle", "LeftFoot"},
+                              {"LeftToe", "LeftToeBase"}, {"EndSite_LeftToe", "LeftToe_End"},
+                              {"lowerback", "Spine"}, {"Chest", "Spine1"}, {"Chest2", "Spine2"},
+                              {"lowerneck", "Neck"}, {"Neck", "Neck1"}, {"LeftCollar", "LeftShoulder"},
+                              {"LeftShoulder", "LeftArm"}, {"LeftElbow", "LeftForeArm"}, {"LeftWrist", "LeftHand"}});
+const Rename kCharacterCreator =
+    Sides({{"Hips", "CC_Base_Hip"}, {"lowerback", "CC_Base_Pelvis"}, {"LeftHip", "CC_Base_L_Thigh"},
+           {"LeftKnee", "CC_Base_L_Calf"}, {"LeftAnkle", "CC_Base_L_Foot"}, {"LeftToe", "CC_Base_L_ToeBase"},
+           {"EndSite_LeftToe", "CC_Base_L_MidToe1"}, {"Chest", "CC_Base_Spine01"}, {"Chest2", "CC_Base_Spine02"},
+           {"Head", "CC_Base_Head"}, {"LeftCollar", "CC_Base_L_Clavicle"}, {"LeftShoulder", "CC_Base_L_Upperarm"},
+           {"LeftElbow", "CC_Base_L_Forearm"}, {"LeftWrist", "CC_Base_L_Hand"}});
+
+struct Family {
+  const char* name;          // the family --map auto must find
+  const Rename* rename;
+  const char* prefix;
+  double metres_per_unit;    // the file's units
+  const char* up;
+  const char* forward;
+};
+
+// Retargets the written file with --map auto onto `robot` and checks everything the data
+// decide: family, units, axes, gates, and that the walk still goes forward at ~1 m/s.
+void CheckFamily(const Family& family, const std::string& robot_name) {
+  SCOPED_TRACE(std::string(family.name) + " " + family.prefix + " " + family.up + family.forward + " on " + robot_name);
+  csi::testing::TempDir dir;
+  const std::string path = dir / "clip.bvh";
+  const Rename none;
+  WriteBvh(path, DemoWalk(), family.rename ? *family.rename : none, family.prefix, 0.056444 / family.metres_per_unit,
+           Turn(family.up, family.forward));
+  SourceClip source = LoadSourceClip(path, "auto", robot_name);
+  EXPECT_EQ(source.map.family, family.name);
+  EXPECT_NEAR(source.import.units_m / family.metres_per_unit, 1.0, 1e-9) << source.detected.units_name;
+  EXPECT_EQ(source.import.up_axis, family.up);
+  EXPECT_EQ(source.import.forward_axis, family.forward);
+  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+  RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, 6);
+  for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
+  EXPECT_TRUE(solved.gates[3].checked) << "every shipped humanoid map names its feet";
+  EXPECT_LT(solved.quality.keypoint_error_mean_m, robot_name == "h1" ? 0.04 : 0.03);
+  const auto& roots = solved.motion.world_from_root;
+  double forward = roots.back().translation().x() - roots.front().translation().x();
+  EXPECT_NEAR(forward / 4.0, robot_name == "h1" ? 1.0 : 0.5, robot_name == "h1" ? 0.15 : 0.1) << "walks along +X";
+}
+
+TEST(SkeletonFamilies, EachHumanFamilyIsFoundWithItsUnitsAndAxes) {
+  const Family families[] = {
+      {"cmu_cgspeed_bvh", nullptr, "", 0.056444, "+y", "+z"},
+      {"cmu_motionbuilder", &kMotionBuilder, "", 0.056444, "+y", "+z"},     // the cgspeed MotionBuilder BVH
+      {"cmu_motionbuilder", &kMotionBuilder, "Character1_", 0.01, "+z", "+x"},  // a HumanIK character, cm, Z up
+      {"lafan1", &kLafan1, "", 0.01, "+y", "+z"},
+      {"mixamo", &kMixamo, "mixamorig:", 0.01, "+y", "+z"},
+      {"mixamo", &kMixamo, "mixamorig:", 1.0, "+z", "-y"},
+      {"character_creator", &kCharacterCreator, "", 0.01, "+y", "+z"},
+      {"cmu_cgspeed_bvh", nullptr, "", 0.0254, "-x", "+y"},  // inches, an odd exporter
+  };
+  for (const auto& family : families) CheckFamily(family, "h1");
+  CheckFamily(families[1], "bruce");
+  CheckFamily(families[3], "bruce");
+}
+
+TEST(SkeletonFamilies, JointKeysIgnorePrefixesSeparatorsAndEndSiteStyles) {
+  EXPECT_EQ(mocap::JointKey("mixamorig:LeftUpLeg"), mocap::JointKey("LeftUpLeg"));
+  EXPECT_EQ(mocap::JointKey("Character1_LeftUpLeg"), mocap::JointKey("left_up_leg"));
+  EXPECT_EQ(mocap::JointKey("EndSite_LeftToeBase"), mocap::JointKey("LeftToeBase_end"));
+  EXPECT_EQ(mocap::JointKey("LeftToe_End"), mocap::JointKey("EndSite_LeftToe"));
+  EXPECT_NE(mocap::JointKey("LeftToe"), mocap::JointKey("LeftToe_End"));
+  EXPECT_EQ(mocap::JointKey("EndSite_mixamorig:Head"), mocap::JointKey("mixamorig:Head_End"));
+  EXPECT_NE(mocap::JointKey("EndSite_mixamorig:Head"), mocap::JointKey("mixamorig:Head"));
+  EXPECT_NE(mocap::JointKey("LeftUpLeg"), mocap::JointKey("RightUpLeg"));
+  mocap::Skeleton skeleton;
+  skeleton.joints = {{"Hips"}, {"left_leg"}, {"Left-Leg"}, {"Spine"}};
+  EXPECT_EQ(mocap::FindJoint(skeleton, "Hips"), 0);
+  EXPECT_EQ(mocap::FindJoint(skeleton, "mixamorig:Spine"), 3);
+  EXPECT_EQ(mocap::FindJoint(skeleton, "LeftLeg"), -1) << "two joints share the key: no guess";
+  EXPECT_EQ(mocap::FindJoint(skeleton, "Left-Leg"), 2) << "an exact spelling wins";
+}
+
+TEST(SkeletonFamilies, AnUnknownSkeletonNamesTheFamiliesAndTheJointsTheyLack) {
+  csi::testing::TempDir dir;
+  Rename strange = Sides({{"LeftHip", "LeftThighBone"}, {"LeftKnee", "LeftShinBone"}});
+  WriteBvh(dir / "odd.bvh", DemoWalk(), strange, "", 1.0, Eigen::Matrix3d::Identity());
+  try {
+    LoadSourceClip(dir / "odd.bvh", "auto", "h1");
+    ADD_FAILURE() << "no map should fit";
+  } catch (const core::FormatError& e) {
+    std::string message = e.what();
+    for (const char* family : {"cmu_cgspeed_bvh", "cmu_motionbuilder", "lafan1", "mixamo", "character_creator", "cmu_asf"}) {
+      EXPECT_NE(message.find(family), std::string::npos) << family << " missing from: " << message;
+    }
+    EXPECT_NE(message.find("lacks LeftHip"), std::string::npos) << message;
+  }
+  // A robot no shipped map is written for.
+  EXPECT_THROW(ChooseMap(DemoWalk().skeleton, "hexapod", "walk.bvh"), core::FormatError);
+}
+
+TEST(SkeletonFamilies, AMapsValuesWinButDisagreementsAreWarned) {
+  SkeletonMap map = LoadSkeletonMap(csi::testing::SourcePath("data/maps/cmu_cgspeed_bvh_h1.yaml"));
+  mocap::Clip clip = DemoWalk();
+  SourceFrame detected = DetectSourceFrame(clip, map);
+  EXPECT_EQ(detected.up_axis, "+y");
+  EXPECT_EQ(detected.forward_axis, "+z");
+  EXPECT_EQ(detected.forward_from, "the rest pose");
+  EXPECT_DOUBLE_EQ(detected.units_m, 0.056444);
+  std::vector<std::string> warnings;
+  ResolveImport(map, detected, "walk.bvh", &warnings);
+  EXPECT_TRUE(warnings.empty());
+  map.import.units_m = 0.01;
+  map.import.up_axis = "+z";
+  map.import.forward_axis = "+x";
+  mocap::ImportOptions import = ResolveImport(map, detected, "walk.bvh", &warnings);
+  EXPECT_EQ(import.units_m, 0.01);
+  EXPECT_EQ(import.up_axis, "+z");
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_NE(warnings[0].find("units_m"), std::string::npos);
+  EXPECT_NE(warnings[1].find("up_axis +z"), std::string::npos);
+}
+
+// A dog in the Zhang et al. 2018 naming (centimetres, Y up, facing +X at rest, legs down),
+// trotting forward: diagonal legs swing together.
+mocap::Clip ProceduralDog(double units_per_m) {
+  mocap::Clip clip;
+  clip.source = "dog.bvh";
+  clip.fps = 60;
+  clip.num_frames = 240;
+  auto add = [&](const std::string& name, const std::string& parent, Eigen::Vector3d offset_m) {
+    clip.skeleton.joints.push_back({name, clip.skeleton.Find(parent), offset_m * units_per_m, Eigen::Quaterniond::Identity()});
+  };
+  add("Hips", "", {0, 0, 0});
+  add("Spine", "Hips", {0.0, 0, 0});
+  add("Spine1", "Spine", {0.19, 0, 0});
+  add("Neck", "Spine1", {0.22, 0.01, 0});
+  add("Head", "Neck", {0.14, 0.0, 0});
+  add("EndSite_Head", "Head", {0.17, 0, 0});
+  for (const char* side : {"Left", "Right"}) {
+    const double z = std::string(side) == "Left" ? -1 : 1;  // Y up facing +X: left is -Z
+    add(std::string(side) + "Shoulder", "Spine1", {0.198, 0.037, 0.043 * z});
+    add(std::string(side) + "Arm", std::string(side) + "Shoulder", {0.08, 0, 0});
+    add(std::string(side) + "ForeArm", std::string(side) + "Arm", {0, -0.2, 0});
+    add(std::string(side) + "Hand", std::string(side) + "ForeArm", {0, -0.25, 0});
+    add("EndSite_" + std::string(side) + "Hand", std::string(side) + "Hand", {0.0, -0.117, 0});
+    add(std::string(side) + "UpLeg", "Hips", {0.06, -0.077, 0.048 * z});
+    add(std::string(side) + "Leg", std::string(side) + "UpLeg", {0, -0.16, 0});
+    add(std::string(side) + "Foot", std::string(side) + "Leg", {0, -0.18, 0});
+    add("EndSite_" + std::string(side) + "Foot", std::string(side) + "Foot", {0, -0.108, 0});
+  }
+  add("Tail", "Hips", {-0.03, 0.07, 0});
+  const int n = clip.skeleton.size();
+  for (int f = 0; f < clip.num_frames; ++f) {
+    const double t = f / clip.fps, phase = 2 * M_PI * 2.0 * t;
+    for (int j = 0; j < n; ++j) {
+      const auto& joint = clip.skeleton.joints[j];
+      Eigen::Vector3d translation = joint.rest_translation;
+      if (j == 0) translation = Eigen::Vector3d(1.0 * t, 0.53, 0) * units_per_m;  // 1 m/s forward, hips 0.53 m up
+      double swing = 0;
+      const std::string& name = joint.name;
+      if (name == "LeftArm" || name == "RightUpLeg") swing = 0.3 * std::sin(phase);
+      if (name == "RightArm" || name == "LeftUpLeg") swing = -0.3 * std::sin(phase);
+      clip.translations.push_back(translation);
+      clip.rotations.emplace_back(Eigen::AngleAxisd(swing, Eigen::Vector3d::UnitZ()));
+    }
+  }
+  return clip;
+}
+
+TEST(SkeletonFamilies, ADogIsFoundAndRetargetedOntoAlienGo) {
+  for (auto [units, up, forward] : std::vector<std::tuple<double, const char*, const char*>>{
+           {0.01, "+y", "+x"}, {1.0, "+z", "+x"}}) {
+    SCOPED_TRACE(std::string(up) + forward);
+    csi::testing::TempDir dir;
+    mocap::Clip dog = ProceduralDog(1.0 / units);
+    // The procedural dog is built Y up, facing +X; turn it as the file's axes say.
+    Eigen::Matrix3d turn = mocap::FileToWorld(up, forward).transpose() * mocap::FileToWorld("+y", "+x");
+    WriteBvh(dir / "dog.bvh", dog, {}, "", 1.0, turn);
+    SourceClip source = LoadSourceClip(dir / "dog.bvh", "auto", "aliengo");
+    EXPECT_EQ(source.map.family, "zhang2018_dog");
+    EXPECT_NEAR(source.detected.units_m, units, 1e-12) << source.detected.units_name;
+    EXPECT_EQ(source.detected.up_axis, up);
+    robot::Robot aliengo = robot::LoadRobot(csi::testing::SourcePath("data/robots/aliengo/aliengo.yaml"), {}, false);
+    RetargetedClip solved = RetargetClip(aliengo, source.map, source.clip, 50, 1);
+    for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
+    const auto& roots = solved.motion.world_from_root;
+    EXPECT_NEAR((roots.back().translation().x() - roots.front().translation().x()) / 4.0, 0.825, 0.1)
+        << "the dog's 1 m/s at AlienGo's scale";
+  }
+}
+
+}  // namespace
+}  // namespace csi::motion
