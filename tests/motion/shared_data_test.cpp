@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
@@ -219,6 +221,43 @@ TEST(RetargetSharedData, DogTrotMatchesAmpForHardware) {
 TEST(RetargetSharedData, DogPaceMatchesAmpForHardware) {
   CSI_SKIP_WITHOUT_SHARED_DATA();
   CompareWithAmpForHardware("pace");
+}
+
+
+// Every real file in ../shared/data/mocap with --map auto: a shipped map fits it for every
+// robot of its kind, and every quality gate passes except where the clip itself is what a gate
+// flags (listed with the reason). The README's table is `build/bench/retarget_table`.
+TEST(RetargetSharedData, EveryRealFileWithMapAuto) {
+  CSI_SKIP_WITHOUT_SHARED_DATA();
+  const std::map<std::string, std::string> expected_failures = {
+      {"49_08_cmu.fbx", "root_tilt"},         // a cartwheel: upside down for half of it
+      {"D1_008_KAN01_001.bvh", "joint_limits"},  // the dog lies down: AlienGo's calf stays folded at its limit
+  };
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(csi::testing::SharedData("mocap"))) {
+    const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
+    if (ext == ".bvh" || ext == ".fbx" || ext == ".amc" || name.find("_joint_pos.txt") != std::string::npos) {
+      files.push_back(entry.path().string());
+    }
+  }
+  ASSERT_GE(files.size(), 30u);
+  std::map<std::string, robot::Robot> robots;
+  for (const char* name : {"h1", "bruce", "aliengo"}) {
+    robots.emplace(name, robot::LoadRobot(csi::testing::SourcePath(std::string("data/robots/") + name + "/" + name + ".yaml"), {}, false));
+  }
+  for (const auto& path : files) {
+    const std::string file = std::filesystem::path(path).filename().string();
+    const bool dog = path.find("/dog/") != std::string::npos;
+    for (const char* robot_name : dog ? std::vector<const char*>{"aliengo"} : std::vector<const char*>{"h1", "bruce"}) {
+      SCOPED_TRACE(file + " -> " + robot_name);
+      SourceClip source = LoadSourceClip(path, "auto", robot_name);
+      RetargetedClip solved = RetargetClip(robots.at(robot_name), source.map, source.clip, 50, 6);
+      auto expected = expected_failures.find(file);
+      EXPECT_EQ(FailedGates(solved.gates), expected == expected_failures.end() ? "" : expected->second);
+      EXPECT_LT(solved.quality.keypoint_error_mean_m, dog ? 0.02 : std::string(robot_name) == "h1" ? 0.05 : 0.03);
+      EXPECT_EQ(solved.quality.joint_limit_violations, 0);
+    }
+  }
 }
 
 }  // namespace
