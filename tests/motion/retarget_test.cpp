@@ -142,6 +142,11 @@ TEST(Interop, AmpForHardwareLayoutRoundTrips) {
     for (size_t i = 0; i < kp.size(); ++i) txt << kp[i] << (i + 1 < kp.size() ? ", " : "\n");
   }
   txt.close();
+  // --map auto finds the keypoint family, and its units (metres) and up axis (Y) from the data.
+  SourceClip automatic = LoadSourceClip(dir / "dog.txt", "auto", "aliengo");
+  EXPECT_EQ(automatic.map.family, "motion_imitation_dog");
+  EXPECT_EQ(automatic.detected.units_m, 1.0);
+  EXPECT_EQ(automatic.detected.up_axis, "+y");
   mocap::Clip clip = LoadSourceClip(dir / "dog.txt", map.path, "aliengo").clip;
   Quality quality;
   RobotMotion motion = SolveQuadrupedIk(aliengo, map, ComputeTargets(clip, aliengo, map), 60, QuadrupedOptions(), &quality);
