@@ -15,7 +15,11 @@
 #     are still unmatched at 11.5M steps (seed 5, accuracy 0.53; docs/learning.md);
 #   - an entropy bonus 0.01 (rsl_rl's entropy_coef): without it the action noise fell from 0.3 to
 #     0.02-0.04 by 10M steps on seeds 4 and 6, and with it Walk Forward was recognised for the
-#     first time on seed 6 (0.67 at iteration 800, action std 0.11 against 0.05).
+#     first time on seed 6 (0.67 at iteration 800, action std 0.11 against 0.05);
+#   - a discriminator over windows of 10 states (0.18 s) instead of one transition, with ASE's
+#     replay of 200000 windows: on a fresh seed (8) Walk Forward's swing reached 0.86-0.90 of the
+#     clips' at 1.2-1.3 cycles/s (ref 0.9) by 22-25M steps, falls 0-5 %, where seed 7 with
+#     K = 2 shuffled (swing 0.31-0.34 of the clips' at 2.8-3.4 cycles/s; docs/learning.md).
 num_envs: 256
 horizon: 32
 iterations: 3000
@@ -26,6 +30,8 @@ desired_kl_start: 1200
 entropy_coefficient: 0.01
 gamma: 0.99
 discriminator_updates: 1
+discriminator_states: 10
+replay_size: 200000
 w_style: 1.0
 w_joint_velocity: -1.0e-4
 w_energy: -2.0e-5
