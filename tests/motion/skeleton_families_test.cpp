@@ -117,6 +117,94 @@ const Rename kCharacterCreator =
            {"Head", "CC_Base_Head"}, {"LeftCollar", "CC_Base_L_Clavicle"}, {"LeftShoulder", "CC_Base_L_Upperarm"},
            {"LeftElbow", "CC_Base_L_Forearm"}, {"LeftWrist", "CC_Base_L_Hand"}});
 
+// The same clip as CMU ASF/AMC (`NN.asf` + `NN_01.amc`, `length 0.45`: a unit is 0.0254 / 0.45 m,
+// the CMU unit, so the clip's values go in as they are; degrees). An ASF joint sits at its parent bone's tip, so each BVH joint becomes one
+// bone per distinct child offset (the first keeps the joint's name, the others `NAME_2`, ...,
+// all rotating alike); rotations use axis 0 0 0 XYZ (the bone frame is the world's at rest).
+// `rename` gives the ASF bone names; the BVH root becomes the ASF root.
+void WriteAsfAmc(const std::string& asf_path, const std::string& amc_path, const mocap::Clip& clip, const Rename& rename,
+                 const Eigen::Matrix3d& turn) {
+  const int n = clip.skeleton.size();
+  std::vector<std::vector<int>> children(n);
+  for (int j = 1; j < n; ++j) children[clip.skeleton.joints[j].parent].push_back(j);
+  auto offset = [&](int j) { return Eigen::Vector3d(turn * clip.translation(0, j)); };
+  struct AsfBone {
+    std::string name, parent;
+    Eigen::Vector3d tip;
+    int joint;
+  };
+  std::vector<AsfBone> bones;
+  std::map<int, std::string> attach;  // BVH joint -> the ASF bone (or root) whose tip it sits at
+  // The root's children sit at the root in ASF; one away from it hangs off a still connector bone.
+  for (int c : children[0]) {
+    attach[c] = "root";
+    if (offset(c).norm() < 1e-9) continue;
+    const std::string connector = "root_to_" + rename.at(clip.skeleton.joints[c].name);
+    bones.push_back({connector, "root", offset(c), -1});
+    attach[c] = connector;
+  }
+  for (int j = 1; j < n; ++j) {
+    if (clip.skeleton.joints[j].name.rfind("EndSite_", 0) == 0) continue;
+    std::vector<Eigen::Vector3d> tips;
+    for (int c : children[j]) {
+      size_t g = 0;
+      while (g < tips.size() && (tips[g] - offset(c)).norm() > 1e-9) ++g;
+      if (g == tips.size()) tips.push_back(offset(c));
+      attach[c] = rename.at(clip.skeleton.joints[j].name) + (g ? "_" + std::to_string(g + 1) : "");
+    }
+    if (tips.empty()) tips.push_back(Eigen::Vector3d::Zero());
+    for (size_t g = 0; g < tips.size(); ++g) {
+      bones.push_back({rename.at(clip.skeleton.joints[j].name) + (g ? "_" + std::to_string(g + 1) : ""), attach.at(j),
+                       tips[g], j});
+    }
+  }
+  std::ostringstream asf;
+  asf.precision(9);
+  asf << ":version 1.10\n:name csi_test\n:units\n  mass 1.0\n  length 0.45\n  angle deg\n:documentation\n"
+      << "  written by the csi tests\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n"
+      << "  orientation 0 0 0\n:bonedata\n";
+  for (size_t b = 0; b < bones.size(); ++b) {
+    double length = bones[b].tip.norm();
+    Eigen::Vector3d direction = length > 0 ? Eigen::Vector3d(bones[b].tip / length) : Eigen::Vector3d::UnitZ();
+    asf << "  begin\n    id " << b + 1 << "\n    name " << bones[b].name << "\n    direction " << direction.transpose()
+        << "\n    length " << length << "\n    axis 0 0 0 XYZ\n    dof rx ry rz\n  end\n";
+  }
+  asf << ":hierarchy\n  begin\n";
+  std::vector<std::string> parents = {"root"};
+  for (const auto& b : bones) parents.push_back(b.name);
+  for (const auto& parent : parents) {
+    std::string line;
+    for (const auto& b : bones)
+      if (b.parent == parent) line += " " + b.name;
+    if (!line.empty()) asf << "    " << parent << line << "\n";
+  }
+  asf << "  end\n";
+  core::WriteFileAtomically(asf_path, asf.str());
+  std::ostringstream amc;
+  amc.precision(9);
+  amc << ":FULLY-SPECIFIED\n:DEGREES\n";
+  const Eigen::Quaterniond turn_q(turn);
+  auto euler_xyz = [&](int f, int j) {  // Rz * Ry * Rx, written rx ry rz
+    Eigen::Vector3d zyx = (turn_q * clip.rotation(f, j) * turn_q.conjugate()).toRotationMatrix().eulerAngles(2, 1, 0);
+    return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]) * 180.0 / M_PI;
+  };
+  for (int f = 0; f < clip.num_frames; ++f) {
+    amc << f + 1 << "\nroot " << (turn * clip.translation(f, 0)).transpose() << " " << euler_xyz(f, 0).transpose() << "\n";
+    for (const auto& b : bones) {
+      amc << b.name << " " << (b.joint < 0 ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(euler_xyz(f, b.joint))).transpose() << "\n";
+    }
+  }
+  core::WriteFileAtomically(amc_path, amc.str());
+}
+
+const Rename kAsf = {{"LHipJoint", "lhipjoint"}, {"LeftHip", "lfemur"}, {"LeftKnee", "ltibia"}, {"LeftAnkle", "lfoot"},
+                     {"LeftToe", "ltoes"}, {"RHipJoint", "rhipjoint"}, {"RightHip", "rfemur"}, {"RightKnee", "rtibia"},
+                     {"RightAnkle", "rfoot"}, {"RightToe", "rtoes"}, {"lowerback", "lowerback"}, {"Chest", "upperback"},
+                     {"Chest2", "thorax"}, {"lowerneck", "lowerneck"}, {"Neck", "upperneck"}, {"Head", "head"},
+                     {"LeftCollar", "lclavicle"}, {"LeftShoulder", "lhumerus"}, {"LeftElbow", "lradius"},
+                     {"LeftWrist", "lwrist"}, {"RightCollar", "rclavicle"}, {"RightShoulder", "rhumerus"},
+                     {"RightElbow", "rradius"}, {"RightWrist", "rwrist"}};
+
 struct Family {
   const char* name;          // the family --map auto must find
   const Rename* rename;
@@ -164,6 +252,28 @@ TEST(SkeletonFamilies, EachHumanFamilyIsFoundWithItsUnitsAndAxes) {
   for (const auto& family : families) CheckFamily(family, "h1");
   CheckFamily(families[1], "bruce");
   CheckFamily(families[3], "bruce");
+}
+
+TEST(SkeletonFamilies, CmuAsfAmcIsFoundAndWalks) {
+  for (const char* up : {"+y", "+z"}) {
+    SCOPED_TRACE(up);
+    csi::testing::TempDir dir;
+    const std::string forward = std::string(up) == "+y" ? "+z" : "+x";
+    const mocap::Clip walk = DemoWalk();
+    WriteAsfAmc(dir / "01.asf", dir / "01_01.amc", walk, kAsf, Turn(up, forward));
+    // An AMC carries no rate (the map's 120 fps is CMU's): the demo's 60 is given, as --amc_fps would.
+    SourceClip source = LoadSourceClip(dir / "01_01.amc", "auto", "h1", "", walk.fps);
+    EXPECT_EQ(source.map.family, "cmu_asf");
+    EXPECT_EQ(source.import.units_m, 1.0) << "the ASF reader converts Acclaim lengths to metres";
+    EXPECT_EQ(source.import.up_axis, up);
+    EXPECT_EQ(source.import.forward_axis, forward);
+    robot::Robot h1 = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1.yaml"), {}, false);
+    RetargetedClip solved = RetargetClip(h1, source.map, source.clip, 50, 6);
+    for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
+    EXPECT_LT(solved.quality.keypoint_error_mean_m, 0.04);
+    const auto& roots = solved.motion.world_from_root;
+    EXPECT_NEAR((roots.back().translation().x() - roots.front().translation().x()) / 4.0, 1.0, 0.15);
+  }
 }
 
 TEST(SkeletonFamilies, JointKeysIgnorePrefixesSeparatorsAndEndSiteStyles) {
