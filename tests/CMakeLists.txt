@@ -70,6 +70,9 @@ csi_test(language language SOURCES language/language_test.cpp LIBS csi_language_
 add_test(NAME tools/csi-command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_command_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 add_test(NAME tools/pipelines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# Every method on every task at smoke scale, on stand-in mocap made from the shared data.
+add_test(NAME tools/experiments-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/experiments_smoke_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(tools/experiments-smoke PROPERTIES LABELS "slow;shared-data" SKIP_RETURN_CODE 77 TIMEOUT 3600)
 # MPI data parallelism: the equivalence program and the csi-train runs under mpirun.
 add_executable(mpi_equivalence rl/mpi_equivalence.cpp)
 target_link_libraries(mpi_equivalence PRIVATE csi_rl)

@@ -64,9 +64,9 @@ GateResult Height(const robot::Robot& robot, const RobotMotion& motion, const Ta
   for (int t = 0; t < motion.num_frames(); ++t) {
     robot::ForwardKinematics(robot.model, data, motion.world_from_root[t], motion.q[t]);
     double lowest = INFINITY, highest = -INFINITY;
-    for (const auto& link : data.world_from_link) {
-      lowest = std::min(lowest, link.translation().z());
-      highest = std::max(highest, link.translation().z());
+    for (int l : targets.mapped_links) {
+      lowest = std::min(lowest, data.world_from_link[l].translation().z());
+      highest = std::max(highest, data.world_from_link[l].translation().z());
     }
     extents.push_back(highest - lowest);
   }

@@ -20,9 +20,9 @@ constexpr double kTiltedFractionMax = 0.5;
 // floor) and no robot sole is within kGroundM of the ground, as a share of all frames.
 constexpr double kGroundM = 0.05;
 constexpr double kFeetInAirFractionMax = 0.5;
-// height: the robot's height extent (highest minus lowest link origin) over the source's scaled
-// extent, medians over the clip; a robot's proportions differ from a person's or a dog's, so
-// the band is wide: it catches units or scale that are off by a factor, not a short torso.
+// height: the height extent (highest minus lowest) of the robot links the map drives over that of
+// the source joints it names (scaled), medians over the clip; a robot's proportions differ from
+// a person's or a dog's, so the band is wide: it catches units or scale off by a factor.
 constexpr double kHeightRatioMin = 0.5, kHeightRatioMax = 2.0;
 // mirror: frames whose source faces against the root target (Targets::facing_agreement < 0),
 // as a share of the frames where it is measured: left and right swapped.

@@ -116,10 +116,21 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
     RobotLink(robot, leg.hip_link, map);
   }
 
+  std::vector<int> targets_links;
+  std::vector<int> mapped_joints;
+  for (const auto& name : SourceJoints(map)) mapped_joints.push_back(SourceJoint(clip, name, map));
+  auto add_link = [&](const std::string& link) {
+    int l = RobotLink(robot, link, map);
+    if (std::find(targets_links.begin(), targets_links.end(), l) == targets_links.end()) targets_links.push_back(l);
+  };
+  for (const auto& k : map.keypoints) add_link(k.link);
+  for (const auto& leg : map.legs) add_link(leg.toe_link), add_link(leg.hip_link);
+
   std::vector<std::vector<Eigen::Isometry3d>> poses(clip.num_frames);
   for (int f = 0; f < clip.num_frames; ++f) mocap::GlobalPose(clip, f, &poses[f]);
 
   Targets targets;
+  targets.mapped_links = targets_links;
   // Floor: the 2nd percentile of the per-frame lowest floor joint (robust to a glitch frame).
   std::vector<double> lowest;
   for (const auto& pose : poses) {
@@ -193,7 +204,10 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
 
     double lowest_floor = INFINITY, lowest = INFINITY, highest = -INFINITY;
     for (int j : floor) lowest_floor = std::min(lowest_floor, pose[j].translation().z());
-    for (const auto& p : pose) lowest = std::min(lowest, p.translation().z()), highest = std::max(highest, p.translation().z());
+    for (int j : mapped_joints) {
+      lowest = std::min(lowest, pose[j].translation().z());
+      highest = std::max(highest, pose[j].translation().z());
+    }
     targets.source_foot_height_m.push_back(s * (lowest_floor - targets.source_floor_m));
     targets.source_extent_m.push_back(s * (highest - lowest));
     targets.facing_agreement.push_back(FacingAgreement(pose, root, feet, left, up.first < 0));

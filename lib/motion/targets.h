@@ -20,8 +20,13 @@ struct Targets {
   // What the quality gates compare the robot with, per frame, scaled (m): the source's lowest
   // floor joint above the floor, its height extent (highest minus lowest joint), and how well
   // its facing agrees with the root target's (cosine: humanoids' toes against the root's
-  // forward, quadrupeds' left-right pairs against up x forward; NaN where not measured).
+  // forward, quadrupeds' left-right pairs against up x forward; NaN where not measured). The
+  // extent spans the source joints the map names.
   std::vector<double> source_foot_height_m, source_extent_m, facing_agreement;
+  // The robot links the map drives (keypoint links, legs' hip and toe links): the height gate
+  // compares their extent with the extent of the source joints the map names, so a raised
+  // hand the map leaves out does not count on one side only.
+  std::vector<int> mapped_links;
   int num_frames() const { return static_cast<int>(root.size()); }
 };
 
