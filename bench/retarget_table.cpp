@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         robot::Robot robot = robot::LoadRobot(std::string(CSI_SOURCE_DIR) + "/data/robots/" + robot_name + "/" +
                                                   robot_name + ".yaml", {}, false);
         motion::SourceClip source = motion::LoadSourceClip(path, "auto", robot_name);
-        motion::RetargetedClip solved = motion::RetargetClip(robot, source.map, source.clip, 50, 12);
+        motion::RetargetedClip solved = motion::RetargetClip(robot, source.map, source.clip, 50, motion::SpacetimeOptions::WithIterations(12));
         std::string failed = motion::FailedGates(solved.gates);
         const motion::Quality& q = solved.quality;
         std::printf("| %s | %s | %s | %g | %d | %.2f / %.2f | %.0f %% | %.3f | %s |\n", relative.c_str(), robot_name,

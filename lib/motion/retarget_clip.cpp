@@ -37,13 +37,11 @@ SourceClip LoadSourceClip(const std::string& path, const std::string& map_path, 
 }
 
 RetargetedClip RetargetClip(const robot::Robot& robot, const SkeletonMap& map, const mocap::Clip& clip, double fps,
-                            int iterations) {
+                            const SpacetimeOptions& spacetime) {
   RetargetedClip out;
   out.targets = ComputeTargets(mocap::Resample(clip, fps), robot, map);
   if (map.method == "humanoid") {
-    SpacetimeOptions ik;
-    ik.iterations = iterations;
-    out.motion = SolveSpacetimeIk(robot, map, out.targets, fps, ik, &out.quality);
+    out.motion = SolveSpacetimeIk(robot, map, out.targets, fps, spacetime, &out.quality);
   } else {
     out.motion = SolveQuadrupedIk(robot, map, out.targets, fps, QuadrupedOptions(), &out.quality);
   }

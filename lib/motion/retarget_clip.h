@@ -11,6 +11,7 @@
 #include "motion/robot_motion.h"
 #include "motion/skeleton_map.h"
 #include "motion/source_frame.h"
+#include "motion/spacetime_ik.h"
 #include "motion/targets.h"
 
 namespace csi::motion {
@@ -38,6 +39,6 @@ struct RetargetedClip {
 // The map's method (humanoid spacetime IK or quadruped IK) at `fps` (the clip is resampled to
 // it first), then the quality gates.
 RetargetedClip RetargetClip(const robot::Robot& robot, const SkeletonMap& map, const mocap::Clip& clip, double fps,
-                            int iterations);
+                            const SpacetimeOptions& spacetime);
 
 }  // namespace csi::motion

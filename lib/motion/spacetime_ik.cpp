@@ -340,7 +340,7 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
       for (auto& k : targets.keypoints[t]) k.z() -= shift;
     }
   }
-  auto contacts = FootContacts(robot, motion, soles, 0.03, 0.5);
+  auto contacts = FootContacts(robot, motion, soles, options.contact_height, options.contact_speed);
   SpacetimeIk refine(robot, keypoints, targets, soles, fps, options);
   refine.set_contacts(&contacts);
   refine.Solve(motion, options.iterations);

@@ -19,6 +19,17 @@ struct SpacetimeOptions {
   double acceleration = 2.0;    // per unit of second difference, referenced to 30 fps
   double ground = 20.0;         // per metre of sole penetration
   double contact = 3.0;         // per metre of contact-foot height and per-frame slide
+  // Which feet are held in contact (their sole within `contact_height` of the ground and
+  // slower than `contact_speed`, after the per-frame pass). The defaults suit a human-sized
+  // step; a small robot turning on the spot lifts its feet less (a clip's `contact_height`).
+  double contact_height = 0.03;  // m
+  double contact_speed = 0.5;    // m/s
+
+  static SpacetimeOptions WithIterations(int n) {
+    SpacetimeOptions options;
+    options.iterations = n;
+    return options;
+  }
 };
 
 // Solves the problem and returns the motion; `quality` gets the keypoint errors and the rest.

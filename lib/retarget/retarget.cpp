@@ -30,7 +30,11 @@ void Options::Register(CLI::App& app) {
   app.add_option("--fps", fps, "output frame rate");
   app.add_option("--start", start_s, "crop start, seconds");
   app.add_option("--end", end_s, "crop end, seconds (negative: the clip's end)");
-  app.add_option("--iterations", iterations, "spacetime Levenberg-Marquardt iterations per pass");
+  app.add_option("--iterations", spacetime.iterations, "spacetime Levenberg-Marquardt iterations per pass");
+  app.add_option("--contact_height", spacetime.contact_height,
+                 "humanoid feet lower than this (m, and slower than --contact_speed) are held in contact; "
+                 "lower it for small steps on a small robot");
+  app.add_option("--contact_speed", spacetime.contact_speed, "m/s: the contact speed threshold");
   app.add_option("--amp_json", amp_json, "also write the motion as AMP_for_hardware JSON");
   app.add_option("--motion_imitation_json", motion_imitation_json, "also write the motion as motion_imitation JSON");
 }
@@ -41,7 +45,17 @@ void Options::Check() const {
   if (end_s >= 0 && end_s <= start_s) {
     throw core::UsageError("--end " + std::to_string(end_s) + " is not after --start " + std::to_string(start_s));
   }
-  if (iterations < 1) throw core::UsageError("--iterations must be at least 1, got " + std::to_string(iterations));
+  if (spacetime.iterations < 1) {
+    throw core::UsageError("--iterations must be at least 1, got " + std::to_string(spacetime.iterations));
+  }
+  if (!(spacetime.contact_height > 0 && spacetime.contact_height < 1)) {
+    throw core::UsageError("--contact_height " + std::to_string(spacetime.contact_height) + " m is out of range",
+                           "use a height in (0, 1) m; the default is 0.03");
+  }
+  if (!(spacetime.contact_speed > 0 && spacetime.contact_speed < 10)) {
+    throw core::UsageError("--contact_speed " + std::to_string(spacetime.contact_speed) + " m/s is out of range",
+                           "use a speed in (0, 10) m/s; the default is 0.5");
+  }
   if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") {
     throw core::UsageError("output '" + output + "' must end in .npz");
   }
@@ -102,7 +116,7 @@ void Run(const Options& options) {
 
   core::LogHeading(map.method == "humanoid" ? "spacetime inverse kinematics" : "quadruped inverse kinematics");
   auto start = std::chrono::steady_clock::now();
-  RetargetedClip solved = RetargetClip(robot, map, clip, options.fps, options.iterations);
+  RetargetedClip solved = RetargetClip(robot, map, clip, options.fps, options.spacetime);
   const Quality& quality = solved.quality;
   const RobotMotion& motion = solved.motion;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "motion/spacetime_ik.h"
 
 namespace csi::retarget {
 
@@ -19,7 +20,7 @@ struct Options {
   double fps = 50.0;                       // output rate; 50 Hz is the policy rate
   double start_s = 0.0;                    // crop start, s
   double end_s = -1.0;                     // crop end, s (negative: to the end)
-  int iterations = 12;                     // spacetime LM iterations per pass
+  motion::SpacetimeOptions spacetime;      // iterations and contact thresholds of the humanoid solve
   bool accept_quality_warnings = false;    // write despite failed quality gates (marked in meta.json)
   std::string amp_json;                    // also write AMP_for_hardware's JSON (61 values a frame)
   std::string motion_imitation_json;       // also write motion_imitation's JSON (19 values a frame)

@@ -57,7 +57,8 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     Bad(path, 0, "the manifest lists no clips");
   }
   const std::set<std::string> keys = {"name", "source", "map", "asf", "start", "end", "start_frame", "end_frame", "reverse", "amc_fps",
-                                      "label", "captions", "loop", "mirror", "accept_quality_warnings"};
+                                      "label", "captions", "loop", "mirror", "accept_quality_warnings",
+                                      "contact_height", "contact_speed"};
   for (const auto& node : root["clips"]) {
     ManifestEntry e;
     e.line = node.Mark().line + 1;
@@ -76,6 +77,14 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     if (!asf.empty()) e.asf = resolve(asf);
     e.amc_fps = Get<double>(node, "amc_fps", 0.0, path);
     if (e.amc_fps < 0) Bad(path, e.line, "amc_fps must be positive");
+    e.contact_height = Get<double>(node, "contact_height", 0.0, path);
+    if (node["contact_height"] && !(e.contact_height > 0 && e.contact_height < 1)) {
+      Bad(path, e.line, "contact_height " + std::to_string(e.contact_height) + " m must be in (0, 1)");
+    }
+    e.contact_speed = Get<double>(node, "contact_speed", 0.0, path);
+    if (node["contact_speed"] && !(e.contact_speed > 0 && e.contact_speed < 10)) {
+      Bad(path, e.line, "contact_speed " + std::to_string(e.contact_speed) + " m/s must be in (0, 10)");
+    }
     e.start_s = Get<double>(node, "start", 0.0, path);
     e.end_s = Get<double>(node, "end", -1.0, path);
     e.start_frame = Get<int>(node, "start_frame", -1, path);

@@ -13,6 +13,8 @@ struct ManifestEntry {
   bool accept_quality_warnings = false;  // keep the clip although a quality gate fails
   std::string asf;                    // ASF skeleton of an AMC source (optional)
   double amc_fps = 0.0;               // rate of an AMC source; 0 takes the map's (CMU: 120, some 60)
+  // Humanoid contact thresholds of the retargeting (m, m/s); 0 takes the solver's defaults.
+  double contact_height = 0.0, contact_speed = 0.0;
   // Crop, inclusive; seconds or frames (of the source). Negative end: to the clip's end.
   double start_s = 0.0, end_s = -1.0;
   int start_frame = -1, end_frame = -1;

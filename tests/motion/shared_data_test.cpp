@@ -227,6 +227,28 @@ TEST(RetargetSharedData, DogPaceMatchesAmpForHardware) {
 // Every real file in ../shared/data/mocap with --map auto: a shipped map fits it for every
 // robot of its kind, and every quality gate passes except where the clip itself is what a gate
 // flags (listed with the reason). The README's table is `build/bench/retarget_table`.
+// CMU 06_10's turn on the spot steps with 3-4 cm lifts; at BRUCE's scale (0.42) they are
+// 1.5-2.5 cm, under the default contact height (3 cm), so the feet are held on the floor and
+// slide round with the body (docs/learning.md). A lower contact height keeps the steps.
+TEST(RetargetSharedData, ContactHeightKeepsSmallStepsOfATurnOnBruce) {
+  CSI_SKIP_WITHOUT_SHARED_DATA();
+  robot::Robot bruce = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
+  SourceClip source = LoadSourceClip(csi::testing::SharedData("mocap/cmu/bvh_iclone_rig/006_10.bvh"), "auto", "bruce");
+  mocap::Clip turn = mocap::Crop(source.clip, static_cast<int>(2.0 * source.clip.fps), static_cast<int>(7.5 * source.clip.fps));
+  auto highest_lift = [&](double contact_height) {
+    SpacetimeOptions options;
+    options.contact_height = contact_height;
+    RobotMotion motion = RetargetClip(bruce, source.map, turn, 50, options).motion;
+    auto heights = SoleHeights(bruce, motion, FootSolePoints(bruce));
+    double lift = 0.0;
+    for (const auto& frame : heights)
+      for (double h : frame) lift = std::max(lift, h);
+    return lift;
+  };
+  EXPECT_LT(highest_lift(SpacetimeOptions().contact_height), 0.006) << "the default pins the small steps";
+  EXPECT_GT(highest_lift(0.01), 0.02) << "a 1 cm contact height keeps them";
+}
+
 TEST(RetargetSharedData, EveryRealFileWithMapAuto) {
   CSI_SKIP_WITHOUT_SHARED_DATA();
   const std::map<std::string, std::string> expected_failures = {
@@ -251,7 +273,7 @@ TEST(RetargetSharedData, EveryRealFileWithMapAuto) {
     for (const char* robot_name : dog ? std::vector<const char*>{"aliengo"} : std::vector<const char*>{"h1", "bruce"}) {
       SCOPED_TRACE(file + " -> " + robot_name);
       SourceClip source = LoadSourceClip(path, "auto", robot_name);
-      RetargetedClip solved = RetargetClip(robots.at(robot_name), source.map, source.clip, 50, 6);
+      RetargetedClip solved = RetargetClip(robots.at(robot_name), source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
       auto expected = expected_failures.find(file);
       EXPECT_EQ(FailedGates(solved.gates), expected == expected_failures.end() ? "" : expected->second);
       EXPECT_LT(solved.quality.keypoint_error_mean_m, dog ? 0.02 : std::string(robot_name) == "h1" ? 0.05 : 0.03);

@@ -229,7 +229,7 @@ void CheckFamily(const Family& family, const std::string& robot_name) {
   EXPECT_EQ(source.import.up_axis, family.up);
   EXPECT_EQ(source.import.forward_axis, family.forward);
   robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
-  RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, 6);
+  RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
   for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
   EXPECT_TRUE(solved.gates[3].checked) << "every shipped humanoid map names its feet";
   EXPECT_LT(solved.quality.keypoint_error_mean_m, robot_name == "h1" ? 0.04 : 0.03);
@@ -268,7 +268,7 @@ TEST(SkeletonFamilies, CmuAsfAmcIsFoundAndWalks) {
     EXPECT_EQ(source.import.up_axis, up);
     EXPECT_EQ(source.import.forward_axis, forward);
     robot::Robot h1 = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1.yaml"), {}, false);
-    RetargetedClip solved = RetargetClip(h1, source.map, source.clip, 50, 6);
+    RetargetedClip solved = RetargetClip(h1, source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
     for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
     EXPECT_LT(solved.quality.keypoint_error_mean_m, 0.04);
     const auto& roots = solved.motion.world_from_root;
@@ -394,7 +394,7 @@ TEST(SkeletonFamilies, ADogIsFoundAndRetargetedOntoAlienGo) {
     EXPECT_NEAR(source.detected.units_m, units, 1e-12) << source.detected.units_name;
     EXPECT_EQ(source.detected.up_axis, up);
     robot::Robot aliengo = robot::LoadRobot(csi::testing::SourcePath("data/robots/aliengo/aliengo.yaml"), {}, false);
-    RetargetedClip solved = RetargetClip(aliengo, source.map, source.clip, 50, 1);
+    RetargetedClip solved = RetargetClip(aliengo, source.map, source.clip, 50, SpacetimeOptions::WithIterations(1));
     for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
     const auto& roots = solved.motion.world_from_root;
     EXPECT_NEAR((roots.back().translation().x() - roots.front().translation().x()) / 4.0, 0.825, 0.1)

@@ -104,6 +104,8 @@ TEST_F(ManifestErrors, EachHasItsExitCodeAndNoOutput) {
       << "duplicate label with different captions";
   EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "end: 1.0, colour: red")), 4) << "unknown key";
   EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "end: 1.0, mirror: {label: Walk}")), 4) << "mirror onto its label";
+  EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "end: 1.0, contact_height: 0")), 4) << "contact height 0";
+  EXPECT_EQ(ExitCode(base_ + "clips:\n" + Clip(walk_, "end: 1.0, contact_speed: .nan")), 4) << "contact speed NaN";
 
   // A dataset is not a motion: listing one as a source is a format error.
   Options bruce;

@@ -18,6 +18,8 @@ run 0 "help" "$tmp/none" -- "$tool" --help
 run 2 "missing required options" "$tmp/a.npz" -- "$tool" "$walk" -o "$tmp/a.npz"
 run 2 "bad fps" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$map" -o "$tmp/a.npz" --fps 0
 run 2 "crop outside the clip" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$map" -o "$tmp/a.npz" --start 10 --end 20
+run 2 "contact height 0" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$map" -o "$tmp/a.npz" --contact_height 0
+run 2 "contact speed NaN" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$map" -o "$tmp/a.npz" --contact_speed nan
 run 2 "crop at 1e308 s" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$map" -o "$tmp/a.npz" --start 1e308
 run 3 "missing mocap" "$tmp/a.npz" -- "$tool" "$tmp/none.bvh" --robot "$robot" --map "$map" -o "$tmp/a.npz"
 run 3 "missing map" "$tmp/a.npz" -- "$tool" "$walk" --robot "$robot" --map "$tmp/none.yaml" -o "$tmp/a.npz"
