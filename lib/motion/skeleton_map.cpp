@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/yaml_util.h"
+#include "mocap/joint_names.h"
 
 namespace csi::motion {
 namespace {
@@ -31,6 +32,21 @@ std::pair<std::string, std::string> Pair(const YAML::Node& node, const std::stri
   if (list.empty()) return {};
   if (list.size() != 2) Bad(path, "'" + key + "' must list two joints [from, to]");
   return {list[0], list[1]};
+}
+
+// A list of two-joint pairs under `key` ("root.left" in messages: `where`); `shape` names the pair.
+std::vector<std::pair<std::string, std::string>> PairList(const YAML::Node& node, const std::string& key,
+                                                          const std::string& where, const std::string& shape,
+                                                          const std::string& path) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (!node[key]) return pairs;
+  if (!node[key].IsSequence()) Bad(path, where + " must be a list of " + shape + " pairs");
+  for (const auto& pair : node[key]) {
+    auto two = pair.as<std::vector<std::string>>();
+    if (two.size() != 2) Bad(path, where + " entries are " + shape + " pairs");
+    pairs.emplace_back(two[0], two[1]);
+  }
+  return pairs;
 }
 
 Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& key, const std::string& path) {
@@ -76,14 +92,7 @@ SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   CheckKeys(r, {"position", "left", "up", "forward", "offset"}, "root", path);
   map.root_position = Get<std::vector<std::string>>(r, "position", {}, path);
   if (map.root_position.empty()) Bad(path, "root.position must name at least one source joint");
-  if (r["left"]) {
-    if (!r["left"].IsSequence()) Bad(path, "root.left must be a list of [left, right] pairs");
-    for (const auto& pair : r["left"]) {
-      auto two = pair.as<std::vector<std::string>>();
-      if (two.size() != 2) Bad(path, "root.left entries are [left_joint, right_joint] pairs");
-      map.root_left.emplace_back(two[0], two[1]);
-    }
-  }
+  map.root_left = PairList(r, "left", "root.left", "[left_joint, right_joint]", path);
   if (map.root_left.empty()) Bad(path, "root.left must give at least one [left, right] pair");
   map.root_up = Pair(r, "up", path);
   map.root_forward = Pair(r, "forward", path);
@@ -145,14 +154,7 @@ SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
   }
   map.floor_joints = Get<std::vector<std::string>>(root, "floor_joints", {}, path);
   if (map.floor_joints.empty()) Bad(path, "floor_joints must name each foot's lowest source joint");
-  if (root["feet"]) {
-    if (!root["feet"].IsSequence()) Bad(path, "feet must be a list of [ankle, toe] pairs");
-    for (const auto& pair : root["feet"]) {
-      auto two = pair.as<std::vector<std::string>>();
-      if (two.size() != 2) Bad(path, "feet entries are [ankle_joint, toe_joint] pairs");
-      map.feet.emplace_back(two[0], two[1]);
-    }
-  }
+  map.feet = PairList(root, "feet", "feet", "[ankle_joint, toe_joint]", path);
   return map;
 }
 
@@ -172,6 +174,16 @@ std::vector<std::string> SourceJoints(const SkeletonMap& map) {
   for (const auto& j : map.floor_joints) add(j);
   for (const auto& [a, t] : map.feet) add(a), add(t);
   return joints;
+}
+
+int MappedSourceJoint(const mocap::Clip& clip, const SkeletonMap& map, const std::string& name) {
+  int j = mocap::FindJoint(clip.skeleton, name);
+  if (j < 0) {
+    throw core::FormatError("map '" + map.path + "' names joint '" + name + "', which the skeleton of '" + clip.source +
+                                "' lacks",
+                            "list the file's joints with: csi-inspect " + clip.source);
+  }
+  return j;
 }
 
 SkeletonMap LoadSkeletonMap(const std::string& path) {

@@ -60,6 +60,9 @@ struct SkeletonMap {
 // Every source joint the map names, each once, in the order the map names them.
 std::vector<std::string> SourceJoints(const SkeletonMap& map);
 
+// The clip's index of a joint the map names; FormatError (exit 4) naming it when the clip lacks it.
+int MappedSourceJoint(const mocap::Clip& clip, const SkeletonMap& map, const std::string& name);
+
 // Parses a map; FormatError (exit 4) naming the key on anything malformed.
 SkeletonMap LoadSkeletonMap(const std::string& path);
 

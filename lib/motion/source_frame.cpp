@@ -12,16 +12,6 @@ namespace {
 
 using Poses = std::vector<std::vector<Eigen::Isometry3d>>;
 
-int Joint(const mocap::Clip& clip, const SkeletonMap& map, const std::string& name) {
-  int j = mocap::FindJoint(clip.skeleton, name);
-  if (j < 0) {
-    throw core::FormatError("map '" + map.path + "' names joint '" + name + "', which the skeleton of '" + clip.source +
-                                "' lacks",
-                            "list the file's joints with: csi-inspect " + clip.source);
-  }
-  return j;
-}
-
 Eigen::Vector3d Position(const std::vector<Eigen::Isometry3d>& pose, int j) { return pose[j].translation(); }
 
 double Percentile(std::vector<double> v, double p) {
@@ -47,19 +37,22 @@ struct Directions {
 Directions PoseDirections(const std::vector<Eigen::Isometry3d>& pose, const mocap::Clip& clip, const SkeletonMap& map) {
   Directions d;
   Eigen::Vector3d left = Eigen::Vector3d::Zero();
-  for (const auto& [l, r] : map.root_left) left += Position(pose, Joint(clip, map, l)) - Position(pose, Joint(clip, map, r));
+  for (const auto& [l, r] : map.root_left) {
+    left += Position(pose, MappedSourceJoint(clip, map, l)) - Position(pose, MappedSourceJoint(clip, map, r));
+  }
   if (map.method == "humanoid") {
-    d.up = Position(pose, Joint(clip, map, map.root_up.second)) - Position(pose, Joint(clip, map, map.root_up.first));
+    d.up = Position(pose, MappedSourceJoint(clip, map, map.root_up.second)) -
+           Position(pose, MappedSourceJoint(clip, map, map.root_up.first));
     d.forward = left.cross(d.up);
   } else {
     Eigen::Vector3d hips = Eigen::Vector3d::Zero(), toes = Eigen::Vector3d::Zero();
     for (const auto& leg : map.legs) {
-      hips += Position(pose, Joint(clip, map, leg.source_hip));
-      toes += Position(pose, Joint(clip, map, leg.source_toe));
+      hips += Position(pose, MappedSourceJoint(clip, map, leg.source_hip));
+      toes += Position(pose, MappedSourceJoint(clip, map, leg.source_toe));
     }
     d.up = hips - toes;
-    d.forward = Position(pose, Joint(clip, map, map.root_forward.second)) -
-                Position(pose, Joint(clip, map, map.root_forward.first));
+    d.forward = Position(pose, MappedSourceJoint(clip, map, map.root_forward.second)) -
+                Position(pose, MappedSourceJoint(clip, map, map.root_forward.first));
   }
   return d;
 }
@@ -122,7 +115,7 @@ SourceFrame DetectSourceFrame(const mocap::Clip& clip, const SkeletonMap& map) {
   std::vector<std::string> leg_chain = map.method == "humanoid" ? HumanoidLegChain(map) : std::vector<std::string>();
   if (leg_chain.size() >= 2) {
     std::vector<int> chain;
-    for (const auto& n : leg_chain) chain.push_back(Joint(clip, map, n));
+    for (const auto& n : leg_chain) chain.push_back(MappedSourceJoint(clip, map, n));
     for (const auto& pose : poses) {
       double length = 0.0;
       for (size_t i = 1; i < chain.size(); ++i) length += (Position(pose, chain[i]) - Position(pose, chain[i - 1])).norm();
@@ -134,7 +127,7 @@ SourceFrame DetectSourceFrame(const mocap::Clip& clip, const SkeletonMap& map) {
     double sum = 0.0;
     int legs = 0;
     for (const auto& leg : map.legs) {
-      int hip = Joint(clip, map, leg.source_hip), toe = Joint(clip, map, leg.source_toe);
+      int hip = MappedSourceJoint(clip, map, leg.source_hip), toe = MappedSourceJoint(clip, map, leg.source_toe);
       sum += LegLength(clip, poses, hip, toe);
       ++legs;
     }

@@ -10,16 +10,6 @@
 namespace csi::motion {
 namespace {
 
-int SourceJoint(const mocap::Clip& clip, const std::string& name, const SkeletonMap& map) {
-  int j = mocap::FindJoint(clip.skeleton, name);
-  if (j < 0) {
-    throw core::FormatError("map '" + map.path + "' names joint '" + name + "', which the skeleton of '" + clip.source +
-                                "' lacks",
-                            "list the file's joints with: csi-inspect " + clip.source);
-  }
-  return j;
-}
-
 int RobotLink(const robot::Robot& robot, const std::string& name, const SkeletonMap& map) {
   int l = robot.model.FindLink(name);
   if (l < 0) {
@@ -82,16 +72,21 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
   if (clip.num_frames < 2) throw core::FormatError("'" + clip.source + "' has fewer than 2 frames");
   auto joints = [&](const std::vector<std::string>& names) {
     std::vector<int> out;
-    for (const auto& n : names) out.push_back(SourceJoint(clip, n, map));
+    for (const auto& n : names) out.push_back(MappedSourceJoint(clip, map, n));
     return out;
   };
   std::vector<int> root_position = joints(map.root_position), floor = joints(map.floor_joints);
   std::vector<std::pair<int, int>> left;
-  for (const auto& [l, r] : map.root_left) left.emplace_back(SourceJoint(clip, l, map), SourceJoint(clip, r, map));
+  for (const auto& [l, r] : map.root_left) {
+    left.emplace_back(MappedSourceJoint(clip, map, l), MappedSourceJoint(clip, map, r));
+  }
   std::pair<int, int> up{-1, -1}, forward{-1, -1};
-  if (!map.root_up.first.empty()) up = {SourceJoint(clip, map.root_up.first, map), SourceJoint(clip, map.root_up.second, map)};
+  if (!map.root_up.first.empty()) {
+    up = {MappedSourceJoint(clip, map, map.root_up.first), MappedSourceJoint(clip, map, map.root_up.second)};
+  }
   if (!map.root_forward.first.empty()) {
-    forward = {SourceJoint(clip, map.root_forward.first, map), SourceJoint(clip, map.root_forward.second, map)};
+    forward = {MappedSourceJoint(clip, map, map.root_forward.first),
+               MappedSourceJoint(clip, map, map.root_forward.second)};
   }
   // Keypoints in the robot's default pose, in the root frame: anchors and segment lengths.
   robot::RobotData rest(robot.model);
@@ -99,7 +94,7 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
   std::vector<int> keypoint_joints, keypoint_parent;
   std::vector<Eigen::Vector3d> keypoint_in_root;
   for (const auto& k : map.keypoints) {
-    keypoint_joints.push_back(SourceJoint(clip, k.source, map));
+    keypoint_joints.push_back(MappedSourceJoint(clip, map, k.source));
     keypoint_in_root.push_back(rest.world_from_link[RobotLink(robot, k.link, map)] * k.offset_in_link);
     int parent = -1;
     for (size_t i = 0; i < keypoint_joints.size() - 1 && !k.parent.empty(); ++i)
@@ -107,18 +102,20 @@ Targets ComputeTargets(const mocap::Clip& clip, const robot::Robot& robot, const
     keypoint_parent.push_back(parent);
   }
   std::vector<std::pair<int, int>> feet;
-  for (const auto& [ankle, toe] : map.feet) feet.emplace_back(SourceJoint(clip, ankle, map), SourceJoint(clip, toe, map));
+  for (const auto& [ankle, toe] : map.feet) {
+    feet.emplace_back(MappedSourceJoint(clip, map, ankle), MappedSourceJoint(clip, map, toe));
+  }
   std::vector<int> toe_joints, hip_joints;
   for (const auto& leg : map.legs) {
-    toe_joints.push_back(SourceJoint(clip, leg.source_toe, map));
-    hip_joints.push_back(SourceJoint(clip, leg.source_hip, map));
+    toe_joints.push_back(MappedSourceJoint(clip, map, leg.source_toe));
+    hip_joints.push_back(MappedSourceJoint(clip, map, leg.source_hip));
     RobotLink(robot, leg.toe_link, map);
     RobotLink(robot, leg.hip_link, map);
   }
 
   std::vector<int> targets_links;
   std::vector<int> mapped_joints;
-  for (const auto& name : SourceJoints(map)) mapped_joints.push_back(SourceJoint(clip, name, map));
+  for (const auto& name : SourceJoints(map)) mapped_joints.push_back(MappedSourceJoint(clip, map, name));
   auto add_link = [&](const std::string& link) {
     int l = RobotLink(robot, link, map);
     if (std::find(targets_links.begin(), targets_links.end(), l) == targets_links.end()) targets_links.push_back(l);

@@ -99,7 +99,8 @@ motion::RobotMotion LoadEntry(const Manifest& manifest, const ManifestEntry& e, 
   motion::SpacetimeOptions spacetime;
   if (e.contact_height > 0) spacetime.contact_height = e.contact_height;
   if (e.contact_speed > 0) spacetime.contact_speed = e.contact_speed;
-  motion::RetargetedClip solved = motion::RetargetClip(robot, source.map, mocap::Crop(clip, first, last), manifest.fps, spacetime);
+  motion::RetargetedClip solved =
+      motion::RetargetClip(robot, source.map, mocap::Crop(clip, first, last), manifest.fps, spacetime);
   const std::string failed = motion::FailedGates(solved.gates);
   if (!failed.empty()) {
     std::string details;
