@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/csv_table.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
@@ -208,6 +209,31 @@ void TrainOptions::Check() const {
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
 }
 
+// log.csv's columns, one row per iteration. Columns are only ever appended: an older run's
+// header must stay a prefix of this one when it is resumed (TruncateRunCsv pads its rows).
+core::CsvTable TrainingLogTable(int64_t labels) {
+  core::CsvTable table({{"iteration", 0}, {"env_steps", 0}, {"steps_per_s", 1}});
+  for (const char* reward :
+       {"reward_style", "reward_joint_velocity", "reward_energy", "reward_action_rate", "reward_torque"}) {
+    table.Add(reward, 5);
+  }
+  table.Add("episode_length", 2);
+  for (const char* d : {"d_real", "d_fake", "d_mismatched"}) table.Add(d, 4);  // mean D (sigmoid) on each batch
+  for (const char* loss : {"loss_imitation", "loss_condition_aware", "loss_weight_decay", "loss_gradient_penalty",
+                           "policy_loss", "value_loss"}) {
+    table.Add(loss, 5);
+  }
+  for (const char* column : {"seconds_env", "seconds_inference", "seconds_ppo", "seconds_discriminator",
+                             "seconds_allreduce", "penalty_scale", "reward_skill_velocity", "w_skill_velocity",
+                             "approx_kl", "learning_rate"}) {
+    table.Add(column);
+  }
+  // Mean D on policy samples, per commanded skill.
+  for (int64_t l = 0; l < labels; ++l) table.Add("d_policy_skill_" + std::to_string(l));
+  table.Add("action_std");
+  return table;
+}
+
 double PenaltyScale(const TrainOptions& options, int iteration) {
   if (iteration < options.penalty_ramp_start) return 0.0;
   if (options.penalty_ramp_iterations == 0) return 1.0;
@@ -383,23 +409,16 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
 
   // Rank 0 alone writes the run directory.
   const std::string log_path = options.run_dir + "/log.csv";
+  const core::CsvTable log_table = TrainingLogTable(labels);
   std::ofstream log;
   if (ranks.is_root()) {
   fs::create_directories(options.run_dir);
-  std::ostringstream header;
-  header << "iteration,env_steps,steps_per_s,reward_style,reward_joint_velocity,reward_energy,reward_action_rate,"
-            "reward_torque,episode_length,d_real,d_fake,d_mismatched,loss_imitation,loss_condition_aware,"
-            "loss_weight_decay,loss_gradient_penalty,policy_loss,value_loss,seconds_env,seconds_inference,seconds_ppo,"
-            "seconds_discriminator,seconds_allreduce,penalty_scale,reward_skill_velocity,w_skill_velocity,approx_kl,"
-            "learning_rate";
-  for (int64_t l = 0; l < labels; ++l) header << ",d_policy_skill_" << l;  // mean D on policy samples, per commanded skill
-  header << ",action_std";  // last: an older run's log.csv stays a prefix (TruncateRunCsv)
-  if (options.resume) TruncateRunCsv(log_path, resume_from.second, header.str());  // first: it may refuse
+  if (options.resume) TruncateRunCsv(log_path, resume_from.second, log_table.Header());  // first: it may refuse
   core::WriteFileAtomically(options.run_dir + (options.resume ? "/config_resume_" + std::to_string(resume_from.second) : "/config") +
                                 ".json",
                             core::Invocation().dump(2) + "\n");
   log.open(log_path, options.resume ? std::ios::app : std::ios::trunc);
-  if (!options.resume) log << header.str() << "\n";
+  if (!options.resume) log << log_table.Header() << "\n";
   }
   TrainingEvaluator evaluator({options.eval_trajectories, options.eval_steps, options.threads, 7}, options.run_dir,
                               options.dataset, robot_path, refs.label_names());
@@ -751,24 +770,37 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       if (!logit.defined()) return 0.0;
       return (method == Method::kCamp ? logit : torch::sigmoid(logit)).mean().item<double>();
     };
-    char row[1024];
-    std::snprintf(row, sizeof row, "%d,%ld,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%.2f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", it + 1,
-                  env_steps, (env_steps - first_env_steps) / seconds, style.mean().item<double>(), reg.select(2, 0).mean().item<double>(),
-                  reg.select(2, 1).mean().item<double>(), reg.select(2, 2).mean().item<double>(),
-                  reg.select(2, 3).mean().item<double>(),
-                  episodes ? double(options.horizon * n) / episodes : double(options.horizon),
-                  sigmoid_mean(last.real_logit), sigmoid_mean(last.fake_logit), sigmoid_mean(last.mismatched_logit),
-                  last.imitation.item<double>(), last.condition_aware.item<double>(), last.weight_decay.item<double>(),
-                  last.gradient_penalty.item<double>(), stats.policy_loss, stats.value_loss);
-    std::string line = row;
-    line.pop_back();  // the newline: timings and per-skill columns follow
-    for (double t : {t_env, t_inference, t_ppo, t_disc, ranks.communication_seconds() - communication_before, penalty,
-                     velocity_reward.mean().item<double>(), w_velocity, stats.approx_kl, stats.learning_rate}) {
-      line += "," + std::to_string(t);
-    }
-    for (double d : skill_d) line += "," + std::to_string(d);
-    line += "," + std::to_string(model->policy->log_std.detach().exp().mean().item<double>());
-    if (ranks.is_root()) log << line << "\n" << std::flush;
+    std::vector<double> row = {double(it + 1),
+                               double(env_steps),
+                               (env_steps - first_env_steps) / seconds,
+                               style.mean().item<double>(),
+                               reg.select(2, 0).mean().item<double>(),
+                               reg.select(2, 1).mean().item<double>(),
+                               reg.select(2, 2).mean().item<double>(),
+                               reg.select(2, 3).mean().item<double>(),
+                               episodes ? double(options.horizon * n) / episodes : double(options.horizon),
+                               sigmoid_mean(last.real_logit),
+                               sigmoid_mean(last.fake_logit),
+                               sigmoid_mean(last.mismatched_logit),
+                               last.imitation.item<double>(),
+                               last.condition_aware.item<double>(),
+                               last.weight_decay.item<double>(),
+                               last.gradient_penalty.item<double>(),
+                               stats.policy_loss,
+                               stats.value_loss,
+                               t_env,
+                               t_inference,
+                               t_ppo,
+                               t_disc,
+                               ranks.communication_seconds() - communication_before,
+                               penalty,
+                               velocity_reward.mean().item<double>(),
+                               w_velocity,
+                               stats.approx_kl,
+                               stats.learning_rate};
+    row.insert(row.end(), skill_d.begin(), skill_d.end());
+    row.push_back(model->policy->log_std.detach().exp().mean().item<double>());
+    if (ranks.is_root()) log << log_table.Row(row) << "\n" << std::flush;
     if (method != Method::kCamp) {  // CAMP's least-squares D is not a probability
       if (auto w = ModeCollapseWarning(skill_d, refs.label_names())) core::LogWarning("iteration ", it + 1, ": ", *w);
       if (auto w = DiscriminatorWinsWarning(sigmoid_mean(last.real_logit), sigmoid_mean(last.fake_logit))) {

@@ -66,7 +66,15 @@ constexpr const char* kBestRecord = "/best.json";
 TrainingEvaluator::TrainingEvaluator(const TrainingEvalOptions& options, std::string run_dir, std::string dataset_path,
                                      std::string robot_path, std::vector<std::string> label_names)
     : options_(options), run_dir_(std::move(run_dir)), dataset_path_(std::move(dataset_path)),
-      robot_path_(std::move(robot_path)), label_names_(std::move(label_names)) {}
+      robot_path_(std::move(robot_path)), label_names_(std::move(label_names)) {
+  table_ = core::CsvTable({{"iteration", 0}, {"env_steps", 0}, {"accuracy", 4}, {"fall_rate", 4},
+                           {"coverage_entropy", 4}, {"motion_passed", 0}});
+  for (size_t l = 0; l < label_names_.size(); ++l) {
+    for (const char* column : {"matched", "forward", "lateral", "yaw_rate"}) {
+      table_.Add(std::string(column) + "_" + std::to_string(l), 3);
+    }
+  }
+}
 
 void TrainingEvaluator::Start(bool resume, int iteration) {
   if (!enabled()) return;
@@ -92,16 +100,10 @@ void TrainingEvaluator::Start(bool resume, int iteration) {
     }
   }
   const std::string path = run_dir_ + "/eval.csv";
-  std::string header = "iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed";
-  for (size_t l = 0; l < label_names_.size(); ++l) {
-    for (const char* column : {"matched", "forward", "lateral", "yaw_rate"}) {
-      header += "," + std::string(column) + "_" + std::to_string(l);
-    }
-  }
   if (resume && core::FileExists(path)) {
-    TruncateRunCsv(path, iteration, header);
+    TruncateRunCsv(path, iteration, table_.Header());
   } else {
-    core::WriteFileAtomically(path, header + "\n");
+    core::WriteFileAtomically(path, table_.Header() + "\n");
   }
 }
 
@@ -145,18 +147,15 @@ std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int itera
   global.set_state(saved_state);
   nlohmann::json m = eval::MatchMetrics(trajectories, formats::ReadArtifact(dataset_path_, "dataset"), robot_path_);
   core::SetLogLevel(level);
-  char head[256];
-  std::snprintf(head, sizeof head, "%d,%ld,%.4f,%.4f,%.4f,%d", iteration, env_steps, m["accuracy"].get<double>(),
-                m["motion"]["fall_rate"].get<double>(), m["coverage"]["normalized_entropy"].get<double>(),
-                m["motion"]["passed"].get<bool>() ? 1 : 0);
-  std::string row = head;
+  std::vector<double> values = {double(iteration), double(env_steps), m["accuracy"].get<double>(),
+                                m["motion"]["fall_rate"].get<double>(), m["coverage"]["normalized_entropy"].get<double>(),
+                                m["motion"]["passed"].get<bool>() ? 1.0 : 0.0};
   for (size_t l = 0; l < label_names_.size(); ++l) {
     const auto& p = m["motion"]["skills"][l]["policy"];
-    char cells[128];
-    std::snprintf(cells, sizeof cells, ",%.3f,%.3f,%.3f,%.3f", m["confusion"][l][l].get<double>(),
-                  p["forward"].get<double>(), p["lateral"].get<double>(), p["yaw_rate"].get<double>());
-    row += cells;
+    values.push_back(m["confusion"][l][l].get<double>());
+    for (const char* rate : {"forward", "lateral", "yaw_rate"}) values.push_back(p[rate].get<double>());
   }
+  const std::string row = table_.Row(values);
   std::ofstream(run_dir_ + "/eval.csv", std::ios::app) << row << "\n" << std::flush;
   KeepIfBest(checkpoint, iteration, env_steps, ScoreOf(m));
   core::LogInfo("iteration ", iteration, ": accuracy ", m["accuracy"].get<double>(), ", fall rate ",

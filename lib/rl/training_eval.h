@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/csv_table.h"
+
 namespace csi::rl {
 
 // Keeps a run CSV's rows up to `iteration` (its first column): rows written after the
@@ -65,6 +67,7 @@ class TrainingEvaluator {
   std::optional<CheckpointScore> best_;
   std::string run_dir_, dataset_path_, robot_path_;
   std::vector<std::string> label_names_;
+  core::CsvTable table_;  // eval.csv's columns
 };
 
 }  // namespace csi::rl
