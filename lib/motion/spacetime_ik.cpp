@@ -303,6 +303,16 @@ double Percentile(std::vector<double> values, double fraction) {
 
 }  // namespace
 
+std::string ContactThresholdProblem(const SpacetimeOptions& options) {
+  if (!(options.contact_height > 0 && options.contact_height < 1)) {
+    return "contact_height " + std::to_string(options.contact_height) + " m is outside (0, 1)";
+  }
+  if (!(options.contact_speed > 0 && options.contact_speed < 10)) {
+    return "contact_speed " + std::to_string(options.contact_speed) + " m/s is outside (0, 10)";
+  }
+  return "";
+}
+
 RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, Targets targets, double fps,
                              const SpacetimeOptions& options, Quality* quality) {
   if (!robot.model.floating_base()) {

@@ -3,6 +3,8 @@
 // Jacobian, normal equations factorised with CHOLMOD.
 #pragma once
 
+#include <string>
+
 #include "motion/robot_motion.h"
 #include "motion/skeleton_map.h"
 #include "motion/targets.h"
@@ -31,6 +33,10 @@ struct SpacetimeOptions {
     return options;
   }
 };
+
+// Empty when `options`' contact thresholds are usable (height in (0, 1) m, speed in (0, 10) m/s),
+// else what is wrong, naming the option as csi-retarget and a manifest spell it.
+std::string ContactThresholdProblem(const SpacetimeOptions& options);
 
 // Solves the problem and returns the motion; `quality` gets the keypoint errors and the rest.
 // Throws NumericalError when the factorisation fails or the result is not finite.

@@ -48,14 +48,8 @@ void Options::Check() const {
   if (spacetime.iterations < 1) {
     throw core::UsageError("--iterations must be at least 1, got " + std::to_string(spacetime.iterations));
   }
-  if (!(spacetime.contact_height > 0 && spacetime.contact_height < 1)) {
-    throw core::UsageError("--contact_height " + std::to_string(spacetime.contact_height) + " m is out of range",
-                           "use a height in (0, 1) m; the default is 0.03");
-  }
-  if (!(spacetime.contact_speed > 0 && spacetime.contact_speed < 10)) {
-    throw core::UsageError("--contact_speed " + std::to_string(spacetime.contact_speed) + " m/s is out of range",
-                           "use a speed in (0, 10) m/s; the default is 0.5");
-  }
+  const std::string contact = motion::ContactThresholdProblem(spacetime);
+  if (!contact.empty()) throw core::UsageError("--" + contact, "the defaults are 0.03 m and 0.5 m/s");
   if (output.size() < 4 || output.substr(output.size() - 4) != ".npz") {
     throw core::UsageError("output '" + output + "' must end in .npz");
   }

@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/yaml_util.h"
+#include "motion/spacetime_ik.h"
 
 namespace csi::skills {
 namespace fs = std::filesystem;
@@ -77,14 +78,13 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     if (!asf.empty()) e.asf = resolve(asf);
     e.amc_fps = Get<double>(node, "amc_fps", 0.0, path);
     if (e.amc_fps < 0) Bad(path, e.line, "amc_fps must be positive");
+    motion::SpacetimeOptions contact;
     e.contact_height = Get<double>(node, "contact_height", 0.0, path);
-    if (node["contact_height"] && !(e.contact_height > 0 && e.contact_height < 1)) {
-      Bad(path, e.line, "contact_height " + std::to_string(e.contact_height) + " m must be in (0, 1)");
-    }
     e.contact_speed = Get<double>(node, "contact_speed", 0.0, path);
-    if (node["contact_speed"] && !(e.contact_speed > 0 && e.contact_speed < 10)) {
-      Bad(path, e.line, "contact_speed " + std::to_string(e.contact_speed) + " m/s must be in (0, 10)");
-    }
+    if (node["contact_height"]) contact.contact_height = e.contact_height;
+    if (node["contact_speed"]) contact.contact_speed = e.contact_speed;
+    const std::string problem = motion::ContactThresholdProblem(contact);
+    if (!problem.empty()) Bad(path, e.line, problem);
     e.start_s = Get<double>(node, "start", 0.0, path);
     e.end_s = Get<double>(node, "end", -1.0, path);
     e.start_frame = Get<int>(node, "start_frame", -1, path);
