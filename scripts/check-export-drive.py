@@ -8,9 +8,13 @@ For every skill of the deploy config beside the ONNX: examples/onnx-drive (OpenC
 deploy config alone) and csi-rollout --default_start (the checkpoint in csi) each run the robot
 from the default pose for --steps steps; the root position and joint angles are compared step by
 step. A fall ends csi-rollout's trajectory (it resets the robot), so the comparison stops there
-and reports how many steps it covered. Writes the per-skill steps compared and max |difference|;
-with --enforce exits 1 unless every skill was compared over all steps within the tolerance
-(0 otherwise), 2 on bad input.
+and reports how many steps it covered. Writes the per-skill steps compared, the max and the 95th
+percentile over the steps of |difference|; a skill passes when it was compared over all steps,
+95 % of them within the tolerance and every one within 10 x the tolerance. Why not the max alone:
+the two runtimes differ by ~1e-6 in float rounding, and a foot contact that this flips opens a
+gap of ~1e-3 for a few steps that then closes (seen on BRUCE's Walk Forward at step 150 of 200);
+a wrong observation layout or normaliser is off in every step. With --enforce exits 1 unless
+every skill passed (0 otherwise), 2 on bad input.
 """
 import argparse
 import json
@@ -38,10 +42,12 @@ def compare(drive_csv, rollout_npz):
     n = int(np.argmax(terminated)) + 1 if terminated.any() else len(terminated)
     q_at = layout["q"]["offset"]
     q = z["states"][0][:n, q_at:q_at + layout["q"]["size"]]
-    root = np.abs(drive[:n, 1:4] - z["root_pos"][0][:n]).max()
-    joints = np.abs(drive[:n, 4:] - q).max()
-    return {"steps_compared": n, "fell": bool(terminated.any()), "max_root_difference_m": float(root),
-            "max_joint_difference_rad": float(joints), "max_difference": float(max(root, joints)),
+    root = np.abs(drive[:n, 1:4] - z["root_pos"][0][:n]).max(axis=1)
+    joints = np.abs(drive[:n, 4:] - q).max(axis=1)
+    per_step = np.maximum(root, joints)
+    return {"steps_compared": n, "fell": bool(terminated.any()), "max_root_difference_m": float(root.max()),
+            "max_joint_difference_rad": float(joints.max()), "max_difference": float(per_step.max()),
+            "p95_difference": float(np.percentile(per_step, 95)),
             "joint_range_rad": float(np.abs(q - q[0]).max())}
 
 
@@ -70,10 +76,11 @@ def main():
                  "--robot", args.robot, "-o", npz, "--num_trajectories", "1", "--steps", str(args.steps),
                  "--schedule", "list", "--labels", str(k), "--default_start", "--log_level", "warning"])
             row = {"skill": name, **compare(csv, npz)}
-            row["passed"] = row["steps_compared"] == args.steps and row["max_difference"] < args.tolerance
+            row["passed"] = (row["steps_compared"] == args.steps and row["p95_difference"] < args.tolerance
+                             and row["max_difference"] < 10 * args.tolerance)
             rows.append(row)
             print(f"{name}: {row['steps_compared']} steps compared{' (fell)' if row['fell'] else ''}, "
-                  f"max |difference| {row['max_difference']:.2e} (joints range {row['joint_range_rad']:.3f} rad)"
+                  f"|difference| 95th percentile {row['p95_difference']:.2e}, max {row['max_difference']:.2e} (joints range {row['joint_range_rad']:.3f} rad)"
                   f" {'ok' if row['passed'] else 'FAIL'}")
     summary = {"steps": args.steps, "tolerance": args.tolerance, "skills": rows, "passed": all(r["passed"] for r in rows)}
     with open(args.o + ".tmp", "w") as f:

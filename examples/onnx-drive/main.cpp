@@ -86,15 +86,17 @@ std::vector<float> SkillRow(const YAML::Node& config, const std::string& skill) 
   throw std::invalid_argument("skill '" + skill + "' is not in the deploy config's skills");
 }
 
-// The observation of the deploy config's layout: previous action, root velocity in the heading
-// frame, gravity in the root frame, joint positions, joint velocities.
+// The observation of the deploy config's layout: previous action, root linear and angular
+// velocity in the heading frame, gravity in the root frame, joint positions, joint velocities.
 std::vector<float> Observation(const csi::sim::RobotState& s, const std::vector<float>& previous_action) {
   const Eigen::Matrix3d& r = s.world_from_root.linear();
   const double yaw = std::atan2(r(1, 0), r(0, 0));
-  const Eigen::Vector3d v = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix().transpose() * s.root_lin_vel;
+  const Eigen::Matrix3d heading = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d v = heading.transpose() * s.root_lin_vel, w = heading.transpose() * s.root_ang_vel;
   const Eigen::Vector3d gravity = r.transpose() * Eigen::Vector3d(0, 0, -1);
   std::vector<float> o(previous_action);
   for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(v[i]));
+  for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(w[i]));
   for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(gravity[i]));
   for (int i = 0; i < s.q.size(); ++i) o.push_back(static_cast<float>(s.q[i]));
   for (int i = 0; i < s.qd.size(); ++i) o.push_back(static_cast<float>(s.qd[i]));

@@ -23,9 +23,10 @@ nlohmann::json ObservationFields(const robot::Robot& robot) {
   return nlohmann::json::array(
       {Field("previous_action", 0, nq, "joint order", "action", "the graph's `action` output of the previous control step (0 at the start)"),
        Field("root_linear_velocity", nq, 3, "heading (root yaw about world z)", "m/s", "root velocity; x forward, y left, z up"),
-       Field("projected_gravity", nq + 3, 3, "root", "unit vector", "world (0, 0, -1) expressed in the root frame"),
-       Field("joint_positions", nq + 6, nq, "joint order", "rad (m for prismatic)", "measured joint positions"),
-       Field("joint_velocities", 2 * nq + 6, nq, "joint order", "rad/s (m/s for prismatic)", "measured joint velocities")});
+       Field("root_angular_velocity", nq + 3, 3, "heading (root yaw about world z)", "rad/s", "root angular velocity; z is the yaw rate"),
+       Field("projected_gravity", nq + 6, 3, "root", "unit vector", "world (0, 0, -1) expressed in the root frame"),
+       Field("joint_positions", nq + 9, nq, "joint order", "rad (m for prismatic)", "measured joint positions"),
+       Field("joint_velocities", 2 * nq + 9, nq, "joint order", "rad/s (m/s for prismatic)", "measured joint velocities")});
 }
 
 void Emit(YAML::Emitter& out, const nlohmann::json& json) {

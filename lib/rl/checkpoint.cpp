@@ -50,6 +50,16 @@ nlohmann::json LoadCheckpointHeader(const std::string& path) {
   return header;
 }
 
+void CheckObservationSize(const nlohmann::json& header, int64_t observation_size, const std::string& path) {
+  const int64_t saved = header.value("observation_size", int64_t{-1});
+  if (saved == observation_size) return;
+  const bool older = saved == observation_size - 3;
+  throw core::FormatError(path + ": its policy observes " + std::to_string(saved) + " values, this build's observation of " +
+                              header.value("robot", std::string("the robot")) + " has " + std::to_string(observation_size) +
+                              (older ? " (the root angular velocity was added to it)" : ""),
+                          older ? "retrain it with this csi-train" : "use the checkpoint with the robot it was trained on");
+}
+
 Checkpoint LoadCheckpoint(const std::string& path) {
   Checkpoint c;
   c.header = LoadCheckpointHeader(path);

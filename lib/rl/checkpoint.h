@@ -31,6 +31,11 @@ Checkpoint LoadCheckpoint(const std::string& path);
 // The sidecar alone (dataset, robot, label names, sizes) without loading the weights; the
 // same checks and errors as LoadCheckpoint.
 nlohmann::json LoadCheckpointHeader(const std::string& path);
+// FormatError unless the checkpoint's policy observes `observation_size` values, the size of
+// this build's rl::PolicyObservation for the robot: checkpoints written before the observation
+// gained the root angular velocity (3 fewer) are refused here with a hint instead of failing
+// inside the first forward pass.
+void CheckObservationSize(const nlohmann::json& header, int64_t observation_size, const std::string& path);
 // Copies a loaded checkpoint's weights into networks of the same shape, and the Adam states
 // saved with it into the optimisers (over those networks' parameters). Returns false when the
 // checkpoint holds no optimiser states (the optimisers are then left fresh).

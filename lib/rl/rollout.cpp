@@ -117,6 +117,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   const int batch = std::min(options.batch, options.num_trajectories);
   VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();
+  CheckObservationSize(header, no, options.checkpoint);
   const int64_t n_traj = options.num_trajectories;
   int64_t steps = options.steps;
   std::vector<float> states(static_cast<size_t>(n_traj) * steps * ds);

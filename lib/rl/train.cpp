@@ -380,6 +380,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   if (options.resume) {
     Checkpoint saved = LoadCheckpoint(resume_from.first);
     const nlohmann::json& h = saved.header;
+    CheckObservationSize(h, no, resume_from.first);
     if (h.value("method", std::string()) != options.method || h.value("robot", std::string()) != robot.config.name ||
         h["label_names"] != nlohmann::json(refs.label_names()) || h["observation_size"] != no || h["action_size"] != na ||
         h.value("discriminator_states", 2) != window_states) {

@@ -113,5 +113,21 @@ TEST(CheckpointHeader, MissingBrokenForeignAndNewerSidecarsAreRefused) {
   for (const std::string& p : {path, path + ".json"}) std::remove(p.c_str());
 }
 
+// A checkpoint whose policy observes another number of values (one written before the
+// observation gained the root angular velocity, or one of another robot) is refused by name.
+TEST(CheckpointHeader, ObservationSizeOfAnotherBuildIsRefusedWithTheSizes) {
+  const nlohmann::json header = {{"robot", "bruce"}, {"observation_size", 54}};
+  EXPECT_NO_THROW(CheckObservationSize(header, 54, "c.pt"));
+  try {
+    CheckObservationSize(header, 57, "c.pt");
+    FAIL() << "an older observation passed";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("observes 54 values"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has 57 (the root angular velocity was added"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(CheckObservationSize(header, 80, "c.pt"), core::FormatError);
+  EXPECT_THROW(CheckObservationSize(nlohmann::json::object(), 54, "c.pt"), core::FormatError);
+}
+
 }  // namespace
 }  // namespace csi::rl

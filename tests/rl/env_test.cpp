@@ -92,6 +92,7 @@ TEST(Features, HeadingIsRemovedAndGravityIsInTheRootFrame) {
   a.q = robot.DefaultPose();
   a.qd = Eigen::VectorXd::Zero(robot.model.nq());
   a.root_lin_vel = Eigen::Vector3d(1, 0, 0);
+  a.root_ang_vel = Eigen::Vector3d(0, 0, 0.7);
   a.ee_pos = EndEffectorPositions(robot, a.world_from_root, a.q);
   KinematicState b = a;  // the same motion turned 90 degrees about Z and moved elsewhere
   b.world_from_root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -106,7 +107,11 @@ TEST(Features, HeadingIsRemovedAndGravityIsInTheRootFrame) {
   PolicyObservation(robot, a, Eigen::VectorXd::Zero(robot.model.nq()), o.data());
   const int nq = robot.model.nq();
   EXPECT_NEAR(o[nq], 1.0f, 1e-6);       // v_r forward
-  EXPECT_NEAR(o[nq + 5], -1.0f, 1e-6);  // gravity straight down in the root frame
+  EXPECT_NEAR(o[nq + 5], 0.7f, 1e-6);   // w_r: the yaw rate, which the policy must see to turn
+  EXPECT_NEAR(o[nq + 8], -1.0f, 1e-6);  // gravity straight down in the root frame
+  std::vector<float> ob(o.size());
+  PolicyObservation(robot, b, Eigen::VectorXd::Zero(nq), ob.data());
+  for (size_t k = 0; k < o.size(); ++k) EXPECT_NEAR(o[k], ob[k], 1e-5) << "observation " << k;
 }
 
 TEST(Env, StartsFromReferencesSeventyPercentWithIndependentLabels) {

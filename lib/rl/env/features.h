@@ -1,5 +1,5 @@
 // The discriminator state s = {h, R_r, v_r, w_r, q, qd, p_ee} and the policy observation
-// {a_(t-1), v_r, g_proj, q, qd}, computed by one function each from a common kinematic state,
+// {a_(t-1), v_r, w_r, g_proj, q, qd}, computed by one function each from a common kinematic state,
 // whether it comes from the simulator or from a reference motion.
 #pragma once
 
@@ -24,7 +24,7 @@ struct KinematicState {
 // so the feet clear the ground; also the root of its reference frames.
 double MountHeight(const robot::Robot& robot);
 
-// Sizes: ds = 1 + 6 + 3 + 3 + 2 nq + 3 ne; no = nq + 3 + 3 + nq + nq.
+// Sizes: ds = 1 + 6 + 3 + 3 + 2 nq + 3 ne; no = nq + 3 + 3 + 3 + nq + nq.
 int DiscriminatorStateSize(const robot::Robot& robot);
 int ObservationSize(const robot::Robot& robot);
 // The trajectories artifact's `state_layout`: [{name, offset, size}] of s.
@@ -38,7 +38,10 @@ Eigen::Matrix3d HeadingFrame(const Eigen::Matrix3d& world_from_root);
 // root frame. Writes DiscriminatorStateSize floats.
 void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, float* out);
 
-// o: previous action, v_r (heading frame), gravity in the root frame, q, qd.
+// o: previous action, v_r and w_r (heading frame), gravity in the root frame, q, qd. The
+// paper's s_propri is {v_r, g_pro, q, qd}; w_r (what an IMU's gyro measures) is ours: without
+// it the policy and its critic cannot tell how fast the robot turns, so the yaw half of the
+// skill-velocity reward is noise to them, and BRUCE's turn in place never turned (docs/learning.md).
 void PolicyObservation(const robot::Robot& robot, const KinematicState& state, const Eigen::VectorXd& previous_action,
                        float* out);
 
