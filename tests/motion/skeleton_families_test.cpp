@@ -1,7 +1,7 @@
 // --map auto, units and axes from the data, and the quality gates, on files the test writes:
 // the shipped demo walk (CMU cgspeed naming, CMU units, Y up, facing +Z) rewritten as each
 // supported skeleton family would spell it (names, prefixes, end sites), in other units and
-// with other axes, and a procedural dog in the Zhang et al. 2018 naming.
+// with other axes, written as BVH, ASCII FBX or ASF/AMC, and a procedural dog in the Zhang et al. 2018 naming.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "mocap/clip.h"
 #include "mocap/joint_names.h"
 #include "mocap/mocap_io.h"
 #include "motion/map_choice.h"
@@ -76,6 +77,101 @@ void WriteBvh(const std::string& path, const mocap::Clip& clip, const Rename& re
     }
     out << "\n";
   }
+  core::WriteFileAtomically(path, out.str());
+}
+
+// Writes `clip` as an ASCII FBX 7.4 file, the way MotionBuilder or Mixamo export a skeleton:
+// a LimbNode Model per joint (its rest offset as Lcl Translation), one AnimationCurveNode per
+// animated property (Lcl Rotation of every joint, Lcl Translation of the root) with a curve per
+// axis keyed at every frame (FBX time, 46186158000 ticks a second), the rate as GlobalSettings'
+// TimeMode (or CustomFrameRate), and the parent links as Connections. Names, `scale` and `turn`
+// as WriteBvh; a leaf named EndSite_* by the reader becomes `PARENT_end`, FBX's end-site style,
+// unless it is renamed. Rotations are Euler XYZ in degrees (FBX's default RotationOrder:
+// R = Rz Ry Rx). Debian's assimp cannot write a skeleton FBX that it reads back (binary: its
+// importer rejects the block offsets; ASCII: a 6-joint chain at 24 fps), hence this writer.
+void WriteFbx(const std::string& path, const mocap::Clip& clip, const Rename& rename, const std::string& prefix,
+              double scale, const Eigen::Matrix3d& turn) {
+  constexpr int64_t kTicksPerSecond = 46186158000;
+  const int n = clip.skeleton.size();
+  std::vector<std::string> names(n);
+  for (int j = 0; j < n; ++j) {
+    const std::string& original = clip.skeleton.joints[j].name;
+    auto it = rename.find(original);
+    if (it != rename.end()) names[j] = prefix + it->second;
+    else if (original.rfind("EndSite_", 0) == 0) names[j] = names[clip.skeleton.joints[j].parent] + "_end";
+    else names[j] = prefix + original;
+  }
+  // FBX's frame-rate modes (FbxTime::EMode) for the rates it names; any other is custom (14).
+  const std::map<int, int> modes = {{120, 1}, {100, 2}, {60, 3}, {50, 4}, {48, 5}, {30, 6}, {25, 10}, {24, 11}};
+  const auto mode = modes.find(static_cast<int>(std::lround(clip.fps)));
+  const bool named_rate = mode != modes.end() && std::abs(clip.fps - mode->first) < 1e-9;
+  std::ostringstream out;
+  out.precision(9);
+  out << "; FBX 7.4.0 project file\n"
+      << "FBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n\tFBXVersion: 7400\n\tCreator: \"csi tests\"\n}\n"
+      << "GlobalSettings:  {\n\tVersion: 1000\n\tProperties70:  {\n"
+      << "\t\tP: \"UnitScaleFactor\", \"double\", \"Number\", \"\",1\n"
+      << "\t\tP: \"TimeMode\", \"enum\", \"\", \"\"," << (named_rate ? mode->second : 14) << "\n"
+      << "\t\tP: \"CustomFrameRate\", \"double\", \"Number\", \"\"," << (named_rate ? -1.0 : clip.fps) << "\n"
+      << "\t}\n}\nObjects:  {\n";
+  int64_t next_id = 1000;
+  std::vector<std::string> connections;
+  auto connect = [&](int64_t child, int64_t parent, const std::string& property = "") {
+    connections.push_back("\tC: \"" + std::string(property.empty() ? "OO" : "OP") + "\"," + std::to_string(child) + "," +
+                          std::to_string(parent) + (property.empty() ? "" : ", \"" + property + "\""));
+  };
+  std::vector<int64_t> model(n);
+  for (int j = 0; j < n; ++j) {
+    model[j] = next_id++;
+    const Eigen::Vector3d offset = j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(scale * (turn * clip.translation(0, j)));
+    out << "\tModel: " << model[j] << ", \"Model::" << names[j] << "\", \"LimbNode\" {\n\t\tVersion: 232\n"
+        << "\t\tProperties70:  {\n\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," << offset.x() << ","
+        << offset.y() << "," << offset.z() << "\n\t\t}\n\t}\n";
+    const int64_t attribute = next_id++;
+    out << "\tNodeAttribute: " << attribute << ", \"NodeAttribute::" << names[j] << "\", \"LimbNode\" {\n"
+        << "\t\tTypeFlags: \"Skeleton\"\n\t}\n";
+    connect(attribute, model[j]);
+    connect(model[j], j == 0 ? 0 : model[clip.skeleton.joints[j].parent]);
+  }
+  const int64_t stack = next_id++, layer = next_id++;
+  out << "\tAnimationStack: " << stack << ", \"AnimStack::Take 001\", \"\" {\n\t}\n"
+      << "\tAnimationLayer: " << layer << ", \"AnimLayer::BaseLayer\", \"\" {\n\t}\n";
+  connect(layer, stack);
+  std::ostringstream times;
+  for (int f = 0; f < clip.num_frames; ++f) {
+    times << (f ? "," : "") << static_cast<int64_t>(std::llround(f * static_cast<double>(kTicksPerSecond) / clip.fps));
+  }
+  // One curve node of `property` on joint j, its three curves from value(f) (a 3-vector).
+  auto animate = [&](int j, const char* property, const char* short_name, const std::function<Eigen::Vector3d(int)>& value) {
+    const int64_t node = next_id++;
+    out << "\tAnimationCurveNode: " << node << ", \"AnimCurveNode::" << short_name << "\", \"\" {\n\t\tProperties70:  {\n";
+    for (const char* axis : {"X", "Y", "Z"}) out << "\t\t\tP: \"d|" << axis << "\", \"Number\", \"\", \"A\",0\n";
+    out << "\t\t}\n\t}\n";
+    connect(node, layer);
+    connect(node, model[j], property);
+    for (int k = 0; k < 3; ++k) {
+      const int64_t curve = next_id++;
+      out << "\tAnimationCurve: " << curve << ", \"AnimCurve::\", \"\" {\n\t\tDefault: 0\n\t\tKeyVer: 4008\n"
+          << "\t\tKeyTime: *" << clip.num_frames << " {\n\t\t\ta: " << times.str() << "\n\t\t}\n"
+          << "\t\tKeyValueFloat: *" << clip.num_frames << " {\n\t\t\ta: ";
+      for (int f = 0; f < clip.num_frames; ++f) out << (f ? "," : "") << value(f)[k];
+      out << "\n\t\t}\n\t}\n";
+      connect(curve, node, std::string("d|") + "XYZ"[k]);
+    }
+  };
+  const Eigen::Quaterniond turn_q(turn);
+  for (int j = 0; j < n; ++j) {
+    if (clip.skeleton.joints[j].name.rfind("EndSite_", 0) == 0) continue;
+    animate(j, "Lcl Rotation", "R", [&](int f) {
+      const Eigen::Matrix3d r = (turn_q * clip.rotation(f, j) * turn_q.conjugate()).toRotationMatrix();
+      const Eigen::Vector3d zyx = r.eulerAngles(2, 1, 0) * 180.0 / M_PI;
+      return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]);
+    });
+    if (j == 0) animate(0, "Lcl Translation", "T", [&](int f) { return Eigen::Vector3d(scale * (turn * clip.translation(f, 0))); });
+  }
+  out << "}\nConnections:  {\n";
+  for (const std::string& c : connections) out << c << "\n";
+  out << "}\n";
   core::WriteFileAtomically(path, out.str());
 }
 
@@ -216,13 +312,14 @@ struct Family {
 
 // Retargets the written file with --map auto onto `robot` and checks everything the data
 // decide: family, units, axes, gates, and that the walk still goes forward at ~1 m/s.
-void CheckFamily(const Family& family, const std::string& robot_name) {
-  SCOPED_TRACE(std::string(family.name) + " " + family.prefix + " " + family.up + family.forward + " on " + robot_name);
+void CheckFamily(const Family& family, const std::string& robot_name, const std::string& format = "bvh") {
+  SCOPED_TRACE(std::string(family.name) + " " + family.prefix + " " + family.up + family.forward + " on " + robot_name +
+               " as " + format);
   csi::testing::TempDir dir;
-  const std::string path = dir / "clip.bvh";
+  const std::string path = dir / ("clip." + format);
   const Rename none;
-  WriteBvh(path, DemoWalk(), family.rename ? *family.rename : none, family.prefix, 0.056444 / family.metres_per_unit,
-           Turn(family.up, family.forward));
+  (format == "fbx" ? WriteFbx : WriteBvh)(path, DemoWalk(), family.rename ? *family.rename : none, family.prefix,
+                                          0.056444 / family.metres_per_unit, Turn(family.up, family.forward));
   SourceClip source = LoadSourceClip(path, "auto", robot_name);
   EXPECT_EQ(source.map.family, family.name);
   EXPECT_NEAR(source.import.units_m / family.metres_per_unit, 1.0, 1e-9) << source.detected.units_name;
@@ -252,6 +349,43 @@ TEST(SkeletonFamilies, EachHumanFamilyIsFoundWithItsUnitsAndAxes) {
   for (const auto& family : families) CheckFamily(family, "h1");
   CheckFamily(families[1], "bruce");
   CheckFamily(families[3], "bruce");
+}
+
+// The FBX files users have: CMU in the MotionBuilder naming with `_end` leaves in the units of
+// the IsaacGymEnvs export (CMU units x 0.01), a HumanIK character in cm, Z up, and Mixamo.
+TEST(SkeletonFamilies, EachFamilyIsFoundInAnFbxFile) {
+  const Family families[] = {
+      {"cmu_motionbuilder", &kMotionBuilder, "", 0.00056444, "+y", "+z"},
+      {"cmu_motionbuilder", &kMotionBuilder, "Character1_", 0.01, "+z", "+x"},
+      {"mixamo", &kMixamo, "mixamorig:", 0.01, "+y", "+z"},
+  };
+  for (const auto& family : families) CheckFamily(family, "h1", "fbx");
+  CheckFamily(families[2], "bruce", "fbx");
+}
+
+// The writer itself: joints, rate and frame count come back through assimp as written, at a rate
+// FBX names (60) and at a custom one (37.5).
+TEST(SkeletonFamilies, TheFbxWriterReadsBackThroughAssimp) {
+  for (double fps : {60.0, 37.5}) {
+    SCOPED_TRACE(fps);
+    csi::testing::TempDir dir;
+    mocap::Clip walk = DemoWalk();
+    walk.fps = fps;
+    WriteFbx(dir / "walk.fbx", walk, kMotionBuilder, "", 1.0, Eigen::Matrix3d::Identity());
+    const mocap::Clip back = mocap::ReadMocapFile(dir / "walk.fbx", mocap::ImportOptions());
+    EXPECT_EQ(back.skeleton.size(), walk.skeleton.size());
+    EXPECT_NEAR(back.fps, fps, 1e-6);
+    EXPECT_EQ(back.num_frames, walk.num_frames);
+    EXPECT_GE(mocap::FindJoint(back.skeleton, "LeftToeBase_end"), 0);
+    // Forward kinematics agree: the left toe's path in the file's frame.
+    const int toe_bvh = mocap::FindJoint(walk.skeleton, "EndSite_LeftToe"), toe_fbx = mocap::FindJoint(back.skeleton, "LeftToeBase_end");
+    std::vector<Eigen::Isometry3d> written, read;
+    for (int f : {0, walk.num_frames / 2, walk.num_frames - 1}) {
+      mocap::GlobalPose(walk, f, &written);
+      mocap::GlobalPose(back, f, &read);
+      EXPECT_LT((read[toe_fbx].translation() - written[toe_bvh].translation()).norm(), 1e-4) << "frame " << f;
+    }
+  }
 }
 
 TEST(SkeletonFamilies, CmuAsfAmcIsFoundAndWalks) {
