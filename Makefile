@@ -38,7 +38,7 @@ test-locomotion: build
 # tests/fuzz/findings/. `make test` replays the kept corpus without clang.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= artifact npy zip bvh keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json
+FUZZ_TARGETS ?= artifact npy zip bvh fbx keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json
 fuzz:
 	bash scripts/install-deps.sh --fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCSI_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/nesting.h"
+#include "mocap/fbx_bounds.h"
 
 namespace csi::mocap {
 namespace {
@@ -109,6 +110,7 @@ Clip ImportWithAssimp(const std::string& path) {
   if (!core::FileExists(path)) throw core::InputError("no such file: '" + path + "'");
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".fbx") CheckFbxBounds(core::ReadFile(path), path);  // before assimp believes its sizes
   if (extension == ".bvh") {
     if (const int depth = core::BracketDepth(core::ReadFile(path), '{', '}'); depth > core::kMaxTextNesting) {
       throw core::FormatError("'" + path + "' nests joints " + std::to_string(depth) + " deep (more than " +

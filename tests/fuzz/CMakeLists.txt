@@ -4,7 +4,7 @@
 # kept corpus (corpus/TARGET: inputs that once crashed, hung or ballooned a reader, and seeds).
 set(fuzz_targets
   artifact:csi_formats npy:csi_formats zip:csi_formats
-  bvh:csi_mocap keypoints:csi_mocap asf_amc:csi_mocap
+  bvh:csi_mocap fbx:csi_mocap keypoints:csi_mocap asf_amc:csi_mocap
   urdf:csi_robot robot_yaml:csi_robot
   map_yaml:csi_motion frames_json:csi_motion
   manifest:csi_skills)

@@ -21,6 +21,8 @@ seeds() {
     npy | zip) ;;
     # clips cut to 10 frames: assimp takes about a second on a 150 kB clip under the sanitizers
     bvh) find "$src/data/mocap" -name '*.bvh'; [ -d "$shared/mocap" ] && find "$shared/mocap" -name '*.bvh' | head -20 ;;
+    # the smallest real FBX clips (binary, 300-400 kB) beside the kept ASCII seed
+    fbx) [ -d "$shared/mocap" ] && find "$shared/mocap" -name '*.fbx' -size -400k | head -3 ;;
     keypoints) [ -d "$shared" ] && find "$shared" -path '*motion_imitation*' -name '*.txt' -size -64k | head -10 ;;
     asf_amc) ;;
     urdf) find "$src/data/robots" -name '*.urdf' ;;
