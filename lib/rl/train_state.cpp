@@ -154,29 +154,37 @@ TrainState LoadTrainState(const std::string& path) {
                                   " is newer than this build reads (" + std::to_string(kFormatVersion) + ")",
                               "update csi");
     }
-    torch::Tensor rows, counters, t;
-    archive.read("env_rows", rows);
-    archive.read("env_counters", counters);
-    s.envs = UnpackEnvs(rows, counters, SplitLines(ReadString(archive, "env_rngs")));
-    archive.read("blow_ups", t);
-    s.blow_ups = static_cast<long>(t.item<int64_t>());
-    archive.read("generator", s.generator);
-    archive.read("default_generator", s.default_generator);
-    archive.read("replay", s.replay);
-    archive.read("replay_labels", s.replay_labels);
-    archive.read("replay_next", t);
-    s.replay_next = t.item<int64_t>();
-    if (archive.try_read("latents", s.latents)) {
-      archive.read("hold", t);
-      s.hold = LongVector(t);
-      archive.read("latent_labels", t);
-      s.latent_labels = LongVector(t);
+    // Each read into a fresh tensor: InputArchive::read into a defined tensor set_()s its storage
+    // and keeps its dtype, so a double array read into a long one came back as the doubles' bit
+    // patterns (a resumed --adjust_ratio run drew its skills with weights of ~4.6e18).
+    auto read = [&](const char* key) {
+      torch::Tensor fresh;
+      archive.read(key, fresh);
+      return fresh;
+    };
+    auto try_read = [&](const char* key, torch::Tensor* out) {
+      torch::Tensor fresh;
+      if (!archive.try_read(key, fresh)) return false;
+      *out = fresh;
+      return true;
+    };
+    s.envs = UnpackEnvs(read("env_rows"), read("env_counters"), SplitLines(ReadString(archive, "env_rngs")));
+    s.blow_ups = static_cast<long>(read("blow_ups").item<int64_t>());
+    s.generator = read("generator");
+    s.default_generator = read("default_generator");
+    s.replay = read("replay");
+    s.replay_labels = read("replay_labels");
+    s.replay_next = read("replay_next").item<int64_t>();
+    if (try_read("latents", &s.latents)) {
+      s.hold = LongVector(read("hold"));
+      s.latent_labels = LongVector(read("latent_labels"));
       s.latent_rng = ReadString(archive, "latent_rng");
     }
-    if (archive.try_read("history", s.history)) archive.read("history_fresh", s.history_fresh);
-    if (archive.try_read("label_weights", t)) {
-      t = t.to(torch::kDouble).contiguous();
-      s.label_weights.assign(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+    if (try_read("history", &s.history)) s.history_fresh = read("history_fresh");
+    torch::Tensor weights;
+    if (try_read("label_weights", &weights)) {
+      weights = weights.to(torch::kDouble).contiguous();
+      s.label_weights.assign(weights.data_ptr<double>(), weights.data_ptr<double>() + weights.numel());
     }
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the training state (" + std::string(e.what_without_backtrace()) + ")",

@@ -110,6 +110,33 @@ TEST_P(Resume, WithoutTheTrainingStateItIsOnlyClose) {
   EXPECT_FALSE(SameRun(Options("reference", 4).run_dir, more.run_dir, 4));
 }
 
+// Every field comes back with its own dtype and values, the skill weights of --adjust_ratio
+// among them (read after long tensors, they once came back as their bit patterns, ~4.6e18).
+TEST(TrainState, RoundTripsEveryFieldWithItsType) {
+  csi::testing::TempDir dir;
+  TrainState saved;
+  saved.header = {{"format", "train_state"}, {"iteration", 3}};
+  saved.blow_ups = 2;
+  saved.generator = torch::make_generator<torch::CPUGeneratorImpl>(1).get_state();
+  saved.default_generator = saved.generator;
+  saved.replay = torch::rand({4, 3});
+  saved.replay_labels = torch::tensor(std::vector<int64_t>{0, 1, 1, 0});
+  saved.replay_next = 3;
+  saved.history = torch::rand({2, 6});
+  saved.history_fresh = torch::ones({2}, torch::kBool);
+  saved.label_weights = {0.125, 0.25, 0.625};
+  const std::string path = dir / "s.state.pt";
+  SaveTrainState(path, saved);
+  const TrainState back = LoadTrainState(path);
+  EXPECT_EQ(back.blow_ups, 2);
+  EXPECT_EQ(back.replay_next, 3);
+  EXPECT_TRUE(torch::equal(back.replay, saved.replay));
+  EXPECT_TRUE(torch::equal(back.replay_labels, saved.replay_labels));
+  EXPECT_TRUE(torch::equal(back.history, saved.history));
+  EXPECT_TRUE(torch::equal(back.history_fresh, saved.history_fresh));
+  EXPECT_EQ(back.label_weights, saved.label_weights);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("csi", "calm", "csi+window"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param == "csi+window" ? std::string("csi_window") : info.param;
