@@ -23,12 +23,14 @@
 #include "formats/artifact.h"
 #include "rl/calm.h"
 #include "rl/checkpoint.h"
+#include "rl/discriminator_learner.h"
 #include "rl/discriminator_windows.h"
 #include "rl/distributed.h"
 #include "rl/env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/numerical_health.h"
 #include "rl/ppo.h"
+#include "rl/replay.h"
 #include "rl/skill_sampling.h"
 #include "rl/skill_velocity.h"
 #include "rl/train_state.h"
@@ -42,33 +44,6 @@ namespace {
 torch::Tensor FromVector(const std::vector<float>& v, int64_t rows, int64_t cols) {
   return torch::from_blob(const_cast<float*>(v.data()), {rows, cols}, torch::kFloat).clone();
 }
-
-// A ring buffer of policy transitions for the discriminator's fake samples.
-struct Replay {
-  // Uninitialised: only the first `size` rows are ever read, and 1e6 rows of zeros would fault
-  // in half a GB for H1 before the first iteration.
-  Replay(int64_t capacity, int64_t width) : data(torch::empty({capacity, width})), labels(torch::empty({capacity}, torch::kLong)) {}
-  // Whole slices, wrapping at the end (a copy per row cost a tensor index per transition).
-  void Add(const torch::Tensor& transitions, const torch::Tensor& transition_labels) {
-    torch::NoGradGuard no_grad;
-    const int64_t cap = data.size(0);
-    int64_t n = transitions.size(0), from = 0;
-    if (n > cap) {  // only the newest `cap` rows survive
-      from = n - cap;
-      n = cap;
-    }
-    for (int64_t done = 0; done < n;) {
-      const int64_t chunk = std::min(n - done, cap - next);
-      data.slice(0, next, next + chunk).copy_(transitions.slice(0, from + done, from + done + chunk));
-      labels.slice(0, next, next + chunk).copy_(transition_labels.slice(0, from + done, from + done + chunk));
-      next = (next + chunk) % cap;
-      done += chunk;
-    }
-    size = std::min(size + n, cap);
-  }
-  torch::Tensor data, labels;
-  int64_t next = 0, size = 0;
-};
 
 }  // namespace
 
@@ -323,7 +298,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());
   const int window_states = options.discriminator_states;
   ReferenceTransitions reference = BuildReferenceTransitions(robot, refs, window_states);
-  const torch::Tensor real = reference.windows, real_labels = reference.labels, real_frames = reference.frames;
+  const torch::Tensor real = reference.windows;
   const torch::Tensor skill_rates = SkillRootRates(robot, refs, labels);
   core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference windows of ", window_states, " states");
 
@@ -362,16 +337,21 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   ppo_options.entropy_coefficient = options.entropy_coefficient;
   ppo_options.minibatch_size = options.minibatch_size;
   PpoLearner ppo(model, ppo_options, ranks);
-  std::vector<torch::Tensor> disc_parameters = discriminator->parameters();
-  if (calm) {  // the encoder learns through the discriminator's loss
-    for (const auto& p : encoder->parameters()) disc_parameters.push_back(p);
-  }
-  torch::optim::Adam disc_optimizer(disc_parameters, torch::optim::AdamOptions(options.learning_rate));
-  DiscriminatorWeights weights = DiscriminatorWeights::For(method);
-  if (method != Method::kBaselineII) weights.weight_decay = options.w_weight_decay;
+  const int64_t window_width = window_states * ds;
+  DiscriminatorLearnerOptions disc_options;
+  disc_options.method = method;
+  disc_options.weights = DiscriminatorWeights::For(method);
+  if (method != Method::kBaselineII) disc_options.weights.weight_decay = options.w_weight_decay;
+  disc_options.learning_rate = options.learning_rate;
+  disc_options.updates = options.discriminator_updates;
+  disc_options.batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
+  disc_options.labels = labels;
+  disc_options.window_width = window_width;
+  disc_options.calm = calm_options;
+  DiscriminatorLearner disc(discriminator, calm ? encoder : MotionEncoder{nullptr}, windows.get(), reference, disc_options,
+                            ranks);
   RunningNormalizer obs_norm(no), state_norm(ds);
   state_norm.Update(real.slice(1, 0, ds));
-  const int64_t window_width = window_states * ds;
   Replay replay(options.replay_size, window_width + (calm ? cond_width : 0));  // CALM keeps each window's latent
   StateHistory history(n, ds, window_states);
   std::vector<double> label_weights;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
@@ -391,7 +371,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                                  std::to_string(h.value("discriminator_states", 2)) + ")",
                              "resume with the run's own --dataset, --method and --discriminator_states");
     }
-    if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc_optimizer,
+    if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc.optimizer(),
                               calm ? &encoder : nullptr)) {
       core::LogWarning(resume_from.first, " holds no optimiser states: Adam restarts from zero moments");
     }
@@ -403,7 +383,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   // Every rank starts from rank 0's parameters (a resumed run's are equal anyway).
   {
     std::vector<torch::Tensor> shared = model->parameters();
-    for (const auto& p : disc_parameters) shared.push_back(p);
+    for (const auto& p : disc.parameters()) shared.push_back(p);
     ranks.Broadcast(shared);
   }
   if (ranks.size() > 1) core::LogInfo(ranks.size(), " ranks x ", options.num_envs / ranks.size(), " environments");
@@ -534,7 +514,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       c.observations = obs_norm;
       c.states = state_norm;
       c.policy_optimizer = &ppo.optimizer();
-      c.discriminator_optimizer = &disc_optimizer;
+      c.discriminator_optimizer = &disc.optimizer();
       c.header = sizes;
       c.header.update({{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
                        {"iteration", done}, {"env_steps", env_steps}, {"robot", robot.config.name},
@@ -732,39 +712,9 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     // Discriminator: reference transitions real, replayed policy transitions fake, mismatched labels.
     replay.Add(calm ? torch::cat({transitions, transition_conditions}, -1) : transitions, transition_labels);
     state_norm.Update(transitions.slice(1, window_width - ds, window_width), ranks);
-    const int64_t disc_batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
-    DiscriminatorLoss last;
-    for (int k = 0; k < options.discriminator_updates; ++k) {
-      torch::Tensor ri = torch::randint(0, real.size(0), {disc_batch}, generator, torch::kLong);
-      torch::Tensor fi = torch::randint(0, replay.size, {disc_batch}, generator, torch::kLong);
-      torch::Tensor rl = real_labels.index_select(0, ri);
-      torch::Tensor fake = replay.data.index_select(0, fi);
-      torch::Tensor real_cond, fake_cond, encoder_loss;
-      if (calm) {
-        // Real windows are conditioned on the latent of the encoder window ending at their s_t+1.
-        torch::Tensor ends = real_frames.index_select(0, ri) + 1;
-        real_cond = encoder->forward(windows->Windows(ends, state_norm));
-        torch::Tensor shifts = torch::randint(1, calm_options.window / 2, {disc_batch}, generator, torch::kLong);
-        torch::Tensor overlap = encoder->forward(windows->Windows(windows->Shifted(ends, shifts), state_norm));
-        std::vector<int64_t> clip_ids(disc_batch);
-        const int64_t* end = ends.data_ptr<int64_t>();  // a fresh contiguous tensor
-        for (int64_t k = 0; k < disc_batch; ++k) clip_ids[k] = windows->clip_of(end[k]);
-        encoder_loss = EncoderRegularization(real_cond, overlap, torch::tensor(clip_ids, torch::kLong));
-        fake_cond = fake.slice(1, window_width);
-      } else {
-        real_cond = one_hot(rl);
-        fake_cond = one_hot(replay.labels.index_select(0, fi));
-      }
-      last = ComputeDiscriminatorLoss(discriminator, normalize_transition(real.index_select(0, ri)), real_cond,
-                                      normalize_transition(fake.slice(1, 0, window_width)), fake_cond,
-                                      calm ? torch::Tensor() : MismatchedLabels(rl, labels, generator), method, weights);
-      torch::Tensor total = calm ? last.total + calm_options.encoder_coefficient * encoder_loss : last.total;
-      require_finite(total.detach(), "discriminator_loss", it + 1);
-      disc_optimizer.zero_grad();
-      total.backward();
-      ranks.AverageGradients(disc_parameters);
-      disc_optimizer.step();
-    }
+    const DiscriminatorLoss last = disc.Update(replay, state_norm, generator, [&](const torch::Tensor& total) {
+      require_finite(total, "discriminator_loss", it + 1);
+    });
     t_disc = since(t_update);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto sigmoid_mean = [&](const torch::Tensor& logit) {
