@@ -20,6 +20,9 @@
 #     replay of 200000 windows: on a fresh seed (8) Walk Forward's swing reached 0.86-0.90 of the
 #     clips' at 1.2-1.3 cycles/s (ref 0.9) by 22-25M steps, falls 0-5 %, where seed 7 with
 #     K = 2 shuffled (swing 0.31-0.34 of the clips' at 2.8-3.4 cycles/s; docs/learning.md).
+# Not a setting but part of the recipe since seed 11: the policy observes the root's angular
+# velocity (rl::PolicyObservation); without it the turn in place never turned (0.03-0.17 of
+# 1.15 rad/s on seed 10), with it 0.2-0.5, the sidestep 0.40-0.51 of 0.53 m/s.
 num_envs: 256
 horizon: 32
 iterations: 3000
