@@ -62,8 +62,8 @@ done
 "$python" - "$tmp/drive.json" <<'PY' || fail "onnx-drive does not reproduce csi-rollout up to the fall"
 import json, sys
 rows = json.load(open(sys.argv[1]))["skills"]
-assert len(rows) == 4 and all(r["steps_compared"] >= 50 and r["p95_difference"] < 1e-3 and r["max_difference"] < 1e-2
-                              and r["joint_range_rad"] > 0.01
+assert len(rows) == 4 and all(r["passed"] and r["max_difference_agree_steps"] < 1e-3
+                              and r["steps_compared"] >= 50 and r["joint_range_rad"] > 0.01
                               for r in rows), rows
 PY
 
