@@ -111,13 +111,13 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
 
+  CheckObservationSize(header, ObservationSize(robot), options.checkpoint);  // before building the environments
   EnvOptions env_options = EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   if (options.default_start) env_options.reference_start_probability = 0.0;
   const int batch = std::min(options.batch, options.num_trajectories);
   VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();
-  CheckObservationSize(header, no, options.checkpoint);
   const int64_t n_traj = options.num_trajectories;
   int64_t steps = options.steps;
   std::vector<float> states(static_cast<size_t>(n_traj) * steps * ds);

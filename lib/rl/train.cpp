@@ -362,7 +362,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     const nlohmann::json& h = saved.header;
     CheckObservationSize(h, no, resume_from.first);
     if (h.value("method", std::string()) != options.method || h.value("robot", std::string()) != robot.config.name ||
-        h["label_names"] != nlohmann::json(refs.label_names()) || h["observation_size"] != no || h["action_size"] != na ||
+        h["label_names"] != nlohmann::json(refs.label_names()) || h["action_size"] != na ||
         h.value("discriminator_states", 2) != window_states) {
       throw core::UsageError(resume_from.first + " is a " + h.value("method", std::string("?")) + " run of " +
                                  h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
