@@ -20,6 +20,12 @@ std::array<int, 3> RootRateColumns(const robot::Robot& robot) {
 
 }  // namespace
 
+VelocityKernel ParseVelocityKernel(const std::string& name) {
+  if (name == "gaussian") return VelocityKernel::kGaussian;
+  if (name == "laplace") return VelocityKernel::kLaplace;
+  throw core::UsageError("--skill_velocity_kernel " + name + " is not a kernel", "use gaussian or laplace");
+}
+
 torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& refs, int64_t labels) {
   const int ds = DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
@@ -39,7 +45,7 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& 
 }
 
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
-                                  const torch::Tensor& rates) {
+                                  const torch::Tensor& rates, VelocityKernel kernel) {
   const int64_t ds = DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
   torch::Tensor next = transitions.slice(1, ds, 2 * ds);
@@ -52,6 +58,9 @@ torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor
   // The kernel widens with the target: with legged_gym's fixed 0.25 a 3 m/s canter earns
   // exp(-36) standing still and nothing guides the policy towards it.
   torch::Tensor velocity_width = 0.25 * (1 + target_v.pow(2).sum(-1)), yaw_width = 0.25 * (1 + target_w.pow(2));
+  if (kernel == VelocityKernel::kLaplace) {
+    return 0.5 * (torch::exp(-(velocity_error / velocity_width).sqrt()) + torch::exp(-(yaw_error / yaw_width).sqrt()));
+  }
   return 0.5 * (torch::exp(-velocity_error / velocity_width) + torch::exp(-yaw_error / yaw_width));
 }
 

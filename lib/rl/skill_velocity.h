@@ -6,6 +6,8 @@
 
 #include <torch/torch.h>
 
+#include <string>
+
 #include "rl/env/reference.h"
 
 namespace csi::rl {
@@ -14,9 +16,19 @@ namespace csi::rl {
 // in the heading frame as s has them: [labels, 3].
 torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& refs, int64_t labels);
 
-// (exp(-|v_xy - v_c|^2 / (0.25 (1 + |v_c|^2))) + exp(-(w_z - w_c)^2 / (0.25 (1 + w_c^2)))) / 2
-// of each transition row [s_t, s_t+1] (v_r, w_r of s_t+1) under its label c; in [0, 1].
+// The kernel that turns a rate error e into a reward, both with the width s that grows with the
+// target (s_v = 0.25 (1 + |v_c|^2), s_w = 0.25 (1 + w_c^2)):
+//   gaussian  exp(-e^2 / s), legged_gym's tracking kernel: flat near the target, so a walk at
+//             75 % of its clip's speed keeps 94 % of the reward and nothing pulls it faster;
+//   laplace   exp(-|e| / sqrt(s)): the same scale, a slope of 1 / sqrt(s) right up to the target
+//             (that walk keeps 77 %), and a wider basin far from it.
+enum class VelocityKernel { kGaussian, kLaplace };
+// "gaussian" or "laplace"; anything else is a UsageError naming it.
+VelocityKernel ParseVelocityKernel(const std::string& name);
+
+// (k(|v_xy - v_c|, s_v) + k(|w_z - w_c|, s_w)) / 2 of each transition row [s_t, s_t+1] (v_r, w_r of
+// s_t+1) under its label c, k the kernel above; in [0, 1].
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
-                                  const torch::Tensor& rates);
+                                  const torch::Tensor& rates, VelocityKernel kernel = VelocityKernel::kGaussian);
 
 }  // namespace csi::rl

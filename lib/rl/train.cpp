@@ -89,6 +89,8 @@ void TrainOptions::Register(CLI::App& app) {
                  "iterations over which the penalties then rise linearly to their weights (0: at once)");
   app.add_option("--w_skill_velocity", w_skill_velocity,
                  "weight of the skill-velocity warm-start reward (0: off, the paper's objective)");
+  app.add_option("--skill_velocity_kernel", skill_velocity_kernel,
+                 "gaussian exp(-e^2/s) (flat near the target) or laplace exp(-e/sqrt(s)) (a slope up to it)");
   app.add_option("--skill_velocity_fade_start", skill_velocity_fade_start,
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
@@ -172,6 +174,7 @@ void TrainOptions::Check() const {
   Require(eval_trajectories >= 0, "eval_trajectories", eval_trajectories, "must be >= 0 (0: no evaluation)");
   Require(eval_steps >= 2, "eval_steps", eval_steps, "must be >= 2");
   Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");
+  ParseVelocityKernel(skill_velocity_kernel);
   Require(skill_velocity_fade_start >= 0, "skill_velocity_fade_start", skill_velocity_fade_start, "must be >= 0");
   Require(skill_velocity_fade_iterations >= 0, "skill_velocity_fade_iterations", skill_velocity_fade_iterations,
           "must be >= 0");
@@ -300,6 +303,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   ReferenceTransitions reference = BuildReferenceTransitions(robot, refs, window_states);
   const torch::Tensor real = reference.windows;
   const torch::Tensor skill_rates = SkillRootRates(robot, refs, labels);
+  const VelocityKernel velocity_kernel = ParseVelocityKernel(options.skill_velocity_kernel);
   core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference windows of ", window_states, " states");
 
   EnvOptions env_options;
@@ -678,7 +682,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
     const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);
     torch::Tensor velocity_reward =
-        SkillVelocityReward(robot, LastTransition(transitions, ds), transition_labels, skill_rates).view({options.horizon, n});
+        SkillVelocityReward(robot, LastTransition(transitions, ds), transition_labels, skill_rates, velocity_kernel)
+            .view({options.horizon, n});
     for (auto [term, values] : {std::pair<const char*, torch::Tensor>{"reward_style", style},
                                 {"reward_skill_velocity", velocity_reward}, {"reward_joint_velocity", reg.select(2, 0)},
                                 {"reward_energy", reg.select(2, 1)}, {"reward_action_rate", reg.select(2, 2)},

@@ -115,6 +115,18 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   EXPECT_NEAR(r[1].item<double>(), 0.5 * (std::exp(-1.0 / (1.0 + speed2)) + 1.0), 1e-5);
   // The same motion commanded as Stand Still earns less.
   EXPECT_LT(SkillVelocityReward(robot, t, torch::tensor({2, 2}), rates)[0].item<double>(), 0.9);
+
+  // The laplace kernel: 1 on the target too, exp(-0.5 / sqrt(s_v)) for the half 0.5 m/s off, and
+  // a slope up to the target where the gaussian is flat: 0.1 m/s slow costs it several times more.
+  const VelocityKernel laplace = ParseVelocityKernel("laplace");
+  torch::Tensor l = SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace);
+  EXPECT_NEAR(l[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(l[1].item<double>(), 0.5 * (std::exp(-0.5 / std::sqrt(0.25 * (1.0 + speed2))) + 1.0), 1e-5);
+  t[1][ds + 7] = rates[0][0] - 0.1;
+  const double gaussian_cost = 1.0 - SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates)[1].item<double>();
+  const double laplace_cost = 1.0 - SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace)[1].item<double>();
+  EXPECT_GT(laplace_cost, 3 * gaussian_cost);
+  EXPECT_THROW(ParseVelocityKernel("cosine"), core::UsageError);
 }
 
 TEST(EnvOptionsJson, RoundTripsAndOldHeadersKeepTheDefaults) {
