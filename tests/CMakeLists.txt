@@ -52,6 +52,7 @@ csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion 
 csi_test(rl env SOURCES rl/env_test.cpp LIBS csi_rl_env csi_skills csi_motion)
 csi_test(rl losses SOURCES rl/losses_test.cpp LIBS csi_rl)
 csi_test(rl ppo SOURCES rl/ppo_test.cpp LIBS csi_rl)
+csi_test(rl rollout_storage SOURCES rl/rollout_storage_test.cpp LIBS csi_rl)
 csi_test(rl discriminator_learner SOURCES rl/discriminator_learner_test.cpp LIBS csi_rl)
 csi_test(rl checkpoint SOURCES rl/checkpoint_test.cpp LIBS csi_rl)
 csi_test(rl training_health SOURCES rl/training_health_test.cpp LIBS csi_rl)

@@ -32,6 +32,7 @@
 #include "rl/ppo.h"
 #include "rl/replay.h"
 #include "rl/skill_sampling.h"
+#include "rl/rollout_storage.h"
 #include "rl/skill_velocity.h"
 #include "rl/train_state.h"
 #include "rl/training_eval.h"
@@ -600,7 +601,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     auto since = [](std::chrono::steady_clock::time_point t0) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    std::vector<torch::Tensor> obs_t, cond_t, policy_cond_t, act_t, logp_t, val_t, trans_t, lab_t, reg_t, done_t, timeout_v;
+    RolloutStorage storage;
     for (int step = 0; step < options.horizon; ++step) {
       torch::Tensor obs = FromVector(envs.observations(), n, no);
       require_finite(obs, "observation", it + 1);
@@ -645,20 +646,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
         }
         refresh_latents(expired);
       }
-      obs_t.push_back(obs_n);
-      cond_t.push_back(cond);
-      policy_cond_t.push_back(policy_cond);
-      act_t.push_back(action);
-      logp_t.push_back(log_prob);
-      val_t.push_back(value);
-      trans_t.push_back(history.Step(state, next_state, ended));
-      lab_t.push_back(label);
-      reg_t.push_back(FromVector(envs.regularizers(), n, 4));
-      done_t.push_back(torch::clamp_max(terminated + timed_out, 1.0));
-      timeout_v.push_back(bootstrap);
+      storage.Add({obs_n, cond, policy_cond, action, log_prob, value, history.Step(state, next_state, ended), label,
+                   FromVector(envs.regularizers(), n, 4), torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
     }
-    torch::Tensor transitions = torch::cat(trans_t), transition_labels = torch::cat(lab_t);
-    torch::Tensor transition_conditions = torch::cat(cond_t);
+    torch::Tensor transitions = storage.Transitions(), transition_labels = storage.Labels();
+    torch::Tensor transition_conditions = storage.Conditions();
     // Rewards: the conditional style reward plus the paper's regularisers.
     torch::Tensor style, policy_d;
     {
@@ -679,7 +671,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       label_weights = SkillSamplingWeights(scores, options.adjust_ratio);
       envs.SetLabelWeights(label_weights);
     }
-    torch::Tensor reg = torch::stack(reg_t);  // [T, N, 4]
+    torch::Tensor reg = storage.Regularizers();  // [T, N, 4]
     const double penalty = PenaltyScale(options, it), w_velocity = SkillVelocityWeight(options, it);
     torch::Tensor velocity_reward =
         SkillVelocityReward(robot, LastTransition(transitions, ds), transition_labels, skill_rates, velocity_kernel)
@@ -692,9 +684,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     }
     torch::Tensor rewards = options.w_style * style + w_velocity * velocity_reward +
                             penalty * (options.w_joint_velocity * reg.select(2, 0) + options.w_energy * reg.select(2, 1) +
-                                       options.w_action_rate * reg.select(2, 2) + options.w_torque * reg.select(2, 3)) +
-                            torch::stack(timeout_v);
-    torch::Tensor values = torch::stack(val_t), dones = torch::stack(done_t);
+                                       options.w_action_rate * reg.select(2, 2) + options.w_torque * reg.select(2, 3));
     torch::Tensor last_values;
     {
       torch::NoGradGuard no_grad;
@@ -702,12 +692,10 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       if (options.blind_policy) last_cond = torch::zeros_like(last_cond);
       last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)), last_cond);
     }
-    auto [advantages, returns] = ComputeGae(rewards, values, last_values, dones, options.gamma, options.lambda);
+    const PpoBatch batch = storage.Batch(rewards, last_values, options.gamma, options.lambda);
     auto t_update = clock();
     ppo.set_desired_kl(DesiredKl(options, it));
-    PpoStats stats = ppo.Update({torch::cat(obs_t), torch::cat(policy_cond_t), torch::cat(act_t), torch::cat(logp_t),
-                                 advantages.flatten(), returns.flatten()},
-                                generator);
+    PpoStats stats = ppo.Update(batch, generator);
     require_finite_value(stats.policy_loss, "policy_loss", it + 1);
     require_finite_value(stats.value_loss, "value_loss", it + 1);
     require_finite_value(stats.gradient_norm, "policy_gradient", it + 1);
