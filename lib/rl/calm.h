@@ -8,6 +8,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include <torch/torch.h>
@@ -58,6 +59,39 @@ class ReferenceWindows {
   std::vector<ReferenceClip> clips_;
   std::vector<int> clip_of_frame_;
   int window_;
+};
+
+// CALM's command while training: every environment holds a latent (an encoded random reference
+// window) for a random number of steps in [hold_min, hold_max], and draws a new one then or when
+// its episode ends. `labels()` are the skills of the windows' clips (the per-skill log columns).
+class CalmLatents {
+ public:
+  // What a training state keeps of it, to continue exactly.
+  struct Snapshot {
+    torch::Tensor latents;                 // [N, latent]
+    std::vector<int64_t> hold, labels;     // steps left, the clip's skill
+    std::string rng;                       // the draw stream (core/random_state.h)
+  };
+  CalmLatents(const ReferenceWindows& windows, MotionEncoder encoder, const CalmOptions& options, int64_t envs,
+              uint64_t seed);
+  // A new latent for every environment (the start of a run).
+  void RefreshAll(const RunningNormalizer& states);
+  // One step on: every hold counts down; environments whose hold ran out or whose episode
+  // `ended` draw a new latent.
+  void Step(const std::vector<uint8_t>& ended, const RunningNormalizer& states);
+  const torch::Tensor& latents() const { return latents_; }
+  const std::vector<int>& labels() const { return labels_; }
+  Snapshot Save() const;
+  void Restore(const Snapshot& snapshot);
+
+ private:
+  void Refresh(const std::vector<int64_t>& which, const RunningNormalizer& states);
+  const ReferenceWindows& windows_;
+  MotionEncoder encoder_;
+  CalmOptions options_;
+  torch::Tensor latents_;
+  std::vector<int> hold_, labels_;
+  std::mt19937_64 rng_;
 };
 
 // The encoder regulariser: alignment (mean squared distance between the latents of

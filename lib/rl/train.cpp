@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <numeric>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -248,6 +247,85 @@ std::pair<std::string, int> LatestCheckpoint(const std::string& run_dir) {
   return latest;
 }
 
+// The run directory as --resume needs it: with --resume the checkpoint to continue from (with
+// its iteration count), which must be fewer than --iterations; without, ("", 0) and the
+// directory must be new or empty (nothing a user trained is overwritten).
+std::pair<std::string, int> CheckRunDirectory(const TrainOptions& options) {
+  if (!options.resume) {
+    if (fs::exists(options.run_dir) && !fs::is_empty(options.run_dir)) {
+      throw core::UsageError("run directory '" + options.run_dir + "' exists and is not empty",
+                             "pick a new --run_dir, or pass --resume to continue it");
+    }
+    return {"", 0};
+  }
+  if (!fs::is_directory(options.run_dir)) {
+    throw core::UsageError("--resume: run directory '" + options.run_dir + "' does not exist", "drop --resume to start it");
+  }
+  const std::pair<std::string, int> latest = LatestCheckpoint(options.run_dir);
+  if (latest.second == 0) {
+    throw core::UsageError("--resume: no checkpoint_N.pt in '" + options.run_dir + "'", "start a new run without --resume");
+  }
+  if (latest.second >= options.iterations) {
+    throw core::UsageError("--resume: the run already has " + std::to_string(latest.second) + " iterations (--iterations " +
+                               std::to_string(options.iterations) + ")",
+                           "pass --iterations larger than " + std::to_string(latest.second));
+  }
+  return latest;
+}
+
+// A checkpoint's header against what this command would train: the same method, robot, labels,
+// action size and discriminator window (the observation size CheckObservationSize tests).
+void CheckResumable(const nlohmann::json& h, const std::string& path, const TrainOptions& options,
+                    const std::string& robot_name, const std::vector<std::string>& label_names, int64_t action_size) {
+  if (h.value("method", std::string()) == options.method && h.value("robot", std::string()) == robot_name &&
+      h["label_names"] == nlohmann::json(label_names) && h["action_size"] == action_size &&
+      h.value("discriminator_states", 2) == options.discriminator_states) {
+    return;
+  }
+  throw core::UsageError(path + " is a " + h.value("method", std::string("?")) + " run of " +
+                             h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
+                             "; this command trains " + options.method + " on " + robot_name + " with " +
+                             nlohmann::json(label_names).dump() + " (or another --discriminator_states: it was " +
+                             std::to_string(h.value("discriminator_states", 2)) + ")",
+                         "resume with the run's own --dataset, --method and --discriminator_states");
+}
+
+EnvOptions EnvOptionsFrom(const TrainOptions& options) {
+  EnvOptions env;
+  env.max_episode_steps = options.max_episode_steps;
+  env.action_scale = options.action_scale;
+  env.reference_start_probability = options.reference_start_probability;
+  env.sim.gain_scale = options.gain_scale;
+  return env;
+}
+
+PpoOptions PpoOptionsFrom(const TrainOptions& options) {
+  PpoOptions ppo;
+  ppo.clip = options.clip;
+  ppo.learning_rate = options.learning_rate;
+  ppo.epochs = options.epochs;
+  ppo.desired_kl = options.desired_kl;
+  ppo.entropy_coefficient = options.entropy_coefficient;
+  ppo.minibatch_size = options.minibatch_size;
+  return ppo;
+}
+
+// The discriminator's step as the method has it; `labels` skills, windows of `window_width`
+// floats, the batch split over the ranks (their gradients are averaged).
+DiscriminatorLearnerOptions DiscriminatorOptionsFrom(const TrainOptions& options, Method method, int64_t labels,
+                                                     int64_t window_width, const Distributed& ranks) {
+  DiscriminatorLearnerOptions disc;
+  disc.method = method;
+  disc.weights = DiscriminatorWeights::For(method);
+  if (method != Method::kBaselineII) disc.weights.weight_decay = options.w_weight_decay;
+  disc.learning_rate = options.learning_rate;
+  disc.updates = options.discriminator_updates;
+  disc.batch = options.discriminator_batch / ranks.size();
+  disc.labels = labels;
+  disc.window_width = window_width;
+  return disc;
+}
+
 void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks) {
   given_options.Check();
   const std::optional<NanInjection> inject = NanInjectionFromEnvironment();  // before anything is written
@@ -262,24 +340,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
                            "--num_envs, --minibatch_size and --discriminator_batch are totals over all ranks");
   }
   if (!ranks.is_root()) core::SetLogLevel(std::max(core::GetLogLevel(), core::LogLevel::kError));
-  std::pair<std::string, int> resume_from{"", 0};
-  if (options.resume) {
-    if (!fs::is_directory(options.run_dir)) {
-      throw core::UsageError("--resume: run directory '" + options.run_dir + "' does not exist", "drop --resume to start it");
-    }
-    resume_from = LatestCheckpoint(options.run_dir);
-    if (resume_from.second == 0) {
-      throw core::UsageError("--resume: no checkpoint_N.pt in '" + options.run_dir + "'", "start a new run without --resume");
-    }
-    if (resume_from.second >= options.iterations) {
-      throw core::UsageError("--resume: the run already has " + std::to_string(resume_from.second) + " iterations (--iterations " +
-                                 std::to_string(options.iterations) + ")",
-                             "pass --iterations larger than " + std::to_string(resume_from.second));
-    }
-  } else if (fs::exists(options.run_dir) && !fs::is_empty(options.run_dir)) {
-    throw core::UsageError("run directory '" + options.run_dir + "' exists and is not empty",
-                           "pick a new --run_dir, or pass --resume to continue it");
-  }
+  const std::pair<std::string, int> resume_from = CheckRunDirectory(options);
   ranks.Barrier();  // every rank checked the run directory before rank 0 writes into it
   torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
   if (device.is_cuda() && !torch::cuda::is_available()) {
@@ -307,11 +368,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   const VelocityKernel velocity_kernel = ParseVelocityKernel(options.skill_velocity_kernel);
   core::LogInfo(robot.config.name, ": ", labels, " skills, ", real.size(0), " reference windows of ", window_states, " states");
 
-  EnvOptions env_options;
-  env_options.max_episode_steps = options.max_episode_steps;
-  env_options.action_scale = options.action_scale;
-  env_options.reference_start_probability = options.reference_start_probability;
-  env_options.sim.gain_scale = options.gain_scale;
+  const EnvOptions env_options = EnvOptionsFrom(options);
   VecEnv envs(robot, &refs, static_cast<int>(labels), options.num_envs / ranks.size(), options.threads, env_options, seed);
   const int64_t n = envs.num_envs(), na = envs.action_size(), no = envs.observation_size(), ds = envs.state_size();
 
@@ -331,33 +388,17 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   Mlp discriminator{nullptr};
   MotionEncoder encoder{nullptr};
   BuildNetworks(sizes, &model, &discriminator, &encoder);
-  const int64_t cond_width = calm ? calm_options.latent : labels;
   std::unique_ptr<ReferenceWindows> windows;
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, calm_options.window);
-  PpoOptions ppo_options;
-  ppo_options.clip = options.clip;
-  ppo_options.learning_rate = options.learning_rate;
-  ppo_options.epochs = options.epochs;
-  ppo_options.desired_kl = options.desired_kl;
-  ppo_options.entropy_coefficient = options.entropy_coefficient;
-  ppo_options.minibatch_size = options.minibatch_size;
-  PpoLearner ppo(model, ppo_options, ranks);
+  PpoLearner ppo(model, PpoOptionsFrom(options), ranks);
   const int64_t window_width = window_states * ds;
-  DiscriminatorLearnerOptions disc_options;
-  disc_options.method = method;
-  disc_options.weights = DiscriminatorWeights::For(method);
-  if (method != Method::kBaselineII) disc_options.weights.weight_decay = options.w_weight_decay;
-  disc_options.learning_rate = options.learning_rate;
-  disc_options.updates = options.discriminator_updates;
-  disc_options.batch = options.discriminator_batch / ranks.size();  // per rank; gradients averaged
-  disc_options.labels = labels;
-  disc_options.window_width = window_width;
+  DiscriminatorLearnerOptions disc_options = DiscriminatorOptionsFrom(options, method, labels, window_width, ranks);
   disc_options.calm = calm_options;
   DiscriminatorLearner disc(discriminator, calm ? encoder : MotionEncoder{nullptr}, windows.get(), reference, disc_options,
                             ranks);
   RunningNormalizer obs_norm(no), state_norm(ds);
   state_norm.Update(real.slice(1, 0, ds));
-  Replay replay(options.replay_size, window_width + (calm ? cond_width : 0));  // CALM keeps each window's latent
+  Replay replay(options.replay_size, window_width + (calm ? calm_options.latent : 0));  // CALM keeps each window's latent
   StateHistory history(n, ds, window_states);
   std::vector<double> label_weights;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
 
@@ -366,16 +407,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     Checkpoint saved = LoadCheckpoint(resume_from.first);
     const nlohmann::json& h = saved.header;
     CheckObservationSize(h, no, resume_from.first);
-    if (h.value("method", std::string()) != options.method || h.value("robot", std::string()) != robot.config.name ||
-        h["label_names"] != nlohmann::json(refs.label_names()) || h["action_size"] != na ||
-        h.value("discriminator_states", 2) != window_states) {
-      throw core::UsageError(resume_from.first + " is a " + h.value("method", std::string("?")) + " run of " +
-                                 h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
-                                 "; this command trains " + options.method + " on " + robot.config.name + " with " +
-                                 nlohmann::json(refs.label_names()).dump() + " (or another --discriminator_states: it was " +
-                                 std::to_string(h.value("discriminator_states", 2)) + ")",
-                             "resume with the run's own --dataset, --method and --discriminator_states");
-    }
+    CheckResumable(h, resume_from.first, options, robot.config.name, refs.label_names(), na);
     if (!RestoreTrainingState(resume_from.first, saved, model, discriminator, ppo.optimizer(), disc.optimizer(),
                               calm ? &encoder : nullptr)) {
       core::LogWarning(resume_from.first, " holds no optimiser states: Adam restarts from zero moments");
@@ -413,28 +445,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
   auto normalize_transition = [&](const torch::Tensor& t) { return NormalizeWindows(t, state_norm); };
   auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), labels).to(torch::kFloat); };
 
-  // CALM: every environment holds a latent (an encoded random reference window) for a random
-  // number of steps, and draws a new one then or when its episode ends; `latent_label` is the
-  // skill of the window's clip (for the per-skill log columns).
-  torch::Tensor latents = torch::zeros({n, cond_width});
-  std::vector<int> hold(n, 0), latent_label(n, 0);
-  std::mt19937_64 latent_rng(seed ^ 0x9e3779b97f4a7c15ull);
-  auto refresh_latents = [&](const std::vector<int64_t>& which) {
-    if (which.empty()) return;
-    auto [ends, clips] = windows->RandomEnds(static_cast<int64_t>(which.size()), -1, latent_rng);
-    torch::NoGradGuard no_grad;
-    torch::Tensor z = encoder->forward(windows->Windows(ends, state_norm));
-    const int64_t* clip = clips.data_ptr<int64_t>();  // RandomEnds' own contiguous tensor
-    for (size_t k = 0; k < which.size(); ++k) {
-      latents[which[k]].copy_(z[k]);
-      hold[which[k]] = std::uniform_int_distribution<int>(calm_options.hold_min, calm_options.hold_max)(latent_rng);
-      latent_label[which[k]] = windows->label_of_clip(static_cast<int>(clip[k]));
-    }
-  };
+  // CALM commands latents instead of labels (rl/calm.h).
+  std::unique_ptr<CalmLatents> latents;
   if (calm) {
-    std::vector<int64_t> all(n);
-    std::iota(all.begin(), all.end(), 0);
-    refresh_latents(all);
+    latents = std::make_unique<CalmLatents>(*windows, encoder, calm_options, n, seed ^ 0x9e3779b97f4a7c15ull);
+    latents->RefreshAll(state_norm);
   }
 
   // What the checkpoint leaves out (environments, random streams, replay, CALM's latents), as
@@ -457,10 +472,11 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       st.history_fresh = history.fresh();
     }
     if (calm) {
-      st.latents = latents.clone();
-      st.hold.assign(hold.begin(), hold.end());
-      st.latent_labels.assign(latent_label.begin(), latent_label.end());
-      st.latent_rng = core::RandomStateText(latent_rng);
+      CalmLatents::Snapshot calm_state = latents->Save();
+      st.latents = calm_state.latents;
+      st.hold = calm_state.hold;
+      st.latent_labels = calm_state.labels;
+      st.latent_rng = calm_state.rng;
     }
     return st;
   };
@@ -493,14 +509,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     if (window_states > 2) history.Restore(st.history, st.history_fresh);
     label_weights = st.label_weights;
     envs.SetLabelWeights(label_weights);
-    if (calm) {
-      latents.copy_(st.latents);
-      for (int64_t i = 0; i < n; ++i) {
-        hold[i] = static_cast<int>(st.hold.at(i));
-        latent_label[i] = static_cast<int>(st.latent_labels.at(i));
-      }
-      latent_rng = core::RandomStateFromText(st.latent_rng, "the training state's latent stream");
-    }
+    if (calm) latents->Restore({st.latents, st.hold, st.latent_labels, st.latent_rng});
   };
 
   // Checkpoints: the networks and normalisers (libtorch archive) with a JSON sidecar header from
@@ -607,8 +616,8 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       require_finite(obs, "observation", it + 1);
       obs_norm.Update(obs, ranks);
       torch::Tensor obs_n = obs_norm.Normalize(obs);
-      torch::Tensor label = calm ? torch::tensor(latent_label, torch::kLong) : torch::tensor(envs.labels(), torch::kLong);
-      torch::Tensor cond = calm ? latents.clone() : one_hot(label);
+      torch::Tensor label = calm ? torch::tensor(latents->labels(), torch::kLong) : torch::tensor(envs.labels(), torch::kLong);
+      torch::Tensor cond = calm ? latents->latents().clone() : one_hot(label);
       torch::Tensor policy_cond = options.blind_policy ? torch::zeros_like(cond) : cond;
       torch::Tensor state = FromVector(envs.states(), n, ds);
       torch::Tensor action, log_prob, value;
@@ -639,13 +648,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
       std::vector<uint8_t> ended(n);
       for (int i = 0; i < n; ++i) ended[i] = envs.terminated()[i] || envs.timed_out()[i];
       for (int i = 0; i < n; ++i) episodes += ended[i];
-      if (calm) {
-        std::vector<int64_t> expired;
-        for (int i = 0; i < n; ++i) {
-          if (--hold[i] <= 0 || envs.terminated()[i] || envs.timed_out()[i]) expired.push_back(i);
-        }
-        refresh_latents(expired);
-      }
+      if (calm) latents->Step(ended, state_norm);
       storage.Add({obs_n, cond, policy_cond, action, log_prob, value, history.Step(state, next_state, ended), label,
                    FromVector(envs.regularizers(), n, 4), torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
     }
@@ -688,7 +691,7 @@ void TrainOnThisRank(const TrainOptions& given_options, const Distributed& ranks
     torch::Tensor last_values;
     {
       torch::NoGradGuard no_grad;
-      torch::Tensor last_cond = calm ? latents : one_hot(torch::tensor(envs.labels(), torch::kLong));
+      torch::Tensor last_cond = calm ? latents->latents() : one_hot(torch::tensor(envs.labels(), torch::kLong));
       if (options.blind_policy) last_cond = torch::zeros_like(last_cond);
       last_values = model->Value(obs_norm.Normalize(FromVector(envs.observations(), n, no)), last_cond);
     }

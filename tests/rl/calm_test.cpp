@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "rl/calm.h"
 #include "rl/losses.h"
 #include "skills/label.h"
@@ -64,6 +65,48 @@ TEST(Calm, WindowsStayInsideTheirClip) {
   std::mt19937_64 rng(1);
   auto [ends, clips] = windows.RandomEnds(50, refs.clips()[2].label, rng);
   for (int64_t i = 0; i < 50; ++i) EXPECT_EQ(refs.clips()[clips[i].item<int64_t>()].label, refs.clips()[2].label);
+}
+
+TEST(Calm, LatentsAreHeldThenRedrawnAndASnapshotContinuesExactly) {
+  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
+  skills::Options label;
+  label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
+  label.output = "unused.npz";
+  ReferenceMotions refs(robot, skills::BuildDataset(label));
+  ReferenceWindows windows(robot, refs, 3);
+  CalmOptions options;
+  options.latent = 4;
+  options.encoder_hidden = {8};
+  options.hold_min = 2;
+  options.hold_max = 3;
+  RunningNormalizer states(DiscriminatorStateSize(robot));
+  CalmLatents latents(windows, MotionEncoder(windows.window_width(), options), options, 6, 11);
+  latents.RefreshAll(states);
+  ASSERT_EQ(latents.latents().sizes(), (std::vector<int64_t>{6, 4}));
+  EXPECT_TRUE(torch::allclose(latents.latents().norm(2, -1), torch::ones({6}), 1e-5, 1e-5));
+  for (int l : latents.labels()) EXPECT_LT(l, static_cast<int>(refs.label_names().size()));
+  // Every hold is at least 2: one step on, only the environment whose episode ended draws anew.
+  torch::Tensor before = latents.latents().clone();
+  latents.Step({0, 0, 1, 0, 0, 0}, states);
+  for (int64_t i = 0; i < 6; ++i) EXPECT_EQ(torch::equal(latents.latents()[i], before[i]), i != 2) << i;
+  // At most 3 steps later every hold has run out.
+  const CalmLatents::Snapshot saved = latents.Save();
+  std::vector<torch::Tensor> straight;
+  for (int step = 0; step < 3; ++step) {
+    latents.Step(std::vector<uint8_t>(6, 0), states);
+    straight.push_back(latents.latents().clone());
+  }
+  for (int64_t i = 0; i < 6; ++i) EXPECT_FALSE(torch::equal(straight.back()[i], saved.latents[i])) << i;
+  // Restored from the snapshot it draws the same latents again.
+  latents.Restore(saved);
+  EXPECT_TRUE(torch::equal(latents.latents(), saved.latents));
+  for (int step = 0; step < 3; ++step) {
+    latents.Step(std::vector<uint8_t>(6, 0), states);
+    EXPECT_TRUE(torch::equal(latents.latents(), straight[step])) << step;
+  }
+  CalmLatents::Snapshot wrong = saved;
+  wrong.hold.pop_back();
+  EXPECT_THROW(latents.Restore(wrong), core::FormatError);
 }
 
 TEST(Calm, DiscriminatorLossHasNoConditionAwareTerm) {
