@@ -4,19 +4,15 @@
 
 namespace csi::rl {
 
-torch::Tensor RolloutStorage::Flat(torch::Tensor RolloutStep::*field) const {
+std::vector<torch::Tensor> RolloutStorage::Column(torch::Tensor RolloutStep::*field) const {
   std::vector<torch::Tensor> parts;
   parts.reserve(steps_.size());
   for (const RolloutStep& step : steps_) parts.push_back(step.*field);
-  return torch::cat(parts);
+  return parts;
 }
 
-torch::Tensor RolloutStorage::Stacked(torch::Tensor RolloutStep::*field) const {
-  std::vector<torch::Tensor> parts;
-  parts.reserve(steps_.size());
-  for (const RolloutStep& step : steps_) parts.push_back(step.*field);
-  return torch::stack(parts);
-}
+torch::Tensor RolloutStorage::Flat(torch::Tensor RolloutStep::*field) const { return torch::cat(Column(field)); }
+torch::Tensor RolloutStorage::Stacked(torch::Tensor RolloutStep::*field) const { return torch::stack(Column(field)); }
 
 torch::Tensor RolloutStorage::Transitions() const { return Flat(&RolloutStep::transitions); }
 torch::Tensor RolloutStorage::Labels() const { return Flat(&RolloutStep::labels); }

@@ -44,6 +44,7 @@ class RolloutStorage {
   PpoBatch Batch(const torch::Tensor& rewards, const torch::Tensor& last_values, double gamma, double lambda) const;
 
  private:
+  std::vector<torch::Tensor> Column(torch::Tensor RolloutStep::*field) const;  // the field of every step
   torch::Tensor Flat(torch::Tensor RolloutStep::*field) const;
   torch::Tensor Stacked(torch::Tensor RolloutStep::*field) const;
   std::vector<RolloutStep> steps_;
