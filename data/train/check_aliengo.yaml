@@ -33,7 +33,7 @@ penalty_ramp_start: 300
 penalty_ramp_iterations: 300
 w_skill_velocity: 0.5
 checkpoint_every: 50
-eval_trajectories: 30
-eval_steps: 150
+eval_trajectories: 60
+eval_steps: 200
 threads: 2
-seed: 6
+seed: 7
