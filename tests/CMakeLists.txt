@@ -58,6 +58,7 @@ csi_test(rl checkpoint SOURCES rl/checkpoint_test.cpp LIBS csi_rl)
 csi_test(rl training_health SOURCES rl/training_health_test.cpp LIBS csi_rl)
 csi_test(rl numerical_health SOURCES rl/numerical_health_test.cpp LIBS csi_rl)
 csi_test(rl training_eval SOURCES rl/training_eval_test.cpp LIBS csi_rl)
+csi_test(rl training_log SOURCES rl/training_log_test.cpp LIBS csi_rl)
 csi_test(rl schedules SOURCES rl/schedules_test.cpp LIBS csi_rl csi_rl_env csi_skills)
 csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_rl_env csi_skills)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
