@@ -10,7 +10,9 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "deploy/onnx_summary.h"
+#include "core/json.h"
 #include "formats/artifact.h"
+#include "formats/checkpoint_header.h"
 #include "formats/schema.h"
 #include "mocap/mocap_io.h"
 #include "motion/map_choice.h"
@@ -233,6 +235,53 @@ void InspectOnnx(const Options& options) {
   std::printf("deploy config:\n%s", config.c_str());
 }
 
+// A checkpoint through its JSON sidecar (no libtorch needed): what it was trained as, how far,
+// and what a rollout of it needs; --validate makes the readers' check (exit 4 naming the key).
+void InspectCheckpoint(const Options& options) {
+  const std::string& path = options.path;
+  const bool sidecar_given = path.size() > 8 && path.compare(path.size() - 8, 8, ".pt.json") == 0;
+  const std::string sidecar = sidecar_given ? path : path + ".json";
+  const std::string archive = sidecar_given ? path.substr(0, path.size() - 5) : path;
+  if (!core::FileExists(sidecar)) {
+    throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "csi-train writes it beside the .pt; copy both");
+  }
+  const nlohmann::json header = core::ParseJson(core::ReadFile(sidecar), sidecar);
+  std::string problem;
+  try {
+    formats::ValidateCheckpointHeader(header, sidecar);
+  } catch (const core::FormatError& e) {
+    if (options.validate) throw;
+    problem = e.what();
+  }
+  if (!problem.empty()) {
+    core::LogWarning(problem);
+    std::printf("%s\n", header.dump(2).c_str());
+    return;
+  }
+  std::printf("%s: checkpoint, format_version %d\n", archive.c_str(), header["format_version"].get<int>());
+  std::printf("method %s  robot %s  iteration %lld  env steps %lld\n", header["method"].get<std::string>().c_str(),
+              header["robot"].get<std::string>().c_str(), static_cast<long long>(header["iteration"].get<int64_t>()),
+              static_cast<long long>(header["env_steps"].get<int64_t>()));
+  std::printf("dataset %s\n", header["dataset"].get<std::string>().c_str());
+  std::printf("observation %lld  action %lld  discriminator windows of %d states%s\n",
+              static_cast<long long>(header["observation_size"].get<int64_t>()),
+              static_cast<long long>(header["action_size"].get<int64_t>()), header.value("discriminator_states", 2),
+              header.value("blind_policy", false) ? "  blind policy" : "");
+  if (header.contains("env")) {
+    const nlohmann::json& env = header["env"];
+    const double dt = env.value("physics_dt", 0.0) * env.value("physics_steps_per_control", 0);
+    if (dt > 0) std::printf("control %.1f Hz  action scale %g\n", 1.0 / dt, env.value("action_scale", 1.0));
+  }
+  std::printf("\n%-3s %s\n", "#", "skill");
+  int index = 0;
+  for (const auto& name : header["label_names"]) std::printf("%-3d %s\n", index++, name.get<std::string>().c_str());
+  if (!options.validate) return;
+  if (!core::FileExists(archive)) {
+    throw core::InputError("no checkpoint archive '" + archive + "' beside its sidecar", "copy the .pt with its .pt.json");
+  }
+  std::printf("\nvalid\n");
+}
+
 }  // namespace
 
 void Options::Register(CLI::App& app) {
@@ -258,13 +307,15 @@ void Run(const Options& options) {
     InspectNpz(options);
   } else if (ext == ".urdf" || ext == ".yaml" || ext == ".yml") {
     InspectRobot(options);
+  } else if (ext == ".pt" || (ext == ".json" && fs::path(options.path).stem().extension() == ".pt")) {
+    InspectCheckpoint(options);
   } else if (ext == ".onnx") {
     InspectOnnx(options);
   } else if (ext == ".bvh" || ext == ".fbx" || ext == ".amc" || ext == ".txt") {
     InspectMocap(options);
   } else {
     throw core::UsageError("cannot inspect '" + options.path + "': unknown extension '" + ext + "'",
-                           "csi-inspect reads .npz artifacts, .urdf robots, robot .yaml files, .onnx policies and .bvh/.fbx/.amc mocap");
+                           "csi-inspect reads .npz artifacts, .urdf robots, robot .yaml files, .onnx policies, .pt checkpoints (with their .pt.json) and .bvh/.fbx/.amc mocap");
   }
 }
 

@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json.h"
+#include "formats/checkpoint_header.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -39,14 +40,7 @@ nlohmann::json LoadCheckpointHeader(const std::string& path) {
   const std::string sidecar = path + ".json";
   if (!core::FileExists(sidecar)) throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "copy it with the .pt");
   const nlohmann::json header = core::ParseJson(core::ReadFile(sidecar), sidecar);
-  if (!header.is_object() || header.value("format", std::string()) != "checkpoint" || !header.contains("label_names")) {
-    throw core::FormatError(sidecar + ": not a checkpoint header");
-  }
-  if (header.value("format_version", 0) > 1) {
-    throw core::FormatError(path + ": checkpoint format_version " + std::to_string(header.value("format_version", 0)) +
-                                " is newer than this build reads (1)",
-                            "update csi");
-  }
+  formats::ValidateCheckpointHeader(header, sidecar);
   return header;
 }
 

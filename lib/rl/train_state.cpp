@@ -6,12 +6,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json.h"
+#include "formats/checkpoint_header.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kFormatVersion = 1;
 
 // Per env one row of doubles: world_from_root (4x4, row-major), root linear and angular
 // velocity, q, qd, previous action.
@@ -111,8 +111,8 @@ std::string TrainStatePath(const std::string& run_dir, int iteration, int rank, 
 void SaveTrainState(const std::string& path, const TrainState& s) {
   torch::serialize::OutputArchive archive;
   nlohmann::json header = s.header;
-  header["format"] = "train_state";
-  header["format_version"] = kFormatVersion;
+  header["format"] = formats::kTrainStateFormat;
+  header["format_version"] = formats::kTrainStateVersion;
   archive.write("header", c10::IValue(header.dump()));
   torch::Tensor counters;
   archive.write("env_rows", PackEnvs(s.envs, &counters));
@@ -148,10 +148,10 @@ TrainState LoadTrainState(const std::string& path) {
     torch::serialize::InputArchive archive;
     archive.load_from(path);
     s.header = core::ParseJson(ReadString(archive, "header"), path + ": the header");
-    if (s.header.value("format", std::string()) != "train_state") throw core::FormatError(path + ": not a training state");
-    if (s.header.value("format_version", 0) > kFormatVersion) {
+    if (s.header.value("format", std::string()) != formats::kTrainStateFormat) throw core::FormatError(path + ": not a training state");
+    if (s.header.value("format_version", 0) > formats::kTrainStateVersion) {
       throw core::FormatError(path + ": train_state format_version " + std::to_string(s.header.value("format_version", 0)) +
-                                  " is newer than this build reads (" + std::to_string(kFormatVersion) + ")",
+                                  " is newer than this build reads (" + std::to_string(formats::kTrainStateVersion) + ")",
                               "update csi");
     }
     // Each read into a fresh tensor: InputArchive::read into a defined tensor set_()s its storage

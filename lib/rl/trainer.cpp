@@ -17,6 +17,7 @@
 #include "core/progress.h"
 #include "core/run_tool.h"
 #include "formats/artifact.h"
+#include "formats/checkpoint_header.h"
 #include "rl/calm.h"
 #include "rl/checkpoint.h"
 #include "rl/discriminator_learner.h"
@@ -475,7 +476,7 @@ void Trainer::WriteCheckpoint(int done) {
     c.policy_optimizer = &ppo_.optimizer();
     c.discriminator_optimizer = &disc_.optimizer();
     c.header = sizes_;
-    c.header.update({{"format", "checkpoint"}, {"format_version", 1}, {"producer", core::Invocation()},
+    c.header.update({{"format", formats::kCheckpointFormat}, {"format_version", formats::kCheckpointVersion}, {"producer", core::Invocation()},
                      {"iteration", done}, {"env_steps", env_steps_}, {"robot", robot_.config.name},
                      {"dataset", options_.dataset}});
     SaveCheckpoint(options_.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);

@@ -35,6 +35,14 @@ struct Learner {
   }
 };
 
+// A header as csi-train writes it, for these sizes.
+nlohmann::json Header() {
+  return {{"format", "checkpoint"}, {"format_version", 1}, {"method", "csi"}, {"label_names", {"a", "b"}},
+          {"robot", "toy"}, {"dataset", "toy.npz"}, {"iteration", 1}, {"env_steps", 64},
+          {"observation_size", kObservations}, {"action_size", kActions},
+          {"state_layout", {{{"name", "h"}, {"offset", 0}, {"size", kState}}}}};
+}
+
 bool SameParameters(const torch::nn::Module& a, const torch::nn::Module& b) {
   auto pb = b.named_parameters();
   for (const auto& p : a.named_parameters()) {
@@ -57,8 +65,7 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
   saved.states.Update(torch::randn({70, kState}));
   saved.policy_optimizer = &original.policy_optimizer;
   saved.discriminator_optimizer = &original.discriminator_optimizer;
-  saved.header = {{"format", "checkpoint"}, {"format_version", 1}, {"method", "csi"}, {"label_names", {"a", "b"}},
-                  {"observation_size", kObservations}, {"action_size", kActions}, {"state_layout", {{{"size", kState}}}}};
+  saved.header = Header();
   SaveCheckpoint(path, saved);
   const std::string plain = path + ".plain.pt";  // the same weights without the Adam states
   saved.policy_optimizer = saved.discriminator_optimizer = nullptr;
@@ -101,12 +108,12 @@ TEST(CheckpointHeader, MissingBrokenForeignAndNewerSidecarsAreRefused) {
   core::WriteFileAtomically(path, "weights");
   EXPECT_THROW(LoadCheckpointHeader(path + ".none"), core::InputError);
   EXPECT_THROW(LoadCheckpointHeader(path), core::InputError);  // no sidecar
-  const nlohmann::json good = {{"format", "checkpoint"}, {"format_version", 1}, {"label_names", {"a"}}};
-  core::WriteFileAtomically(path + ".json", good.dump());
+  core::WriteFileAtomically(path + ".json", Header().dump());
   EXPECT_EQ(LoadCheckpointHeader(path)["label_names"][0], "a");
-  for (const std::string& text : {std::string("{not json"), std::string("[1, 2]"),
-                                  nlohmann::json{{"format", "dataset"}, {"label_names", {"a"}}}.dump(),
-                                  nlohmann::json{{"format", "checkpoint"}, {"format_version", 2}, {"label_names", {"a"}}}.dump()}) {
+  nlohmann::json newer = Header(), foreign = Header();
+  newer["format_version"] = 2;
+  foreign["format"] = "dataset";
+  for (const std::string& text : {std::string("{not json"), std::string("[1, 2]"), foreign.dump(), newer.dump()}) {
     core::WriteFileAtomically(path + ".json", text);
     EXPECT_THROW(LoadCheckpointHeader(path), core::FormatError) << text;
   }

@@ -17,6 +17,20 @@ for method in csi baseline-i baseline-ii camp calm; do
 done
 grep -q '"format": "checkpoint"' "$tmp/run_csi/checkpoint_2.pt.json" || fail "checkpoint sidecar lacks its header"
 grep -q '"latent_size": 64' "$tmp/run_calm/checkpoint_2.pt.json" || fail "calm: the sidecar lacks the latent size"
+# csi-inspect reads a checkpoint through its sidecar and validates it as every reader does.
+inspect="$(dirname "$tool")/csi-inspect"
+run 0 "csi-inspect --validate a checkpoint" - -- "$inspect" --validate "$tmp/run_calm/checkpoint_2.pt"
+grep -q "method calm  robot bruce  iteration 2" "$tmp/stdout" && grep -q "^valid" "$tmp/stdout" ||
+  fail "csi-inspect: no checkpoint summary: $(head -3 "$tmp/stdout")"
+sed 's/"observation_size": [0-9]*/"observation_size": 0/' "$tmp/run_csi/checkpoint_2.pt.json" > "$tmp/damaged.pt.json"
+cp "$tmp/run_csi/checkpoint_2.pt" "$tmp/damaged.pt"
+"$inspect" --validate "$tmp/damaged.pt.json" > /dev/null 2> "$tmp/stderr"
+[ $? -eq 4 ] && grep -q "^csi-inspect: error: .*damaged.pt.json: observation_size 0 is not positive" "$tmp/stderr" ||
+  fail "csi-inspect: a damaged sidecar was not refused by name: $(cat "$tmp/stderr")"
+"$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/damaged.pt" --dataset "$tmp/demo.npz" -o "$tmp/damaged.npz" \
+  --num_trajectories 1 --steps 2 > /dev/null 2> "$tmp/stderr"
+[ $? -eq 4 ] && grep -q "observation_size 0 is not positive" "$tmp/stderr" && [ ! -e "$tmp/damaged.npz" ] ||
+  fail "csi-rollout: a damaged sidecar was not refused by name: $(cat "$tmp/stderr")"
 # CALM's rollouts command a skill by encoding a window of one of its clips.
 run 0 "calm rollout with switches" - -- "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/run_calm/checkpoint_2.pt" \
   --dataset "$tmp/demo.npz" -o "$tmp/calm_switch.npz" --num_trajectories 12 --steps 20 --schedule switch

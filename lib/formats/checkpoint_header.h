@@ -1,0 +1,34 @@
+// The checkpoint's JSON sidecar (checkpoint_N.pt.json beside the libtorch archive): its format
+// name and version, its key table (mirrored in lib/formats/README.md, a test checks that the two
+// agree) and the one check every reader makes (rl::LoadCheckpointHeader, so csi-rollout,
+// csi-command, csi-export, csi-train --resume; and csi-inspect --validate). The training state's
+// name and version sit here too, beside the checkpoint they complete.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace csi::formats {
+
+inline constexpr const char* kCheckpointFormat = "checkpoint";
+inline constexpr int kCheckpointVersion = 1;  // the newest this build reads and writes
+inline constexpr const char* kTrainStateFormat = "train_state";
+inline constexpr int kTrainStateVersion = 1;
+
+struct HeaderKey {
+  std::string name;
+  std::string type;  // as the README's table says it: integer, string, object, ...
+  bool required;     // false: older checkpoints lack it and readers take the default
+  std::string description;
+};
+const std::vector<HeaderKey>& CheckpointHeaderKeys();
+
+// FormatError (exit 4) naming `where`, the key and the value it holds: not an object, another
+// format, a version newer than kCheckpointVersion (hint: update csi), a required key missing or
+// of the wrong type, sizes not positive, labels empty, a state layout whose segments do not
+// follow each other, CALM's latent_size / window missing.
+void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& where);
+
+}  // namespace csi::formats

@@ -1,0 +1,84 @@
+// The checkpoint sidecar's one check: a header as csi-train writes it passes; each damage is
+// refused with exit 4's error naming the key and its value; the README documents every key.
+#include "formats/checkpoint_header.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "test_util.h"
+
+namespace csi::formats {
+namespace {
+
+nlohmann::json Good() {
+  return {{"format", "checkpoint"}, {"format_version", 1}, {"method", "csi"}, {"robot", "aliengo"},
+          {"dataset", "dataset.npz"}, {"iteration", 50}, {"env_steps", 409600}, {"observation_size", 45},
+          {"action_size", 12}, {"label_names", {"Trot", "Pace"}}, {"discriminator_states", 2},
+          {"state_layout", {{{"name", "h"}, {"offset", 0}, {"size", 1}}, {{"name", "R_r"}, {"offset", 1}, {"size", 6}}}},
+          {"env", {{"action_scale", 1.0}}}, {"blind_policy", false}};
+}
+
+// The message ValidateCheckpointHeader gives `header`, or "" when it passes.
+std::string Refusal(const nlohmann::json& header) {
+  try {
+    ValidateCheckpointHeader(header, "run/checkpoint_50.pt.json");
+  } catch (const core::FormatError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CheckpointHeader, AHeaderAsCsiTrainWritesItPasses) {
+  EXPECT_EQ(Refusal(Good()), "");
+  nlohmann::json older = Good();  // before discriminator_states, env and blind_policy were recorded
+  for (const char* key : {"discriminator_states", "env", "blind_policy"}) older.erase(key);
+  EXPECT_EQ(Refusal(older), "");
+  nlohmann::json calm = Good();
+  calm["method"] = "calm";
+  calm["latent_size"] = 64;
+  calm["window"] = 10;
+  EXPECT_EQ(Refusal(calm), "");
+}
+
+TEST(CheckpointHeader, EachDamageIsRefusedNamingTheKeyAndValue) {
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> damages = {
+      {[](nlohmann::json& h) { h["format"] = "dataset"; }, "not a checkpoint header (format \"dataset\")"},
+      {[](nlohmann::json& h) { h = nlohmann::json::array(); }, "not a checkpoint header (format array)"},
+      {[](nlohmann::json& h) { h.erase("method"); }, "no method"},
+      {[](nlohmann::json& h) { h["observation_size"] = "45"; }, "observation_size \"45\" is not an integer"},
+      {[](nlohmann::json& h) { h["action_size"] = 0; }, "action_size 0 is not positive"},
+      {[](nlohmann::json& h) { h["iteration"] = -3; }, "iteration -3 is negative"},
+      {[](nlohmann::json& h) { h["discriminator_states"] = 1; }, "discriminator_states 1 is under 2"},
+      {[](nlohmann::json& h) { h["label_names"] = nlohmann::json::array(); }, "label_names is empty"},
+      {[](nlohmann::json& h) { h["label_names"] = {"Trot", 7}; }, "label_names holds 7"},
+      {[](nlohmann::json& h) { h["state_layout"][1]["offset"] = 2; }, "state_layout segment"},
+      {[](nlohmann::json& h) { h["state_layout"][0]["size"] = -1; }, "state_layout segment"},
+      {[](nlohmann::json& h) { h["state_layout"] = nlohmann::json::array(); }, "state_layout is empty"},
+      {[](nlohmann::json& h) { h["method"] = "calm"; }, "a calm checkpoint without latent_size"},
+      {[](nlohmann::json& h) { h["format_version"] = 0; }, "format_version 0 is not a version"},
+      {[](nlohmann::json& h) { h["format_version"] = 2; }, "format_version 2 is newer than this build reads (1)"},
+  };
+  for (const auto& [damage, message] : damages) {
+    nlohmann::json header = Good();
+    damage(header);
+    const std::string refusal = Refusal(header);
+    EXPECT_NE(refusal.find("run/checkpoint_50.pt.json: "), std::string::npos) << refusal;
+    EXPECT_NE(refusal.find(message), std::string::npos) << "wanted '" << message << "', got '" << refusal << "'";
+  }
+}
+
+TEST(CheckpointHeader, EveryKeyIsDocumentedInTheReadme) {
+  const std::string readme = core::ReadFile(csi::testing::SourcePath("lib/formats/README.md"));
+  const std::string heading = "## checkpoint (format_version " + std::to_string(kCheckpointVersion) + ")";
+  EXPECT_NE(readme.find(heading), std::string::npos) << "missing heading: " << heading;
+  for (const HeaderKey& key : CheckpointHeaderKeys()) {
+    const std::string row = "| `" + key.name + "` | " + key.type + " | " + (key.required ? "yes" : "no") + " |";
+    EXPECT_NE(readme.find(row), std::string::npos) << "README row missing: " << row;
+  }
+}
+
+}  // namespace
+}  // namespace csi::formats
