@@ -126,11 +126,11 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
   archive.write("replay", s.replay);  // the filled rows only (not a view of the whole buffer)
   archive.write("replay_labels", s.replay_labels);
   archive.write("replay_next", torch::tensor(s.replay_next, torch::kLong));
-  if (s.latents.defined()) {
-    archive.write("latents", s.latents);
-    archive.write("hold", LongTensor(s.hold));
-    archive.write("latent_labels", LongTensor(s.latent_labels));
-    archive.write("latent_rng", c10::IValue(s.latent_rng));
+  if (s.calm) {
+    archive.write("latents", s.calm->latents);
+    archive.write("hold", LongTensor(s.calm->hold));
+    archive.write("latent_labels", LongTensor(s.calm->labels));
+    archive.write("latent_rng", c10::IValue(s.calm->rng));
   }
   if (!s.label_weights.empty()) archive.write("label_weights", torch::tensor(s.label_weights, torch::kDouble));
   if (s.history.defined()) {
@@ -175,10 +175,9 @@ TrainState LoadTrainState(const std::string& path) {
     s.replay = read("replay");
     s.replay_labels = read("replay_labels");
     s.replay_next = read("replay_next").item<int64_t>();
-    if (try_read("latents", &s.latents)) {
-      s.hold = LongVector(read("hold"));
-      s.latent_labels = LongVector(read("latent_labels"));
-      s.latent_rng = ReadString(archive, "latent_rng");
+    if (torch::Tensor latents; try_read("latents", &latents)) {
+      s.calm = CalmLatents::Snapshot{latents, LongVector(read("hold")), LongVector(read("latent_labels")),
+                                     ReadString(archive, "latent_rng")};
     }
     if (try_read("history", &s.history)) s.history_fresh = read("history_fresh");
     torch::Tensor weights;

@@ -8,9 +8,11 @@
 #include <torch/torch.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "rl/calm.h"
 #include "rl/env/env.h"
 
 namespace csi::rl {
@@ -26,9 +28,7 @@ struct TrainState {
   torch::Tensor replay, replay_labels;  // the filled rows of the replay buffer
   int64_t replay_next = 0;              // where the ring buffer writes next
   // CALM only: each env's latent, steps left to hold it, its clip's skill, and the latent RNG.
-  torch::Tensor latents;
-  std::vector<int64_t> hold, latent_labels;
-  std::string latent_rng;
+  std::optional<CalmLatents::Snapshot> calm;
   // --discriminator_states K > 2 only: each env's last K - 1 states and whether its next window
   // starts afresh (rl/discriminator_windows.h).
   torch::Tensor history, history_fresh;

@@ -397,13 +397,7 @@ TrainState Trainer::CaptureState(int done) {
     st.history = history_.history().clone();
     st.history_fresh = history_.fresh();
   }
-  if (calm_) {
-    CalmLatents::Snapshot calm_state = latents_->Save();
-    st.latents = calm_state.latents;
-    st.hold = calm_state.hold;
-    st.latent_labels = calm_state.labels;
-    st.latent_rng = calm_state.rng;
-  }
+  if (calm_) st.calm = latents_->Save();
   return st;
 }
 
@@ -417,7 +411,7 @@ std::string Trainer::Mismatch(const TrainState& st) const {
   }
   if (st.replay.size(1) != replay_.data.size(1)) return "the replay width differs";
   if (st.replay.size(0) > options_.replay_size) return "it holds more replay rows than --replay_size";
-  if (calm_ != st.latents.defined()) return "the method differs";
+  if (calm_ != st.calm.has_value()) return "the method differs";
   if (window_states_ > 2 && (!st.history.defined() || st.history.sizes() != history_.history().sizes())) {
     return "it holds no state history of this --discriminator_states";
   }
@@ -437,7 +431,7 @@ void Trainer::RestoreState(const TrainState& st) {
   if (window_states_ > 2) history_.Restore(st.history, st.history_fresh);
   label_weights_ = st.label_weights;
   envs_.SetLabelWeights(label_weights_);
-  if (calm_) latents_->Restore({st.latents, st.hold, st.latent_labels, st.latent_rng});
+  if (calm_) latents_->Restore(*st.calm);
 }
 
 // A resumed run continues exactly when its checkpoint's training state is there and fits.

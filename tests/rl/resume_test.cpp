@@ -125,6 +125,7 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   saved.history = torch::rand({2, 6});
   saved.history_fresh = torch::ones({2}, torch::kBool);
   saved.label_weights = {0.125, 0.25, 0.625};
+  saved.calm = CalmLatents::Snapshot{torch::rand({2, 4}), {5, 1}, {0, 2}, "1 2 3"};
   const std::string path = dir / "s.state.pt";
   SaveTrainState(path, saved);
   const TrainState back = LoadTrainState(path);
@@ -135,6 +136,14 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   EXPECT_TRUE(torch::equal(back.history, saved.history));
   EXPECT_TRUE(torch::equal(back.history_fresh, saved.history_fresh));
   EXPECT_EQ(back.label_weights, saved.label_weights);
+  ASSERT_TRUE(back.calm.has_value());
+  EXPECT_TRUE(torch::equal(back.calm->latents, saved.calm->latents));
+  EXPECT_EQ(back.calm->hold, saved.calm->hold);
+  EXPECT_EQ(back.calm->labels, saved.calm->labels);
+  EXPECT_EQ(back.calm->rng, saved.calm->rng);
+  saved.calm.reset();  // a CSI run's state holds none
+  SaveTrainState(path, saved);
+  EXPECT_FALSE(LoadTrainState(path).calm.has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("csi", "calm", "csi+window"),
