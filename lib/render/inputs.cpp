@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "formats/artifact.h"
+#include "math/rotation.h"
 #include "mocap/mocap_io.h"
 #include "motion/retarget_clip.h"
 #include "motion/robot_motion.h"
@@ -31,20 +32,6 @@ std::shared_ptr<const robot::Robot> RobotFor(const formats::Artifact& artifact, 
     throw core::FormatError("'" + artifact.source() + "' is for robot '" + name + "', --robot is '" + robot->config.name + "'");
   }
   return robot;
-}
-
-// Rotation from the 6-D tangent-normal encoding: the first two columns of R, re-orthonormalised.
-// R_r holds the first and third columns (tangent and normal, as AMP stores them) of the root
-// rotation with its heading removed (lib/rl/env/features.cpp).
-Eigen::Matrix3d RotationFromTangentNormal(const float* v) {
-  Eigen::Vector3d a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
-  Eigen::Vector3d x = a.normalized();
-  Eigen::Vector3d z = (b - b.dot(x) * x).normalized();
-  Eigen::Matrix3d r;
-  r.col(0) = x;
-  r.col(1) = z.cross(x);
-  r.col(2) = z;
-  return r;
 }
 
 Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) {
@@ -84,7 +71,7 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
     // the velocity, both in the heading frame.
     if (t > 0) yaw += s[layout["w_r"].first + 2] / fps;
     frame.root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                          RotationFromTangentNormal(s + layout["R_r"].first);
+                          math::DecodeTangentNormal(s + layout["R_r"].first);
     Eigen::Vector2d v(s[layout["v_r"].first], s[layout["v_r"].first + 1]);
     if (t > 0) xy += Eigen::Rotation2Dd(yaw) * v / fps;
     frame.root.translation() = Eigen::Vector3d(xy.x(), xy.y(), s[layout["h"].first]);

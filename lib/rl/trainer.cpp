@@ -151,12 +151,25 @@ struct RunStart {
   uint64_t seed = 0;
 };
 
+// config.json and every checkpoint's producer record say what the run used: the method's own
+// defaults (CALM's table) in place of the values the command line left alone.
+void RecordOptionsUsed(const TrainOptions& options) {
+  const nlohmann::json& invocation = core::Invocation();
+  nlohmann::json used = invocation.value("options", nlohmann::json::object());
+  if (!used.is_object()) return;
+  used["learning_rate"] = options.learning_rate;
+  used["minibatch_size"] = options.minibatch_size;
+  used["gamma"] = options.gamma;
+  core::SetInvocation(invocation.value("tool", std::string("csi-train")), used);
+}
+
 RunStart PrepareRun(const TrainOptions& given_options, const Distributed& ranks) {
   given_options.Check();
   RunStart start;
   start.inject = NanInjectionFromEnvironment();  // before anything is written
   start.options = given_options.WithMethodDefaults();
   const TrainOptions& options = start.options;
+  RecordOptionsUsed(options);
   ParseMethod(options.method);  // a bad name fails here, before the run directory is looked at
   if (options.num_envs % ranks.size() != 0 || options.discriminator_batch < ranks.size() ||
       options.minibatch_size < ranks.size()) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "math/rotation.h"
 #include "robot/kinematics.h"
 
 namespace csi::rl {
@@ -35,8 +36,8 @@ void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, 
   const Eigen::Matrix3d local = heading.transpose() * r;  // the rotation without its yaw
   int k = 0;
   out[k++] = static_cast<float>(state.world_from_root.translation().z());
-  for (int c : {0, 2})
-    for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(local(i, c));
+  math::EncodeTangentNormal(local, out + k);
+  k += 6;
   const Eigen::Vector3d v = heading.transpose() * state.root_lin_vel, w = heading.transpose() * state.root_ang_vel;
   for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(v[i]);
   for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(w[i]);
