@@ -14,7 +14,7 @@
 
 #include "core/allocator.h"
 #include "formats/artifact.h"
-#include "rl/env/features.h"
+#include "features/features.h"
 #include "rl/train.h"
 #include "skills/label.h"
 
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
 
   // PPO FLOPs: forward + backward ~ 6 flops per weight per sample, policy and value MLPs.
   robot::Robot robot = robot::LoadRobot("data/robots/" + robot_name + "/" + robot_name + ".yaml", {}, false);
-  const double in = rl::ObservationSize(robot) + 8, na = robot.model.nq();
+  const double in = features::ObservationSize(robot) + 8, na = robot.model.nq();
   const double weights = 2 * (in * 512 + 512 * 256) + 256 * na + 256;
   const double samples = double(options.num_envs) * options.horizon * options.epochs;
   const double update_flops = 6 * weights * samples;
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   // The training state beside the last checkpoint (exact --resume): its replay rows are what
   // grows, to --replay_size (1e6 in the paper) transitions of two discriminator states each.
   const std::string state = options.run_dir + "/checkpoint_4.state.pt";
-  const double replay_row_bytes = 2.0 * rl::DiscriminatorStateSize(robot) * sizeof(float);
+  const double replay_row_bytes = 2.0 * features::DiscriminatorStateSize(robot) * sizeof(float);
   std::printf("training state %.1f MB with %.0f replay rows; %.0f MB with a full replay buffer of 1e6\n",
               std::filesystem::file_size(state) / 1e6, steps / measured * 4,
               (std::filesystem::file_size(state) + (1e6 - steps / measured * 4) * replay_row_bytes) / 1e6);

@@ -46,7 +46,7 @@ csi_test(skills label SOURCES skills/label_test.cpp LIBS csi_skills csi_robot cs
 csi_test(skills shared SOURCES skills/shared_data_test.cpp LIBS csi_skills LABELS shared-data)
 add_test(NAME tools/csi-label COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_label_test.sh
   $<TARGET_FILE:csi-label> ${PROJECT_SOURCE_DIR})
-csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot csi_formats csi_rl_features)
+csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot csi_formats csi_features)
 add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
   $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)
@@ -65,7 +65,7 @@ csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_rl_env csi_skills)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
   $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label>)
 csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-data)
-csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_rl_features csi_robot)
+csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_features csi_robot)
 add_test(NAME tools/csi-evaluation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_eval_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME tools/damaged-artifacts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/damaged_artifacts_test.sh
@@ -92,9 +92,9 @@ add_test(NAME tools/learning-check-humanoid COMMAND bash ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(tools/learning-check-humanoid PROPERTIES LABELS "locomotion;shared-data" TIMEOUT 10800)
 add_test(NAME tools/locomotion-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/locomotion_smoke_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(tools/locomotion-smoke PROPERTIES LABELS shared-data TIMEOUT 900)
-csi_test(rl calm SOURCES rl/calm_test.cpp LIBS csi_rl csi_skills csi_rl_features)
+csi_test(rl calm SOURCES rl/calm_test.cpp LIBS csi_rl csi_skills csi_features)
 csi_test(rl skill_sampling SOURCES rl/skill_sampling_test.cpp LIBS csi_rl csi_rl_env)
-csi_test(rl discriminator_windows SOURCES rl/discriminator_windows_test.cpp LIBS csi_rl csi_skills csi_rl_features)
+csi_test(rl discriminator_windows SOURCES rl/discriminator_windows_test.cpp LIBS csi_rl csi_skills csi_features)
 # csi-export: the exported graphs against csi's own policy (OpenCV DNN, torch::jit), and the tool.
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
 csi_test(deploy export SOURCES deploy/export_test.cpp LIBS csi_deploy csi_robot yaml-cpp ${OpenCV_LIBS})

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/version.h"
-#include "rl/env/features.h"
+#include "features/features.h"
 
 namespace csi::deploy {
 
@@ -17,7 +17,7 @@ nlohmann::json Field(const std::string& name, int offset, int size, const std::s
           {"description", description}};
 }
 
-// The layout of rl::PolicyObservation, field by field.
+// The layout of features::PolicyObservation, field by field.
 nlohmann::json ObservationFields(const robot::Robot& robot) {
   const int nq = robot.model.nq();
   return nlohmann::json::array(
@@ -125,7 +125,7 @@ nlohmann::json DeployConfig(const DeployConfigInputs& in) {
         {"friction", env.value("friction", 1.0)},
         {"armature", env.value("armature", 0.01)},
         {"self_collision", env.value("self_collision", false)},
-        {"start_height", rl::MountHeight(robot)}}},
+        {"start_height", features::MountHeight(robot)}}},
       {"observation", {{"size", policy.observation_size}, {"fields", ObservationFields(robot)}}},
       {"skill_input", latent ? "latent" : "one_hot"},
       {"skills", skills},

@@ -11,7 +11,7 @@
 #include "deploy/torchscript_writer.h"
 #include "formats/artifact.h"
 #include "rl/checkpoint.h"
-#include "rl/env/features.h"
+#include "features/features.h"
 
 namespace csi::deploy {
 
@@ -85,7 +85,7 @@ void RunExport(const ExportOptions& options) {
     throw core::UsageError("robot '" + robot_path + "' is " + robot.config.name + ", the checkpoint was trained on " + robot_name,
                            "pass the checkpoint's robot with --robot");
   }
-  rl::CheckObservationSize(header, rl::ObservationSize(robot), options.checkpoint);
+  rl::CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);
   const ExportedPolicy policy = ExportPolicy(checkpoint, robot.DefaultPose());
   const std::string dataset = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
 

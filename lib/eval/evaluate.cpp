@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "eval/matching.h"
-#include "rl/env/reference.h"
+#include "features/reference.h"
 
 namespace csi::eval {
 namespace fs = std::filesystem;
@@ -141,8 +141,8 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
                             "match rollouts against the dataset their policy was trained on");
   }
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
-  rl::ReferenceMotions refs(robot, dataset);
-  const int ds = rl::DiscriminatorStateSize(robot);
+  features::ReferenceMotions refs(robot, dataset);
+  const int ds = features::DiscriminatorStateSize(robot);
   const auto& shape = trajectories.Get("states").shape;
   if (shape[2] != ds) {
     throw core::FormatError("trajectory states have " + std::to_string(shape[2]) + " features, the robot's layout " +
@@ -151,20 +151,10 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   const int64_t n = shape[0], steps = shape[1];
   const int labels = static_cast<int>(refs.label_names().size());
   // Reference transitions and their clips.
-  std::vector<int> clip_of;
-  std::vector<float> rows;
-  std::vector<float> s(ds), sn(ds);
-  for (size_t c = 0; c < refs.clips().size(); ++c) {
-    const auto& clip = refs.clips()[c];
-    for (int f = clip.start; f + 1 < clip.start + clip.length; ++f) {
-      rl::DiscriminatorState(robot, refs.frames()[f], s.data());
-      rl::DiscriminatorState(robot, refs.frames()[f + 1], sn.data());
-      rows.insert(rows.end(), s.begin(), s.end());
-      rows.insert(rows.end(), sn.begin(), sn.end());
-      clip_of.push_back(static_cast<int>(c));
-    }
-  }
-  Matrix references = Eigen::Map<Matrix>(rows.data(), static_cast<Eigen::Index>(clip_of.size()), 2 * ds);
+  features::ReferenceWindowRows reference_rows = features::BuildReferenceWindowRows(robot, refs, 2);
+  const std::vector<int>& clip_of = reference_rows.clip;
+  Matrix references =
+      Eigen::Map<Matrix>(reference_rows.data.data(), static_cast<Eigen::Index>(reference_rows.rows()), 2 * ds);
   const auto states = trajectories.Get("states").Values<float>();
   const auto commanded = trajectories.Get("labels").Values<int32_t>();
   const auto terminated = trajectories.Get("terminated").Values<bool>();
@@ -186,7 +176,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   if (protocol.distance == Distance::kGrouped) {
     std::vector<int> group(2 * ds, 0);  // [s_t, s_t+1]: the same groups in both halves
     int g = 0;
-    for (const auto& segment : rl::StateLayout(robot)) {
+    for (const auto& segment : features::StateLayout(robot)) {
       for (int k = 0; k < segment["size"].get<int>(); ++k) {
         group[segment["offset"].get<int>() + k] = g;
         group[ds + segment["offset"].get<int>() + k] = g;

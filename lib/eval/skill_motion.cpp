@@ -95,9 +95,9 @@ bool WithinTolerance(double policy, double reference, double relative, double fl
 }
 
 nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
-                                  const rl::ReferenceMotions& references, const MotionTolerance& tol) {
-  const nlohmann::json layout = rl::StateLayout(robot);
-  const int ds = rl::DiscriminatorStateSize(robot);
+                                  const features::ReferenceMotions& references, const MotionTolerance& tol) {
+  const nlohmann::json layout = features::StateLayout(robot);
+  const int ds = features::DiscriminatorStateSize(robot);
   const int labels = static_cast<int>(references.label_names().size());
   const auto& shape = trajectories.Get("states").shape;
   const int64_t n = shape[0], steps = shape[1];
@@ -114,7 +114,7 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
   // Reference rates of each skill over every frame of its clips.
   std::vector<float> ref_states(references.frames().size() * ds);
   for (size_t f = 0; f < references.frames().size(); ++f) {
-    rl::DiscriminatorState(robot, references.frames()[f], &ref_states[f * ds]);
+    features::DiscriminatorState(robot, references.frames()[f], &ref_states[f * ds]);
   }
   nlohmann::json skills = nlohmann::json::array();
   // A policy step counts for its commanded skill once `settle` steps have passed since the

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/artifact.h"
-#include "rl/env/reference.h"
+#include "features/reference.h"
 
 namespace csi::eval {
 
@@ -54,6 +54,6 @@ bool WithinTolerance(double policy, double reference, double relative, double fl
 // skill throughout (null when there are none), its reference side the mean over the skill's
 // clips, and its joint the one that swings most in them.
 nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
-                                  const rl::ReferenceMotions& references, const MotionTolerance& tolerance);
+                                  const features::ReferenceMotions& references, const MotionTolerance& tolerance);
 
 }  // namespace csi::eval

@@ -13,13 +13,13 @@ MotionEncoderImpl::MotionEncoderImpl(int64_t window_width, const CalmOptions& op
 
 torch::Tensor MotionEncoderImpl::forward(const torch::Tensor& windows) { return NormalizeLatent(mlp->forward(windows)); }
 
-ReferenceWindows::ReferenceWindows(const robot::Robot& robot, const ReferenceMotions& references, int window)
+ReferenceWindows::ReferenceWindows(const robot::Robot& robot, const features::ReferenceMotions& references, int window)
     : clips_(references.clips()), window_(window) {
   if (window < 2) throw core::UsageError("CALM window of " + std::to_string(window) + " states: need at least 2");
-  const int ds = DiscriminatorStateSize(robot);
+  const int ds = features::DiscriminatorStateSize(robot);
   const int64_t frames = static_cast<int64_t>(references.frames().size());
   std::vector<float> data(static_cast<size_t>(frames) * ds);
-  for (int64_t f = 0; f < frames; ++f) DiscriminatorState(robot, references.frames()[f], &data[f * ds]);
+  for (int64_t f = 0; f < frames; ++f) features::DiscriminatorState(robot, references.frames()[f], &data[f * ds]);
   states_ = torch::from_blob(data.data(), {frames, ds}, torch::kFloat).clone();
   clip_of_frame_.assign(frames, 0);
   for (size_t c = 0; c < clips_.size(); ++c) {

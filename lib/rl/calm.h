@@ -13,7 +13,7 @@
 
 #include <torch/torch.h>
 
-#include "rl/env/reference.h"
+#include "features/reference.h"
 #include "rl/networks.h"
 
 namespace csi::rl {
@@ -42,7 +42,7 @@ TORCH_MODULE(MotionEncoder);
 // (clamped at the clip's first frame: short clips repeat it).
 class ReferenceWindows {
  public:
-  ReferenceWindows(const robot::Robot& robot, const ReferenceMotions& references, int window);
+  ReferenceWindows(const robot::Robot& robot, const features::ReferenceMotions& references, int window);
   // Windows ending at the given frames, each state normalised: [B, window * ds].
   torch::Tensor Windows(const torch::Tensor& end_frames, const RunningNormalizer& states) const;
   // Random end frames of uniformly drawn clips (label < 0) or of clips of `label`, with the
@@ -56,7 +56,7 @@ class ReferenceWindows {
 
  private:
   torch::Tensor states_;  // [frames, ds]
-  std::vector<ReferenceClip> clips_;
+  std::vector<features::ReferenceClip> clips_;
   std::vector<int> clip_of_frame_;
   int window_;
 };

@@ -32,7 +32,7 @@ Checkpoint LoadCheckpoint(const std::string& path);
 // same checks and errors as LoadCheckpoint.
 nlohmann::json LoadCheckpointHeader(const std::string& path);
 // FormatError unless the checkpoint's policy observes `observation_size` values, the size of
-// this build's rl::PolicyObservation for the robot: checkpoints written before the observation
+// this build's features::PolicyObservation for the robot: checkpoints written before the observation
 // gained the root angular velocity (3 fewer) are refused here with a hint instead of failing
 // inside the first forward pass.
 void CheckObservationSize(const nlohmann::json& header, int64_t observation_size, const std::string& path);

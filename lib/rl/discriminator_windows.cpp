@@ -4,25 +4,15 @@
 
 namespace csi::rl {
 
-ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& refs, int states) {
+ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const features::ReferenceMotions& refs, int states) {
   if (states < 2) {
     throw core::UsageError("--discriminator_states " + std::to_string(states) + " must be >= 2",
                            "2 is the paper's transition (s_t, s_t+1)");
   }
-  const int ds = DiscriminatorStateSize(robot);
-  std::vector<float> data, s(ds);
-  std::vector<int64_t> label, frame;
+  features::ReferenceWindowRows rows = features::BuildReferenceWindowRows(robot, refs, states);
   std::vector<int> windows_of_label(refs.label_names().size(), 0);
-  for (const ReferenceClip& clip : refs.clips()) {
-    for (int f = clip.start; f + states <= clip.start + clip.length; ++f) {
-      frame.push_back(f + states - 2);
-      for (int k = 0; k < states; ++k) {
-        DiscriminatorState(robot, refs.frames()[f + k], s.data());
-        data.insert(data.end(), s.begin(), s.end());
-      }
-      label.push_back(clip.label);
-      if (clip.label >= 0 && clip.label < static_cast<int>(windows_of_label.size())) ++windows_of_label[clip.label];
-    }
+  for (int64_t label : rows.label) {
+    if (label >= 0 && label < static_cast<int64_t>(windows_of_label.size())) ++windows_of_label[label];
   }
   for (size_t l = 0; l < windows_of_label.size(); ++l) {
     if (windows_of_label[l] == 0) {
@@ -31,10 +21,10 @@ ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const 
                              states > 2 ? "lower --discriminator_states" : "give the skill a clip of two frames or more");
     }
   }
-  if (label.empty()) throw core::FormatError("the dataset holds no transitions (clips of one frame?)");
-  const auto m = static_cast<int64_t>(label.size());
-  return {torch::from_blob(data.data(), {m, int64_t{states} * ds}, torch::kFloat).clone(), torch::tensor(label, torch::kLong),
-          torch::tensor(frame, torch::kLong)};
+  if (rows.rows() == 0) throw core::FormatError("the dataset holds no transitions (clips of one frame?)");
+  const auto m = static_cast<int64_t>(rows.rows());
+  return {torch::from_blob(rows.data.data(), {m, int64_t{rows.width}}, torch::kFloat).clone(),
+          torch::tensor(rows.label, torch::kLong), torch::tensor(rows.frame, torch::kLong)};
 }
 
 torch::Tensor LastTransition(const torch::Tensor& windows, int64_t state_size) {

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "rl/env/reference.h"
+#include "features/reference.h"
 #include "rl/networks.h"
 
 namespace csi::rl {
@@ -19,11 +19,11 @@ namespace csi::rl {
 struct ReferenceTransitions {
   torch::Tensor windows;  // [M, states * ds]
   torch::Tensor labels;   // [M] long
-  torch::Tensor frames;   // [M] long, into ReferenceMotions::frames
+  torch::Tensor frames;   // [M] long, into features::ReferenceMotions::frames
 };
 // UsageError naming the skill when one has no clip of `states` frames (its discriminator would
 // see no real sample); clips shorter than `states` frames give no window.
-ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const ReferenceMotions& refs, int states);
+ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const features::ReferenceMotions& refs, int states);
 
 // The last two states of windows [B, K * ds]: the transition (s_t, s_t+1) the skill-velocity
 // reward and the state normaliser read.

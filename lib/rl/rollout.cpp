@@ -43,7 +43,7 @@ void RolloutOptions::Check() const {
 namespace {
 
 // The checkpoint's labels, checked against the dataset and --labels.
-int CheckedLabelCount(const nlohmann::json& header, const ReferenceMotions& refs, const std::string& dataset_path,
+int CheckedLabelCount(const nlohmann::json& header, const features::ReferenceMotions& refs, const std::string& dataset_path,
                       const RolloutOptions& options) {
   const int labels = static_cast<int>(header["label_names"].size());
   if (static_cast<int>(refs.label_names().size()) != labels) {
@@ -101,7 +101,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   const int labels = CheckedLabelCount(header, refs, dataset_path, options);
   // CALM has no label input: a skill is commanded by encoding a random reference window of a
   // clip of that skill, held until the schedule commands another skill.
@@ -111,7 +111,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
 
-  CheckObservationSize(header, ObservationSize(robot), options.checkpoint);  // before building the environments
+  CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);  // before building the environments
   EnvOptions env_options = EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   if (options.default_start) env_options.reference_start_probability = 0.0;
@@ -195,7 +195,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   formats::Artifact out("trajectories");
   out.meta()["robot"] = robot.config.name;
   out.meta()["fps"] = 1.0 / (env_options.sim.physics_dt * env_options.sim.physics_steps_per_control);
-  out.meta()["state_layout"] = StateLayout(robot);
+  out.meta()["state_layout"] = features::StateLayout(robot);
   out.meta()["label_names"] = header["label_names"];
   out.meta()["checkpoint"] = options.checkpoint;
   out.meta()["dataset"] = dataset_path;

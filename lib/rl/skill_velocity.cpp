@@ -10,7 +10,7 @@ namespace {
 // Columns of s holding v_r x, v_r y and w_r z, from the layout.
 std::array<int, 3> RootRateColumns(const robot::Robot& robot) {
   int v = -1, w = -1;
-  for (const auto& segment : StateLayout(robot)) {
+  for (const auto& segment : features::StateLayout(robot)) {
     if (segment["name"] == "v_r") v = segment["offset"];
     if (segment["name"] == "w_r") w = segment["offset"];
   }
@@ -26,14 +26,14 @@ VelocityKernel ParseVelocityKernel(const std::string& name) {
   throw core::UsageError("--skill_velocity_kernel " + name + " is not a kernel", "use gaussian or laplace");
 }
 
-torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& refs, int64_t labels) {
-  const int ds = DiscriminatorStateSize(robot);
+torch::Tensor SkillRootRates(const robot::Robot& robot, const features::ReferenceMotions& refs, int64_t labels) {
+  const int ds = features::DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
   std::vector<double> sums(labels * 3, 0.0), counts(labels, 0.0);
   std::vector<float> s(ds);
-  for (const ReferenceClip& clip : refs.clips()) {
+  for (const features::ReferenceClip& clip : refs.clips()) {
     for (int f = clip.start; f < clip.start + clip.length; ++f) {
-      DiscriminatorState(robot, refs.frames()[f], s.data());
+      features::DiscriminatorState(robot, refs.frames()[f], s.data());
       for (int k = 0; k < 3; ++k) sums[clip.label * 3 + k] += s[columns[k]];
       counts[clip.label] += 1;
     }
@@ -46,7 +46,7 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& 
 
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
                                   const torch::Tensor& rates, VelocityKernel kernel) {
-  const int64_t ds = DiscriminatorStateSize(robot);
+  const int64_t ds = features::DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
   torch::Tensor next = transitions.slice(1, ds, 2 * ds);
   torch::Tensor target = rates.index_select(0, labels.to(torch::kLong));

@@ -8,13 +8,13 @@
 
 #include <string>
 
-#include "rl/env/reference.h"
+#include "features/reference.h"
 
 namespace csi::rl {
 
 // Per skill, the mean forward and lateral root velocity and yaw rate of its reference frames,
 // in the heading frame as s has them: [labels, 3].
-torch::Tensor SkillRootRates(const robot::Robot& robot, const ReferenceMotions& refs, int64_t labels);
+torch::Tensor SkillRootRates(const robot::Robot& robot, const features::ReferenceMotions& refs, int64_t labels);
 
 // The kernel that turns a rate error e into a reward, both with the width s that grows with the
 // target (s_v = 0.25 (1 + |v_c|^2), s_w = 0.25 (1 + w_c^2)):

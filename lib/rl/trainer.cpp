@@ -260,7 +260,7 @@ class Trainer {
   formats::Artifact dataset_;
   const std::string robot_path_;
   robot::Robot robot_;
-  ReferenceMotions refs_;
+  features::ReferenceMotions refs_;
   const int64_t labels_;
   const int window_states_;
   ReferenceTransitions reference_;
@@ -286,11 +286,11 @@ class Trainer {
   int last_saved_ = 0;
 };
 
-nlohmann::json NetworkSizes(const TrainOptions& options, const VecEnv& envs, const ReferenceMotions& refs,
+nlohmann::json NetworkSizes(const TrainOptions& options, const VecEnv& envs, const features::ReferenceMotions& refs,
                             const robot::Robot& robot, const EnvOptions& env_options, const CalmOptions& calm,
                             bool is_calm) {
   nlohmann::json sizes = {{"observation_size", envs.observation_size()}, {"action_size", envs.action_size()},
-                          {"label_names", refs.label_names()}, {"state_layout", StateLayout(robot)},
+                          {"label_names", refs.label_names()}, {"state_layout", features::StateLayout(robot)},
                           {"method", options.method}, {"env", EnvOptionsToJson(env_options)},
                           {"blind_policy", options.blind_policy}, {"discriminator_states", options.discriminator_states}};
   if (is_calm) {

@@ -8,7 +8,7 @@
 #include "eval/evaluate.h"
 #include "eval/matching.h"
 #include "eval/skill_motion.h"
-#include "rl/env/reference.h"
+#include "features/reference.h"
 #include "skills/label.h"
 #include "test_util.h"
 
@@ -32,8 +32,8 @@ formats::Artifact Dataset() {
 formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, const std::vector<std::pair<int, int>>& second,
                                int steps = 40, const std::function<void(float*)>& edit = nullptr) {
   robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
-  rl::ReferenceMotions refs(robot, Dataset());
-  const int ds = rl::DiscriminatorStateSize(robot);
+  features::ReferenceMotions refs(robot, Dataset());
+  const int ds = features::DiscriminatorStateSize(robot);
   const int64_t n = static_cast<int64_t>(first.size());
   std::vector<float> states(n * steps * ds);
   std::vector<int32_t> labels(n * steps);
@@ -42,7 +42,7 @@ formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, co
       auto [clip, label] = t < steps / 2 ? first[i] : second[i];
       const auto& c = refs.clips()[clip];
       int frame = c.start + (t % (c.length - 1));
-      rl::DiscriminatorState(robot, refs.frames()[frame], &states[(i * steps + t) * ds]);
+      features::DiscriminatorState(robot, refs.frames()[frame], &states[(i * steps + t) * ds]);
       if (edit) edit(&states[(i * steps + t) * ds]);
       labels[i * steps + t] = label;
     }
@@ -50,7 +50,7 @@ formats::Artifact Trajectories(const std::vector<std::pair<int, int>>& first, co
   formats::Artifact a("trajectories");
   a.meta()["robot"] = "bruce";
   a.meta()["fps"] = 50;
-  a.meta()["state_layout"] = rl::StateLayout(robot);
+  a.meta()["state_layout"] = features::StateLayout(robot);
   a.meta()["label_names"] = refs.label_names();
   a.Set("states", formats::Array::From<float>({n, steps, ds}, states));
   a.Set("labels", formats::Array::From<int32_t>({n, steps}, labels));
@@ -121,7 +121,7 @@ TEST(Match, BadInputsAreFormatErrors) {
 // standardised default calls it Walk.
 TEST(Match, StandardizedDistanceKnowsASlowWalkThatRawDistanceTakesForStanding) {
   robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
-  const nlohmann::json layout = rl::StateLayout(robot);
+  const nlohmann::json layout = features::StateLayout(robot);
   int qd = 0, size = 0;
   for (const auto& segment : layout) {
     if (segment["name"] == "qd") {
@@ -185,7 +185,7 @@ TEST(SkillMotion, ReferenceCopiesMatchTheirClipsRatesAndReversedOnesFail) {
   // Walking backwards and turning the other way: the wrong direction fails.
   robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
   int v = 0, w = 0;
-  for (const auto& segment : rl::StateLayout(robot)) {
+  for (const auto& segment : features::StateLayout(robot)) {
     if (segment["name"] == "v_r") v = segment["offset"];
     if (segment["name"] == "w_r") w = segment["offset"];
   }
@@ -248,14 +248,14 @@ TEST(SkillMotion, AShuffleAtTheReferenceSpeedShowsInItsGait) {
   std::vector<std::pair<int, int>> plan = {{0, 0}, {0, 0}};
   robot::Robot robot = robot::LoadRobot(kRobot, {}, false);
   int q = 0;
-  for (const auto& segment : rl::StateLayout(robot)) {
+  for (const auto& segment : features::StateLayout(robot)) {
     if (segment["name"] == "q") q = segment["offset"];
   }
-  rl::ReferenceMotions refs(robot, Dataset());
+  features::ReferenceMotions refs(robot, Dataset());
   const auto& clip = refs.clips()[0];
-  std::vector<float> mean(robot.model.nq(), 0.f), state(rl::DiscriminatorStateSize(robot));
+  std::vector<float> mean(robot.model.nq(), 0.f), state(features::DiscriminatorStateSize(robot));
   for (int f = clip.start; f < clip.start + clip.length; ++f) {
-    rl::DiscriminatorState(robot, refs.frames()[f], state.data());
+    features::DiscriminatorState(robot, refs.frames()[f], state.data());
     for (int j = 0; j < robot.model.nq(); ++j) mean[j] += state[q + j] / clip.length;
   }
   auto shuffle = [&](float* s) {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "rl/env/features.h"
+#include "features/features.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -149,12 +149,12 @@ TEST(Render, ToolWritesVideoAndSheetOfAMocapClip) {
   EXPECT_FALSE(std::filesystem::exists(dir / "w.mp4.tmp.mp4"));
 }
 
-// A trajectories artifact in csi-rollout's own features (rl::DiscriminatorState) renders as the
+// A trajectories artifact in csi-rollout's own features (features::DiscriminatorState) renders as the
 // robot moved: tilt from R_r, heading and path integrated from w_r and v_r, labels overlay.
 TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   csi::testing::TempDir dir;
   auto robot = H1();
-  const int steps = 50, ds = rl::DiscriminatorStateSize(*robot);
+  const int steps = 50, ds = features::DiscriminatorStateSize(*robot);
   const double pitch = 0.2, yaw_rate = 0.5, speed = 1.0, fps = 50;
   std::vector<float> states(2 * steps * ds, 0.0f);
   std::vector<Eigen::Matrix3d> truth;
@@ -162,7 +162,7 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
     for (int t = 0; t < steps; ++t) {
       // Walking forward at 1 m/s while turning left at 0.5 rad/s, leaning forward 0.2 rad.
       const double yaw = yaw_rate * t / fps;
-      rl::KinematicState k;
+      features::KinematicState k;
       k.world_from_root.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY())).toRotationMatrix();
       k.world_from_root.translation() = Eigen::Vector3d(0, 0, robot->config.base_height);
@@ -170,8 +170,8 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
       k.root_ang_vel = Eigen::Vector3d(0, 0, yaw_rate);
       k.q = robot->DefaultPose();
       k.qd = Eigen::VectorXd::Zero(robot->model.nq());
-      k.ee_pos = rl::EndEffectorPositions(*robot, k.world_from_root, k.q);
-      rl::DiscriminatorState(*robot, k, &states[(n * steps + t) * ds]);
+      k.ee_pos = features::EndEffectorPositions(*robot, k.world_from_root, k.q);
+      features::DiscriminatorState(*robot, k, &states[(n * steps + t) * ds]);
       if (n == 0) truth.push_back(k.world_from_root.linear());
     }
   }
@@ -179,7 +179,7 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   a.meta()["robot"] = "h1";
   a.meta()["fps"] = fps;
   a.meta()["label_names"] = {"Walk Forward", "Stand Still"};
-  a.meta()["state_layout"] = rl::StateLayout(*robot);
+  a.meta()["state_layout"] = features::StateLayout(*robot);
   a.Set("states", formats::Array::From<float>({2, steps, ds}, states));
   a.Set("labels", formats::Array::From<int32_t>({2, steps}, std::vector<int32_t>(2 * steps, 0)));
   a.Set("terminated", formats::Array::From<bool>({2, steps}, std::vector<bool>(2 * steps, false)));

@@ -51,11 +51,11 @@ TEST(Calm, WindowsStayInsideTheirClip) {
   options.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
   options.output = "unused.npz";
   formats::Artifact dataset = skills::BuildDataset(options);
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   ReferenceWindows windows(robot, refs, 5);
-  const int ds = DiscriminatorStateSize(robot);
+  const int ds = features::DiscriminatorStateSize(robot);
   RunningNormalizer identity(ds);  // mean 0, var 1: Normalize only clamps to [-5, 5]
-  const ReferenceClip& second = refs.clips()[1];
+  const features::ReferenceClip& second = refs.clips()[1];
   // A window ending at a clip's second frame repeats its first frame: none from the previous clip.
   torch::Tensor w = windows.Windows(torch::tensor({static_cast<int64_t>(second.start + 1)}), identity).view({5, ds});
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(torch::equal(w[k], w[0]));
@@ -72,14 +72,14 @@ TEST(Calm, LatentsAreHeldThenRedrawnAndASnapshotContinuesExactly) {
   skills::Options label;
   label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
   label.output = "unused.npz";
-  ReferenceMotions refs(robot, skills::BuildDataset(label));
+  features::ReferenceMotions refs(robot, skills::BuildDataset(label));
   ReferenceWindows windows(robot, refs, 3);
   CalmOptions options;
   options.latent = 4;
   options.encoder_hidden = {8};
   options.hold_min = 2;
   options.hold_max = 3;
-  RunningNormalizer states(DiscriminatorStateSize(robot));
+  RunningNormalizer states(features::DiscriminatorStateSize(robot));
   CalmLatents latents(windows, MotionEncoder(windows.window_width(), options), options, 6, 11);
   latents.RefreshAll(states);
   ASSERT_EQ(latents.latents().sizes(), (std::vector<int64_t>{6, 4}));

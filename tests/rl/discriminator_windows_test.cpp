@@ -26,12 +26,12 @@ Demo LoadDemo() {
 TEST(DiscriminatorWindows, ReferenceWindowsAreConsecutiveFramesOfOneClip) {
   Demo demo = LoadDemo();
   const robot::Robot& robot = demo.robot;
-  ReferenceMotions refs(robot, demo.dataset);
-  const int ds = DiscriminatorStateSize(robot);
+  features::ReferenceMotions refs(robot, demo.dataset);
+  const int ds = features::DiscriminatorStateSize(robot);
   ReferenceTransitions pairs = BuildReferenceTransitions(robot, refs, 2);
   ReferenceTransitions fours = BuildReferenceTransitions(robot, refs, 4);
   int64_t want_pairs = 0, want_fours = 0;
-  for (const ReferenceClip& c : refs.clips()) {
+  for (const features::ReferenceClip& c : refs.clips()) {
     want_pairs += std::max(0, c.length - 1);
     want_fours += std::max(0, c.length - 3);
   }
@@ -39,13 +39,13 @@ TEST(DiscriminatorWindows, ReferenceWindowsAreConsecutiveFramesOfOneClip) {
   ASSERT_EQ(fours.windows.size(0), want_fours);
   ASSERT_EQ(fours.windows.size(1), 4 * ds);
   // The second clip's first window: its frames start .. start + 3, s_t at start + 2.
-  const ReferenceClip& second = refs.clips()[1];
+  const features::ReferenceClip& second = refs.clips()[1];
   const int64_t row = refs.clips()[0].length - 3;
   EXPECT_EQ(fours.frames[row].item<int64_t>(), second.start + 2);
   EXPECT_EQ(fours.labels[row].item<int64_t>(), second.label);
   std::vector<float> s(ds);
   for (int k = 0; k < 4; ++k) {
-    DiscriminatorState(robot, refs.frames()[second.start + k], s.data());
+    features::DiscriminatorState(robot, refs.frames()[second.start + k], s.data());
     torch::Tensor want = torch::from_blob(s.data(), {ds}, torch::kFloat);
     EXPECT_TRUE(torch::equal(fours.windows[row].slice(0, k * ds, (k + 1) * ds), want)) << "state " << k;
   }
@@ -57,9 +57,9 @@ TEST(DiscriminatorWindows, ReferenceWindowsAreConsecutiveFramesOfOneClip) {
 TEST(DiscriminatorWindows, ASkillWithoutALongEnoughClipIsAUsageError) {
   Demo demo = LoadDemo();
   const robot::Robot& robot = demo.robot;
-  ReferenceMotions refs(robot, demo.dataset);
+  features::ReferenceMotions refs(robot, demo.dataset);
   int shortest = 1 << 30;
-  for (const ReferenceClip& c : refs.clips()) shortest = std::min(shortest, c.length);
+  for (const features::ReferenceClip& c : refs.clips()) shortest = std::min(shortest, c.length);
   EXPECT_THROW(BuildReferenceTransitions(robot, refs, shortest + 1), core::UsageError);
   EXPECT_THROW(BuildReferenceTransitions(robot, refs, 1), core::UsageError);
   EXPECT_NO_THROW(BuildReferenceTransitions(robot, refs, shortest));

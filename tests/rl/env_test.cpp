@@ -48,15 +48,15 @@ formats::Artifact AlienGoMotion(const robot::Robot& robot) {
 // Reference motions played kinematically in the simulator give the same discriminator states as
 // the dataset's own arrays: one feature function for both.
 void CheckFeatureEquality(const robot::Robot& robot, const formats::Artifact& artifact) {
-  ReferenceMotions refs(robot, artifact);
+  features::ReferenceMotions refs(robot, artifact);
   sim::Simulation sim(robot, sim::SimOptions());
-  const int ds = DiscriminatorStateSize(robot);
+  const int ds = features::DiscriminatorStateSize(robot);
   int sum = 0;
-  for (const auto& segment : StateLayout(robot)) sum += segment["size"].get<int>();
+  for (const auto& segment : features::StateLayout(robot)) sum += segment["size"].get<int>();
   EXPECT_EQ(sum, ds);
   std::vector<float> from_sim(ds), from_ref(ds);
   for (size_t t = 0; t < refs.frames().size(); t += 7) {
-    const KinematicState& ref = refs.frames()[t];
+    const features::KinematicState& ref = refs.frames()[t];
     sim::RobotState s;
     s.world_from_root = ref.world_from_root;
     s.root_lin_vel = ref.root_lin_vel;
@@ -64,8 +64,8 @@ void CheckFeatureEquality(const robot::Robot& robot, const formats::Artifact& ar
     s.q = ref.q;
     s.qd = ref.qd;
     sim.SetState(s);
-    DiscriminatorState(robot, ReadKinematicState(robot, sim), from_sim.data());
-    DiscriminatorState(robot, ref, from_ref.data());
+    features::DiscriminatorState(robot, ReadKinematicState(robot, sim), from_sim.data());
+    features::DiscriminatorState(robot, ref, from_ref.data());
     for (int k = 0; k < ds; ++k) {
       ASSERT_NEAR(from_sim[k], from_ref[k], 1e-4 * (1 + std::abs(from_ref[k]))) << robot.config.name << " frame " << t << " feature " << k;
     }
@@ -87,37 +87,37 @@ TEST(Features, SimulatorAndReferenceAgreeAlienGo) {
 
 TEST(Features, HeadingIsRemovedAndGravityIsInTheRootFrame) {
   robot::Robot robot = Load("h1");
-  KinematicState a;
+  features::KinematicState a;
   a.world_from_root.translation() = Eigen::Vector3d(3, 4, 1.0);
   a.q = robot.DefaultPose();
   a.qd = Eigen::VectorXd::Zero(robot.model.nq());
   a.root_lin_vel = Eigen::Vector3d(1, 0, 0);
   a.root_ang_vel = Eigen::Vector3d(0, 0, 0.7);
-  a.ee_pos = EndEffectorPositions(robot, a.world_from_root, a.q);
-  KinematicState b = a;  // the same motion turned 90 degrees about Z and moved elsewhere
+  a.ee_pos = features::EndEffectorPositions(robot, a.world_from_root, a.q);
+  features::KinematicState b = a;  // the same motion turned 90 degrees about Z and moved elsewhere
   b.world_from_root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   b.world_from_root.translation() = Eigen::Vector3d(-2, 0, 1.0);
   b.root_lin_vel = Eigen::Vector3d(0, 1, 0);
-  b.ee_pos = EndEffectorPositions(robot, b.world_from_root, b.q);
-  std::vector<float> sa(DiscriminatorStateSize(robot)), sb(sa.size());
-  DiscriminatorState(robot, a, sa.data());
-  DiscriminatorState(robot, b, sb.data());
+  b.ee_pos = features::EndEffectorPositions(robot, b.world_from_root, b.q);
+  std::vector<float> sa(features::DiscriminatorStateSize(robot)), sb(sa.size());
+  features::DiscriminatorState(robot, a, sa.data());
+  features::DiscriminatorState(robot, b, sb.data());
   for (size_t k = 0; k < sa.size(); ++k) EXPECT_NEAR(sa[k], sb[k], 1e-5) << "feature " << k;
-  std::vector<float> o(ObservationSize(robot));
-  PolicyObservation(robot, a, Eigen::VectorXd::Zero(robot.model.nq()), o.data());
+  std::vector<float> o(features::ObservationSize(robot));
+  features::PolicyObservation(robot, a, Eigen::VectorXd::Zero(robot.model.nq()), o.data());
   const int nq = robot.model.nq();
   EXPECT_NEAR(o[nq], 1.0f, 1e-6);       // v_r forward
   EXPECT_NEAR(o[nq + 5], 0.7f, 1e-6);   // w_r: the yaw rate, which the policy must see to turn
   EXPECT_NEAR(o[nq + 8], -1.0f, 1e-6);  // gravity straight down in the root frame
   std::vector<float> ob(o.size());
-  PolicyObservation(robot, b, Eigen::VectorXd::Zero(nq), ob.data());
+  features::PolicyObservation(robot, b, Eigen::VectorXd::Zero(nq), ob.data());
   for (size_t k = 0; k < o.size(); ++k) EXPECT_NEAR(o[k], ob[k], 1e-5) << "observation " << k;
 }
 
 TEST(Env, StartsFromReferencesSeventyPercentWithIndependentLabels) {
   robot::Robot robot = Load("bruce");
   formats::Artifact dataset = DemoDataset("bruce");
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   const int labels = static_cast<int>(refs.label_names().size());
   EnvOptions options;
   Env env(robot, &refs, labels, options, 42);
@@ -141,7 +141,7 @@ TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
   robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
   ASSERT_FALSE(robot.config.floating_base);
   formats::Artifact dataset = DemoDataset("h1");
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   EnvOptions options;
   options.reference_start_probability = 1.0;
   Env env(robot, &refs, 6, options, 3);
@@ -149,7 +149,7 @@ TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
     env.Reset();
     EXPECT_FALSE(env.state().q.isApprox(robot.DefaultPose(), 1e-6)) << "joints start from a reference frame";
     for (int s = 0; s < 20; ++s) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
-    EXPECT_NEAR(env.state().world_from_root.translation().z(), MountHeight(robot), 1e-5);
+    EXPECT_NEAR(env.state().world_from_root.translation().z(), features::MountHeight(robot), 1e-5);
     EXPECT_TRUE(env.state().world_from_root.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-5));
   }
 }
@@ -160,11 +160,11 @@ TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
 TEST(Features, AFixedBaseSeesItsReferencesOnTheMountedRoot) {
   robot::Robot fixed = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
   formats::Artifact dataset = DemoDataset("h1");
-  ReferenceMotions refs(fixed, dataset), floating(Load("h1"), dataset);
+  features::ReferenceMotions refs(fixed, dataset), floating(Load("h1"), dataset);
   bool root_moves = false;
   for (size_t t = 0; t < refs.frames().size(); ++t) {
-    const KinematicState& s = refs.frames()[t];
-    ASSERT_NEAR(s.world_from_root.translation().z(), MountHeight(fixed), 1e-12);
+    const features::KinematicState& s = refs.frames()[t];
+    ASSERT_NEAR(s.world_from_root.translation().z(), features::MountHeight(fixed), 1e-12);
     ASSERT_TRUE(s.world_from_root.linear().isIdentity(1e-12));
     ASSERT_EQ(s.root_lin_vel.norm() + s.root_ang_vel.norm(), 0.0);
     ASSERT_TRUE(s.q.isApprox(floating.frames()[t].q));
@@ -215,7 +215,7 @@ TEST(VecEnv, ABlownUpEnvIsResetAndCountedNotACrash) {
 TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {
   robot::Robot robot = Load("bruce");
   formats::Artifact dataset = DemoDataset("bruce");
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   auto run = [&](int threads) {
     EnvOptions options;
     options.max_episode_steps = 15;  // some resets inside the window

@@ -90,7 +90,7 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   label.output = "unused.npz";
   formats::Artifact dataset = skills::BuildDataset(label);
   robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
-  ReferenceMotions refs(robot, dataset);
+  features::ReferenceMotions refs(robot, dataset);
   const int64_t labels = static_cast<int64_t>(refs.label_names().size());
   torch::Tensor rates = SkillRootRates(robot, refs, labels);
   ASSERT_EQ(rates.size(0), labels);
@@ -102,7 +102,7 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   EXPECT_GT(rates[3][2].item<double>(), 0.2);            // the left turn turns left
   // A transition moving exactly at the walk's rates earns 1; 0.5 m/s slower,
   // (exp(-0.25 / (0.25 (1 + |v_c|^2))) + 1) / 2.
-  const int64_t ds = DiscriminatorStateSize(robot);
+  const int64_t ds = features::DiscriminatorStateSize(robot);
   torch::Tensor t = torch::zeros({2, 2 * ds});
   for (int64_t row = 0; row < 2; ++row) {
     t[row][ds + 7] = rates[0][0] - (row == 1 ? 0.5 : 0.0);

@@ -17,9 +17,10 @@ for method in csi baseline-i baseline-ii camp calm; do
 done
 grep -q '"format": "checkpoint"' "$tmp/run_csi/checkpoint_2.pt.json" || fail "checkpoint sidecar lacks its header"
 grep -q '"latent_size": 64' "$tmp/run_calm/checkpoint_2.pt.json" || fail "calm: the sidecar lacks the latent size"
-# The options recorded are the ones used: CALM's own table where the command line left them.
-grep -q '"learning_rate": 2e-05' "$tmp/run_calm/config.json" && grep -q '"minibatch_size": 16384' "$tmp/run_calm/config.json" ||
-  fail "calm: config.json does not record CALM's defaults"
+# The options recorded are the ones used: CALM's own table where the command line left them
+# (its learning rate and discount), the command line's value where it gave one (the minibatch).
+grep -q '"learning_rate": 2e-05' "$tmp/run_calm/config.json" && grep -q '"gamma": 0.99' "$tmp/run_calm/config.json" &&
+  grep -q '"minibatch_size": 32' "$tmp/run_calm/config.json" || fail "calm: config.json does not record the options used"
 grep -q '"learning_rate": 5e-05' "$tmp/run_csi/config.json" || fail "csi: config.json lost the default learning rate"
 # csi-inspect reads a checkpoint through its sidecar and validates it as every reader does.
 inspect="$(dirname "$tool")/csi-inspect"

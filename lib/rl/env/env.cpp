@@ -5,7 +5,7 @@
 
 namespace csi::rl {
 
-Env::Env(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, const EnvOptions& options,
+Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, const EnvOptions& options,
          uint64_t seed)
     : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
       sim_(std::make_unique<sim::Simulation>(robot, options.sim)) {
@@ -51,15 +51,15 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   return o;
 }
 
-KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
+features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
   sim::RobotState s = simulation.GetState();
-  KinematicState state;
+  features::KinematicState state;
   state.world_from_root = s.world_from_root;
   state.root_lin_vel = s.root_lin_vel;
   state.root_ang_vel = s.root_ang_vel;
   state.q = s.q;
   state.qd = s.qd;
-  state.ee_pos = EndEffectorPositions(robot, s.world_from_root, s.q);
+  state.ee_pos = features::EndEffectorPositions(robot, s.world_from_root, s.q);
   return state;
 }
 
@@ -69,8 +69,8 @@ void Env::Reset() {
   bool from_reference = references_ && !references_->clips().empty() && unit(rng_) < options_.reference_start_probability;
   if (from_reference && robot_.config.floating_base) {
     const auto& clips = references_->clips();
-    const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
-    const KinematicState& ref =
+    const features::ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
+    const features::KinematicState& ref =
         references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
     start.world_from_root = ref.world_from_root;
     // Episodes start over the origin whatever the clip's position: only its height matters.
@@ -82,15 +82,15 @@ void Env::Reset() {
   } else if (from_reference) {
     // A fixed base stays where it is mounted; only the joints start from the reference.
     const auto& clips = references_->clips();
-    const ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
-    const KinematicState& ref =
+    const features::ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
+    const features::KinematicState& ref =
         references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
-    start.world_from_root.translation().z() = MountHeight(robot_);
+    start.world_from_root.translation().z() = features::MountHeight(robot_);
     start.q = ref.q;
     start.qd = ref.qd;
   } else {
     // Floating bases drop 5 mm onto their feet; fixed ones are mounted there.
-    start.world_from_root.translation().z() = MountHeight(robot_);
+    start.world_from_root.translation().z() = features::MountHeight(robot_);
     start.q = robot_.DefaultPose();
     start.qd = Eigen::VectorXd::Zero(robot_.model.nq());
   }

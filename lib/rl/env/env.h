@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rl/env/reference.h"
+#include "features/reference.h"
 #include "sim/simulation.h"
 
 namespace csi::rl {
@@ -47,12 +47,12 @@ struct EnvSnapshot {
 };
 
 // The simulator's state as the features see it (end-effectors by forward kinematics).
-KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation);
+features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation);
 
 class Env {
  public:
   // `references` may be null (default-pose starts only); `num_labels` >= 1.
-  Env(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, const EnvOptions& options,
+  Env(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, const EnvOptions& options,
       uint64_t seed);
 
   void Reset();
@@ -65,9 +65,9 @@ class Env {
   // skill; empty: uniform (csi-train --adjust_ratio).
   void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
   int steps() const { return steps_; }
-  const KinematicState& state() const { return state_; }
-  void Observation(float* out) const { PolicyObservation(robot_, state_, previous_action_, out); }
-  void DiscState(float* out) const { DiscriminatorState(robot_, state_, out); }
+  const features::KinematicState& state() const { return state_; }
+  void Observation(float* out) const { features::PolicyObservation(robot_, state_, previous_action_, out); }
+  void DiscState(float* out) const { features::DiscriminatorState(robot_, state_, out); }
   sim::Simulation& simulation() { return *sim_; }
 
   EnvSnapshot Snapshot() const;
@@ -80,12 +80,12 @@ class Env {
 
  private:
   const robot::Robot& robot_;
-  const ReferenceMotions* references_;
+  const features::ReferenceMotions* references_;
   int num_labels_;
   EnvOptions options_;
   std::mt19937_64 rng_;
   std::unique_ptr<sim::Simulation> sim_;
-  KinematicState state_;
+  features::KinematicState state_;
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;
   std::vector<double> label_weights_;

@@ -4,9 +4,9 @@
 
 namespace csi::rl {
 
-VecEnv::VecEnv(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, int num_envs, int threads,
+VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, int num_envs, int threads,
                const EnvOptions& options, uint64_t seed)
-    : pool_(threads), nq_(robot.model.nq()), no_(ObservationSize(robot)), ds_(DiscriminatorStateSize(robot)) {
+    : pool_(threads), nq_(robot.model.nq()), no_(features::ObservationSize(robot)), ds_(features::DiscriminatorStateSize(robot)) {
   std::seed_seq sequence{seed};
   std::vector<uint64_t> seeds(num_envs);
   std::vector<uint32_t> words(2 * num_envs);

@@ -12,7 +12,7 @@ namespace csi::rl {
 
 class VecEnv {
  public:
-  VecEnv(const robot::Robot& robot, const ReferenceMotions* references, int num_labels, int num_envs, int threads,
+  VecEnv(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, int num_envs, int threads,
          const EnvOptions& options, uint64_t seed);
 
   int num_envs() const { return static_cast<int>(envs_.size()); }

@@ -1,11 +1,11 @@
-#include "rl/env/features.h"
+#include "features/features.h"
 
 #include <cmath>
 
 #include "math/rotation.h"
 #include "robot/kinematics.h"
 
-namespace csi::rl {
+namespace csi::features {
 
 int DiscriminatorStateSize(const robot::Robot& robot) {
   return 1 + 6 + 3 + 3 + 2 * robot.model.nq() + 3 * static_cast<int>(robot.config.end_effectors.size());
@@ -78,4 +78,4 @@ std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, con
   return out;
 }
 
-}  // namespace csi::rl
+}  // namespace csi::features

@@ -9,7 +9,7 @@
 
 #include "robot/robot_config.h"
 
-namespace csi::rl {
+namespace csi::features {
 
 // A robot's kinematic state; end-effectors in the world frame (ne x 3).
 struct KinematicState {
@@ -49,4 +49,4 @@ void PolicyObservation(const robot::Robot& robot, const KinematicState& state, c
 std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, const Eigen::Isometry3d& world_from_root,
                                                   const Eigen::VectorXd& q);
 
-}  // namespace csi::rl
+}  // namespace csi::features

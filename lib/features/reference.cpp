@@ -1,8 +1,8 @@
-#include "rl/env/reference.h"
+#include "features/reference.h"
 
 #include "core/error.h"
 
-namespace csi::rl {
+namespace csi::features {
 
 ReferenceMotions::ReferenceMotions(const robot::Robot& robot, const formats::Artifact& a) {
   std::vector<std::string> joints = a.meta().value("joint_names", std::vector<std::string>());
@@ -53,4 +53,24 @@ ReferenceMotions::ReferenceMotions(const robot::Robot& robot, const formats::Art
   }
 }
 
-}  // namespace csi::rl
+ReferenceWindowRows BuildReferenceWindowRows(const robot::Robot& robot, const ReferenceMotions& refs, int states) {
+  const int ds = DiscriminatorStateSize(robot);
+  ReferenceWindowRows rows;
+  rows.width = states * ds;
+  std::vector<float> s(ds);
+  for (size_t c = 0; c < refs.clips().size(); ++c) {
+    const ReferenceClip& clip = refs.clips()[c];
+    for (int f = clip.start; f + states <= clip.start + clip.length; ++f) {
+      for (int k = 0; k < states; ++k) {
+        DiscriminatorState(robot, refs.frames()[f + k], s.data());
+        rows.data.insert(rows.data.end(), s.begin(), s.end());
+      }
+      rows.clip.push_back(static_cast<int>(c));
+      rows.label.push_back(clip.label);
+      rows.frame.push_back(f + states - 2);
+    }
+  }
+  return rows;
+}
+
+}  // namespace csi::features
