@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "formats/artifact.h"
 #include "language/lexical_entailment.h"
 #include "language/nli_entailment.h"
@@ -40,8 +41,8 @@ void CommandOptions::Register(CLI::App& app) {
   app.add_option("--hold", hold, "seconds after the last command (interactive: after each)");
   app.add_option("--max_duration", max_duration, "interactive: the longest session in seconds");
   app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
-  app.add_option("--threads", threads, "environment threads");
-  app.add_option("--seed", seed, "random seed");
+  core::AddThreadsOption(app, &threads, "environment threads");
+  core::AddSeedOption(app, &seed);
 }
 
 void CommandOptions::Check() const {

@@ -104,6 +104,17 @@ nlohmann::json ResolvedOptions(const CLI::App& app) {
   return resolved;
 }
 
+CLI::Option* AddThreadsOption(CLI::App& app, int* threads, const std::string& what) {
+  return app.add_option("--threads", *threads, what);
+}
+
+CLI::Option* AddSeedOption(CLI::App& app, uint64_t* seed) { return app.add_option("--seed", *seed, "random seed"); }
+
+CLI::Option* AddPackagePathOption(CLI::App& app, std::vector<std::string>* package_paths) {
+  return app.add_option("--package_path", *package_paths,
+                        "directories holding packages for package:// URIs (ROS_PACKAGE_PATH is searched too)");
+}
+
 void SetInvocation(const std::string& tool, const nlohmann::json& options) {
   InvocationStorage()["tool"] = tool;
   InvocationStorage()["options"] = options;

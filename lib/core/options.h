@@ -18,6 +18,12 @@ class YamlConfig : public CLI::Config {
 // Adds `--config FILE.yaml` and `--log_level` to an app; every tool gets them through RunTool.
 void AddCommonOptions(CLI::App& app, std::string* log_level);
 
+// Options several tools share: one spelling, type and meaning each. `what` says what the
+// threads run in this tool.
+CLI::Option* AddThreadsOption(CLI::App& app, int* threads, const std::string& what);
+CLI::Option* AddSeedOption(CLI::App& app, uint64_t* seed);
+CLI::Option* AddPackagePathOption(CLI::App& app, std::vector<std::string>* package_paths);
+
 // Every option's final value by long name (command line > config file > default), typed:
 // integers, reals and booleans become JSON numbers/booleans, repeated options arrays.
 nlohmann::json ResolvedOptions(const CLI::App& app);

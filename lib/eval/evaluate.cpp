@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "eval/matching.h"
 #include "features/reference.h"
 
@@ -125,7 +126,7 @@ void ApdOptions::Register(CLI::App& app) {
   app.add_option("-o,--output", output, "metrics .json to write")->required();
   app.add_option("--samplings", samplings, "random subsets of one file averaged (several files: one sample each)");
   app.add_option("--sample_size", sample_size, "trajectories per sample (0: all)");
-  app.add_option("--seed", seed, "random seed");
+  core::AddSeedOption(app, &seed);
 }
 
 void ApdOptions::Check() const {

@@ -8,9 +8,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/log.h"
-#include "deploy/onnx_summary.h"
 #include "core/json.h"
+#include "core/log.h"
+#include "core/options.h"
+#include "deploy/onnx_summary.h"
 #include "formats/artifact.h"
 #include "formats/checkpoint_header.h"
 #include "formats/schema.h"
@@ -286,7 +287,7 @@ void InspectCheckpoint(const Options& options) {
 
 void Options::Register(CLI::App& app) {
   app.add_option("path", path, "ROBOT.urdf, ROBOT.yaml, FILE.npz, POLICY.onnx or a mocap file")->required();
-  app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
+  core::AddPackagePathOption(app, &package_paths);
   app.add_flag("--validate", validate, "exit 4 when the file has any problem");
   app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
   app.add_option("--units_m", units_m, "mocap: metres per file unit (0: found from the data)");

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "core/progress.h"
 
 namespace csi::render {
@@ -75,7 +76,7 @@ void Options::Register(CLI::App& app) {
   app.add_option("-o,--output", output, "video to write (.mp4)");
   app.add_option("--sheet", sheet, "contact sheet to write (.png)");
   app.add_option("--robot", inputs.robot, "robot yaml (default: data/robots/NAME/NAME.yaml from the artifact)");
-  app.add_option("--package_path", inputs.package_paths, "directories holding packages for package:// URIs");
+  core::AddPackagePathOption(app, &inputs.package_paths);
   app.add_option("--clip", inputs.clip, "dataset: render one clip (default: all in sequence)");
   app.add_option("--trajectory", inputs.trajectory, "trajectories: which one");
   app.add_option("--map", inputs.map, "mocap: skeleton map giving the file's units and axes");

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
@@ -25,7 +26,7 @@ void Options::Register(CLI::App& app) {
   app.add_flag("--accept_quality_warnings", accept_quality_warnings,
                "write the motion even when a quality gate fails (meta.json lists them under quality_warnings)");
   app.add_option("-o,--output", output, "motion .npz to write")->required();
-  app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
+  core::AddPackagePathOption(app, &package_paths);
   app.add_option("--asf", asf, "ASF skeleton of an AMC clip (default SUBJECT.asf beside it)");
   app.add_option("--fps", fps, "output frame rate");
   app.add_option("--start", start_s, "crop start, seconds");

@@ -9,7 +9,6 @@
 
 #include "rl/calm.h"
 #include "rl/networks.h"
-#include "rl/ppo.h"
 
 namespace csi::rl {
 

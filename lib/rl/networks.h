@@ -44,4 +44,19 @@ struct PolicyImpl : torch::nn::Module {
 };
 TORCH_MODULE(Policy);
 
+// The actor-critic: encoder(c) -> z; policy(o, z); value(o, z). With `one_hot_conditions`
+// (CAMP) the label goes straight in and there is no encoder.
+struct ActorCriticImpl : torch::nn::Module {
+  ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions, int64_t latent = 8,
+                  std::vector<int64_t> hidden = {512, 256}, std::vector<int64_t> encoder_hidden = {128, 128},
+                  double init_std = 0.3);
+  torch::Tensor Latent(const torch::Tensor& conditions);
+  torch::Tensor Mean(const torch::Tensor& observations, const torch::Tensor& conditions);
+  torch::Tensor Value(const torch::Tensor& observations, const torch::Tensor& conditions);
+  Policy policy{nullptr};
+  Mlp value{nullptr}, encoder{nullptr};
+  bool one_hot;
+};
+TORCH_MODULE(ActorCritic);
+
 }  // namespace csi::rl

@@ -5,28 +5,6 @@
 
 namespace csi::rl {
 
-ActorCriticImpl::ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions,
-                                 int64_t latent, std::vector<int64_t> hidden, std::vector<int64_t> encoder_hidden,
-                                 double init_std)
-    : one_hot(one_hot_conditions) {
-  const int64_t z = one_hot ? labels : latent;
-  if (!one_hot) encoder = register_module("encoder", Mlp(labels, encoder_hidden, latent));
-  policy = register_module("policy", Policy(observation, z, action, hidden, init_std));
-  value = register_module("value", Mlp(observation + z, hidden, 1));
-}
-
-torch::Tensor ActorCriticImpl::Latent(const torch::Tensor& conditions) {
-  return one_hot ? conditions : encoder->forward(conditions);
-}
-
-torch::Tensor ActorCriticImpl::Mean(const torch::Tensor& observations, const torch::Tensor& conditions) {
-  return policy->forward(observations, Latent(conditions));
-}
-
-torch::Tensor ActorCriticImpl::Value(const torch::Tensor& observations, const torch::Tensor& conditions) {
-  return value->forward(torch::cat({observations, Latent(conditions)}, -1)).squeeze(-1);
-}
-
 PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options, const Distributed& ranks)
     : model_(std::move(model)), options_(options),
       optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {}

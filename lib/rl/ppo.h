@@ -52,21 +52,6 @@ struct PpoStats {
   double learning_rate = 0;  // the policy optimizer's rate after the update
 };
 
-// The actor-critic: encoder(c) -> z; policy(o, z); value(o, z). With `one_hot_conditions`
-// (CAMP) the label goes straight in and there is no encoder.
-struct ActorCriticImpl : torch::nn::Module {
-  ActorCriticImpl(int64_t observation, int64_t labels, int64_t action, bool one_hot_conditions, int64_t latent = 8,
-                  std::vector<int64_t> hidden = {512, 256}, std::vector<int64_t> encoder_hidden = {128, 128},
-                  double init_std = 0.3);
-  torch::Tensor Latent(const torch::Tensor& conditions);
-  torch::Tensor Mean(const torch::Tensor& observations, const torch::Tensor& conditions);
-  torch::Tensor Value(const torch::Tensor& observations, const torch::Tensor& conditions);
-  Policy policy{nullptr};
-  Mlp value{nullptr}, encoder{nullptr};
-  bool one_hot;
-};
-TORCH_MODULE(ActorCritic);
-
 // With several ranks every rank updates on its own samples: the advantages are normalised with
 // the statistics of all ranks, each minibatch takes minibatch_size / ranks rows per rank and
 // its gradients are averaged before clipping, so the update equals one rank's on all samples.

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "core/progress.h"
 #include "rl/calm.h"
 #include "rl/checkpoint.h"
@@ -25,8 +26,8 @@ void RolloutOptions::Register(CLI::App& app) {
   app.add_flag("--default_start", default_start,
                "start every trajectory standing in the default pose (default: the training mix of reference states and the default pose)");
   app.add_option("--batch", batch, "environments stepped together");
-  app.add_option("--threads", threads, "environment threads");
-  app.add_option("--seed", seed, "random seed");
+  core::AddThreadsOption(app, &threads, "environment threads");
+  core::AddSeedOption(app, &seed);
 }
 
 void RolloutOptions::Check() const {

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "core/run_tool.h"
 #include "rl/calm.h"
 #include "rl/distributed.h"
@@ -23,9 +24,9 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--method", method, "csi, baseline-i, baseline-ii, camp or calm");
   app.add_option("--iterations", iterations, "training iterations");
   app.add_option("--num_envs", num_envs, "parallel environments");
-  app.add_option("--threads", threads, "environment and torch threads");
+  core::AddThreadsOption(app, &threads, "environment and torch threads");
   app.add_option("--horizon", horizon, "steps per environment per iteration");
-  app.add_option("--seed", seed, "random seed");
+  core::AddSeedOption(app, &seed);
   app.add_option("--learning_rate", learning_rate, "Adam learning rate of every network");
   app.add_option("--gamma", gamma, "discount");
   app.add_option("--lambda", lambda, "GAE lambda");

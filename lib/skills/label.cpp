@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/options.h"
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
 #include "motion/quadruped_ik.h"
@@ -137,7 +138,7 @@ void Options::Register(CLI::App& app) {
   app.add_option("--data_dir", data_dir, "directory that {data_dir} in sources stands for");
   app.add_option("--suggest_captions", suggest_captions,
                  "CMU index (cmu_index.csv): captions for clips named SUBJECT_TRIAL that give none");
-  app.add_option("--package_path", package_paths, "directories holding packages for package:// URIs");
+  core::AddPackagePathOption(app, &package_paths);
 }
 
 void Options::Check() const {
