@@ -170,7 +170,6 @@ RunStart PrepareRun(const TrainOptions& given_options, const Distributed& ranks)
   start.options = given_options.WithMethodDefaults();
   const TrainOptions& options = start.options;
   RecordOptionsUsed(options);
-  ParseMethod(options.method);  // a bad name fails here, before the run directory is looked at
   if (options.num_envs % ranks.size() != 0 || options.discriminator_batch < ranks.size() ||
       options.minibatch_size < ranks.size()) {
     throw core::UsageError("--num_envs " + std::to_string(options.num_envs) + " does not split evenly over " +
@@ -228,8 +227,10 @@ class Trainer {
   void UpdateDiscriminator(Iteration& iteration);
   void Log(Iteration& iteration, double seconds, long first_env_steps);
 
-  // What the policy is conditioned on now: one-hot labels, or CALM's latents; zeros for a blind policy.
-  torch::Tensor Conditions() const;
+  // The commanded skills now (CALM: its windows' clips), and what the policy is conditioned on:
+  // their one-hot labels, or CALM's latents; zeros for a blind policy.
+  torch::Tensor Labels() const;
+  torch::Tensor Conditions(const torch::Tensor& labels) const;
   torch::Tensor PolicyConditions(const torch::Tensor& conditions) const;
   double DMean(const torch::Tensor& logit) const;  // mean D as a probability (CAMP's as it is)
 
@@ -529,10 +530,13 @@ void Trainer::CheckFiniteValue(double value, const char* term, int iteration) co
                 iteration, HealthHint());
 }
 
-torch::Tensor Trainer::Conditions() const {
+torch::Tensor Trainer::Labels() const {
+  return torch::tensor(calm_ ? latents_->labels() : envs_.labels(), torch::kLong);
+}
+
+torch::Tensor Trainer::Conditions(const torch::Tensor& labels) const {
   if (calm_) return latents_->latents().clone();
-  torch::Tensor label = torch::tensor(envs_.labels(), torch::kLong);
-  return torch::one_hot(label, labels_).to(torch::kFloat);
+  return torch::one_hot(labels, labels_).to(torch::kFloat);
 }
 
 torch::Tensor Trainer::PolicyConditions(const torch::Tensor& conditions) const {
@@ -554,9 +558,8 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     CheckFinite(obs, "observation", iteration.number);
     obs_norm_.Update(obs, ranks_);
     torch::Tensor obs_n = obs_norm_.Normalize(obs);
-    torch::Tensor label =
-        calm_ ? torch::tensor(latents_->labels(), torch::kLong) : torch::tensor(envs_.labels(), torch::kLong);
-    torch::Tensor cond = Conditions();
+    torch::Tensor label = Labels();
+    torch::Tensor cond = Conditions(label);
     torch::Tensor policy_cond = PolicyConditions(cond);
     torch::Tensor state = FromVector(envs_.states(), n_, ds_);
     torch::Tensor action, log_prob, value;
@@ -653,7 +656,7 @@ void Trainer::UpdatePolicy(const RolloutStorage& storage, const torch::Tensor& r
   {
     torch::NoGradGuard no_grad;
     last_values = nets_.model->Value(obs_norm_.Normalize(FromVector(envs_.observations(), n_, no_)),
-                                     PolicyConditions(Conditions()));
+                                     PolicyConditions(Conditions(Labels())));
   }
   const PpoBatch batch = storage.Batch(rewards, last_values, options_.gamma, options_.lambda);
   const auto t0 = std::chrono::steady_clock::now();
