@@ -28,6 +28,7 @@ csi_test(formats formats SOURCES formats/npy_test.cpp formats/zip_test.cpp forma
   LIBS csi_formats)
 csi_test(formats numpy SOURCES formats/numpy_interop_test.cpp LIBS csi_formats)
 csi_test(math rotation SOURCES math/rotation_test.cpp LIBS csi_math)
+csi_test(charts charts SOURCES charts/charts_test.cpp LIBS csi_charts opencv_imgcodecs)
 csi_test(robot robot SOURCES robot/urdf_loader_test.cpp robot/kinematics_test.cpp robot/robot_config_test.cpp
   LIBS csi_robot)
 csi_test(robot vendor SOURCES robot/vendor_urdf_test.cpp LIBS csi_robot tinyxml LABELS shared-data)

@@ -15,6 +15,10 @@ csi_tool(csi-rollout csi_rl_policy)
 csi_tool(csi-match csi_eval)
 csi_tool(csi-apd csi_eval)
 csi_tool(csi-command csi_command)
+# The libtorch module it loads on demand (lib/command/torch_module.h) is built with it, and
+# binds to the executable's lib/core (one log level, one interrupt flag): export its symbols.
+add_dependencies(csi-command csi_command_torch)
+set_target_properties(csi-command PROPERTIES ENABLE_EXPORTS ON)
 csi_tool(csi-report csi_report)
 csi_tool(csi-curves csi_report)
 csi_tool(csi-export csi_deploy)

@@ -12,13 +12,11 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/options.h"
+#include "command/torch_module.h"
 #include "formats/artifact.h"
+#include "formats/checkpoint_header.h"
 #include "language/lexical_entailment.h"
-#include "language/nli_entailment.h"
 #include "language/skill_selector.h"
-#include "rl/checkpoint.h"
-#include "rl/rollout.h"
-#include "sim/simulation.h"
 
 namespace csi::command {
 
@@ -107,7 +105,7 @@ int SkillIndex(const std::vector<language::SkillCaptions>& skills, const std::st
 }
 
 std::shared_ptr<language::EntailmentScorer> MakeScorer(const CommandOptions& options) {
-  if (options.backend == "nli") return std::make_shared<language::NliEntailment>(options.model);
+  if (options.backend == "nli") return LoadTorchModule().NliScorer(options.model);
   const std::string dir = options.wordnet.empty() ? language::WordNet::DefaultDirectory() : options.wordnet;
   return std::make_shared<language::LexicalEntailment>(std::make_shared<const language::WordNet>(dir));
 }
@@ -117,7 +115,7 @@ std::shared_ptr<language::EntailmentScorer> MakeScorer(const CommandOptions& opt
 void RunCommand(const CommandOptions& options) {
   options.Check();
   nlohmann::json header;
-  if (!options.checkpoint.empty()) header = rl::LoadCheckpointHeader(options.checkpoint);
+  if (!options.checkpoint.empty()) header = formats::ReadCheckpointHeader(options.checkpoint);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
   std::vector<language::SkillCaptions> skills = formats::SkillsOfDataset(dataset);
@@ -145,8 +143,8 @@ void RunCommand(const CommandOptions& options) {
     return;
   }
 
-  const sim::SimOptions sim_options;
-  const double fps = 1.0 / (sim_options.physics_dt * sim_options.physics_steps_per_control);
+  const TorchModule& torch_module = LoadTorchModule();
+  const double fps = torch_module.ControlRate(header);
   auto to_step = [&](double seconds) { return static_cast<int64_t>(std::llround(seconds * fps)); };
   std::vector<ScriptLine> script;
   double duration = options.max_duration;
@@ -184,7 +182,7 @@ void RunCommand(const CommandOptions& options) {
   rollout.stochastic = options.stochastic;
   rollout.threads = options.threads;
   rollout.seed = options.seed;
-  formats::Artifact trajectories = rl::Rollout(rollout, [&](int64_t, int64_t t, int, std::vector<int>* labels) {
+  formats::Artifact trajectories = torch_module.Rollout(rollout, [&](int64_t, int64_t t, int, std::vector<int>* labels) {
     if (options.interactive) {
       if (t == end_step) return false;
       if (t == next_read) {

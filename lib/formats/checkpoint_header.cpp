@@ -1,6 +1,8 @@
 #include "formats/checkpoint_header.h"
 
 #include "core/error.h"
+#include "core/atomic_file.h"
+#include "core/json.h"
 
 namespace csi::formats {
 namespace {
@@ -103,6 +105,15 @@ void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& w
       if (!header.contains(key)) Refuse(where, std::string("a calm checkpoint without ") + key);
     }
   }
+}
+
+nlohmann::json ReadCheckpointHeader(const std::string& checkpoint_path) {
+  if (!core::FileExists(checkpoint_path)) throw core::InputError("no such checkpoint: '" + checkpoint_path + "'");
+  const std::string sidecar = checkpoint_path + ".json";
+  if (!core::FileExists(sidecar)) throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "copy it with the .pt");
+  const nlohmann::json header = core::ParseJson(core::ReadFile(sidecar), sidecar);
+  ValidateCheckpointHeader(header, sidecar);
+  return header;
 }
 
 }  // namespace csi::formats

@@ -1,7 +1,8 @@
 // The checkpoint's JSON sidecar (checkpoint_N.pt.json beside the libtorch archive): its format
 // name and version, its key table (mirrored in lib/formats/README.md, a test checks that the two
-// agree) and the one check every reader makes (rl::LoadCheckpointHeader, so csi-rollout,
-// csi-command, csi-export, csi-train --resume; and csi-inspect --validate). The training state's
+// agree) and the one check every reader makes (ReadCheckpointHeader, so csi-rollout,
+// csi-command, csi-export, csi-train --resume; and csi-inspect --validate). No libtorch here:
+// csi-command reads a checkpoint's header before it decides to load the weights. The training state's
 // name and version sit here too, beside the checkpoint they complete.
 #pragma once
 
@@ -30,5 +31,10 @@ const std::vector<HeaderKey>& CheckpointHeaderKeys();
 // of the wrong type, sizes not positive, labels empty, a state layout whose segments do not
 // follow each other, CALM's latent_size / window missing.
 void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& where);
+
+// The sidecar (`checkpoint_path` + ".json") of a checkpoint, validated, without the weights:
+// InputError (exit 3) when the checkpoint or its sidecar is missing, FormatError (exit 4) when
+// the sidecar is not JSON or fails ValidateCheckpointHeader.
+nlohmann::json ReadCheckpointHeader(const std::string& checkpoint_path);
 
 }  // namespace csi::formats

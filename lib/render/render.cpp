@@ -1,6 +1,5 @@
 #include "render/render.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -8,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "charts/charts.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
@@ -58,15 +58,6 @@ class VideoFile {
   cv::VideoWriter writer_;
   bool committed_ = false;
 };
-
-void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
-  std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, image)) {
-    fs::remove(tmp);
-    throw core::FailureError("cannot write '" + path + "'", "check that the directory exists and is writable");
-  }
-  fs::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -183,7 +174,7 @@ void Run(const Options& options) {
       sheet_images[i].copyTo(sheet(cv::Rect(c * sheet_images[0].cols, r * sheet_images[0].rows, sheet_images[0].cols,
                                             sheet_images[0].rows)));
     }
-    WriteImageAtomically(options.sheet, sheet);
+    charts::WritePng(options.sheet, sheet);
     std::printf("%s\n", options.sheet.c_str());
   }
 }

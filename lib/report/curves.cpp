@@ -1,6 +1,5 @@
 #include "report/curves.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "charts/charts.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -251,9 +251,7 @@ void RunCurves(const CurvesOptions& options) {
   }
   cv::Mat image;
   cv::vconcat(rows, image);
-  const std::string tmp = options.output + ".tmp.png";
-  if (!cv::imwrite(tmp, image)) throw core::FailureError("cannot write '" + options.output + "'");
-  fs::rename(tmp, options.output);
+  charts::WritePng(options.output, image);
   core::LogInfo(log.rows(), " iterations", evaluated ? " and the evaluation rows" : "", " plotted");
   std::printf("%s\n", options.output.c_str());
 }

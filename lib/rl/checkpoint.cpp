@@ -4,7 +4,6 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/json.h"
 #include "formats/checkpoint_header.h"
 
 namespace csi::rl {
@@ -35,15 +34,6 @@ void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
   core::WriteFileAtomically(path + ".json", c.header.dump(2) + "\n");
 }
 
-nlohmann::json LoadCheckpointHeader(const std::string& path) {
-  if (!core::FileExists(path)) throw core::InputError("no such checkpoint: '" + path + "'");
-  const std::string sidecar = path + ".json";
-  if (!core::FileExists(sidecar)) throw core::InputError("no checkpoint sidecar '" + sidecar + "'", "copy it with the .pt");
-  const nlohmann::json header = core::ParseJson(core::ReadFile(sidecar), sidecar);
-  formats::ValidateCheckpointHeader(header, sidecar);
-  return header;
-}
-
 void CheckObservationSize(const nlohmann::json& header, int64_t observation_size, const std::string& path) {
   const int64_t saved = header.value("observation_size", int64_t{-1});
   if (saved == observation_size) return;
@@ -56,7 +46,7 @@ void CheckObservationSize(const nlohmann::json& header, int64_t observation_size
 
 Checkpoint LoadCheckpoint(const std::string& path) {
   Checkpoint c;
-  c.header = LoadCheckpointHeader(path);
+  c.header = formats::ReadCheckpointHeader(path);
   const int64_t no = c.header["observation_size"];
   int64_t ds = 0;
   for (const auto& segment : c.header["state_layout"]) ds += segment["size"].get<int64_t>();

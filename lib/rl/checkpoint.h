@@ -25,11 +25,9 @@ struct Checkpoint {
 
 // Writes both files atomically (tmp + rename).
 void SaveCheckpoint(const std::string& path, const Checkpoint& checkpoint);
-// Reads both; InputError when missing, FormatError when the sidecar is broken or newer.
+// Reads both; InputError when missing, FormatError when the sidecar is broken or newer (the
+// sidecar alone: formats::ReadCheckpointHeader).
 Checkpoint LoadCheckpoint(const std::string& path);
-// The sidecar alone (dataset, robot, label names, sizes) without loading the weights; the
-// same checks and errors as LoadCheckpoint.
-nlohmann::json LoadCheckpointHeader(const std::string& path);
 // FormatError unless the checkpoint's policy observes `observation_size` values, the size of
 // this build's features::PolicyObservation for the robot: checkpoints written before the observation
 // gained the root angular velocity (3 fewer) are refused here with a hint instead of failing

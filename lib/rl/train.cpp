@@ -80,22 +80,26 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
 }
 
-TrainOptions TrainOptions::WithMethodDefaults() const {
+TrainOptions TrainOptions::WithMethodDefaults(nlohmann::json* replaced) const {
   TrainOptions o = *this;
+  nlohmann::json put = nlohmann::json::object();
   // Given on the command line: a config file's value does not count, or `--config
   // data/train/paper.yaml` (CSI's table) would silently replace CALM's own table. CLI11 lists
   // only command-line options in parse_order().
-  auto given = [&](const char* name) {
-    if (!app_) return false;
-    for (const CLI::Option* option : app_->parse_order())
-      if (option->check_name(name)) return true;
-    return false;
+  auto method_default = [&](const std::string& name, auto* field, auto value) {
+    if (app_) {
+      for (const CLI::Option* option : app_->parse_order())
+        if (option->check_name("--" + name)) return;
+    }
+    *field = value;
+    put[name] = value;
   };
   if (ParseMethod(method) == Method::kCalm) {  // CALM's table (the paper's supplementary)
-    if (!given("--learning_rate")) o.learning_rate = 2e-5;
-    if (!given("--minibatch_size")) o.minibatch_size = 16384;
-    if (!given("--gamma")) o.gamma = 0.99;
+    method_default("learning_rate", &o.learning_rate, 2e-5);
+    method_default("minibatch_size", &o.minibatch_size, 16384);
+    method_default("gamma", &o.gamma, 0.99);
   }
+  if (replaced) *replaced = put;
   return o;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 namespace csi::rl {
 
@@ -86,8 +87,10 @@ struct TrainOptions {
   void Register(CLI::App& app);
   void Check() const;
   // These options with CALM's table (lr 2e-5, minibatch 16384, discount 0.99) where the method
-  // is calm and the command line did not set them.
-  TrainOptions WithMethodDefaults() const;
+  // is calm and the command line did not set them; `replaced`, when given, receives each value
+  // put in by name ({"gamma": 0.99, ...}; empty for the other methods), which config.json and
+  // the producer records then hold.
+  TrainOptions WithMethodDefaults(nlohmann::json* replaced = nullptr) const;
 
  private:
   const CLI::App* app_ = nullptr;  // which options the command line set

@@ -153,13 +153,11 @@ struct RunStart {
 
 // config.json and every checkpoint's producer record say what the run used: the method's own
 // defaults (CALM's table) in place of the values the command line left alone.
-void RecordOptionsUsed(const TrainOptions& options) {
+void RecordOptionsUsed(const nlohmann::json& method_defaults) {
   const nlohmann::json& invocation = core::Invocation();
   nlohmann::json used = invocation.value("options", nlohmann::json::object());
-  if (!used.is_object()) return;
-  used["learning_rate"] = options.learning_rate;
-  used["minibatch_size"] = options.minibatch_size;
-  used["gamma"] = options.gamma;
+  if (!used.is_object() || method_defaults.empty()) return;
+  used.update(method_defaults);
   core::SetInvocation(invocation.value("tool", std::string("csi-train")), used);
 }
 
@@ -167,9 +165,10 @@ RunStart PrepareRun(const TrainOptions& given_options, const Distributed& ranks)
   given_options.Check();
   RunStart start;
   start.inject = NanInjectionFromEnvironment();  // before anything is written
-  start.options = given_options.WithMethodDefaults();
+  nlohmann::json method_defaults;
+  start.options = given_options.WithMethodDefaults(&method_defaults);
   const TrainOptions& options = start.options;
-  RecordOptionsUsed(options);
+  RecordOptionsUsed(method_defaults);
   if (options.num_envs % ranks.size() != 0 || options.discriminator_batch < ranks.size() ||
       options.minibatch_size < ranks.size()) {
     throw core::UsageError("--num_envs " + std::to_string(options.num_envs) + " does not split evenly over " +

@@ -1,9 +1,12 @@
 // The checkpoint sidecar's one check: a header as csi-train writes it passes; each damage is
-// refused with exit 4's error naming the key and its value; the README documents every key.
+// refused with exit 4's error naming the key and its value; the README documents every key;
+// reading a sidecar refuses a missing, broken, foreign or too-new one.
 #include "formats/checkpoint_header.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <functional>
 
 #include "core/atomic_file.h"
@@ -68,6 +71,25 @@ TEST(CheckpointHeader, EachDamageIsRefusedNamingTheKeyAndValue) {
     EXPECT_NE(refusal.find("run/checkpoint_50.pt.json: "), std::string::npos) << refusal;
     EXPECT_NE(refusal.find(message), std::string::npos) << "wanted '" << message << "', got '" << refusal << "'";
   }
+}
+
+// The sidecar alone, as csi-command reads it: a missing file or sidecar is an input error
+// (exit 3), a broken, foreign or too-new sidecar a format error (exit 4).
+TEST(CheckpointHeader, MissingBrokenForeignAndNewerSidecarsAreRefused) {
+  const std::string path = (std::filesystem::temp_directory_path() / "csi_read_header_test.pt").string();
+  core::WriteFileAtomically(path, "weights");
+  EXPECT_THROW(ReadCheckpointHeader(path + ".none"), core::InputError);
+  EXPECT_THROW(ReadCheckpointHeader(path), core::InputError);  // no sidecar
+  core::WriteFileAtomically(path + ".json", Good().dump());
+  EXPECT_EQ(ReadCheckpointHeader(path)["label_names"][0], "Trot");
+  nlohmann::json newer = Good(), foreign = Good();
+  newer["format_version"] = 2;
+  foreign["format"] = "dataset";
+  for (const std::string& text : {std::string("{not json"), std::string("[1, 2]"), foreign.dump(), newer.dump()}) {
+    core::WriteFileAtomically(path + ".json", text);
+    EXPECT_THROW(ReadCheckpointHeader(path), core::FormatError) << text;
+  }
+  for (const std::string& p : {path, path + ".json"}) std::remove(p.c_str());
 }
 
 TEST(CheckpointHeader, EveryKeyIsDocumentedInTheReadme) {

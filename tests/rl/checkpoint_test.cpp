@@ -101,25 +101,6 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
   for (const std::string& p : {path, path + ".json", plain, plain + ".json"}) std::remove(p.c_str());
 }
 
-// The sidecar alone, as csi-command reads it: a missing file or sidecar is an input error
-// (exit 3), a broken, foreign or too-new sidecar a format error (exit 4).
-TEST(CheckpointHeader, MissingBrokenForeignAndNewerSidecarsAreRefused) {
-  const std::string path = (std::filesystem::temp_directory_path() / "csi_header_test.pt").string();
-  core::WriteFileAtomically(path, "weights");
-  EXPECT_THROW(LoadCheckpointHeader(path + ".none"), core::InputError);
-  EXPECT_THROW(LoadCheckpointHeader(path), core::InputError);  // no sidecar
-  core::WriteFileAtomically(path + ".json", Header().dump());
-  EXPECT_EQ(LoadCheckpointHeader(path)["label_names"][0], "a");
-  nlohmann::json newer = Header(), foreign = Header();
-  newer["format_version"] = 2;
-  foreign["format"] = "dataset";
-  for (const std::string& text : {std::string("{not json"), std::string("[1, 2]"), foreign.dump(), newer.dump()}) {
-    core::WriteFileAtomically(path + ".json", text);
-    EXPECT_THROW(LoadCheckpointHeader(path), core::FormatError) << text;
-  }
-  for (const std::string& p : {path, path + ".json"}) std::remove(p.c_str());
-}
-
 // A checkpoint whose policy observes another number of values (one written before the
 // observation gained the root angular velocity, or one of another robot) is refused by name.
 TEST(CheckpointHeader, ObservationSizeOfAnotherBuildIsRefusedWithTheSizes) {

@@ -31,6 +31,7 @@ TEST(PenaltyRamp, OffBeforeTheStartThenLinearToFull) {
 TEST(MethodDefaults, CalmsTableBeatsAConfigFileButNotTheCommandLine) {
   csi::testing::TempDir dir;
   core::WriteFileAtomically(dir / "paper.yaml", "learning_rate: 5.0e-5\ngamma: 0.95\nminibatch_size: 32768\n");
+  nlohmann::json replaced;  // what the last parse's WithMethodDefaults put in
   auto parse = [&](std::vector<std::string> args) {
     CLI::App app;
     std::string log_level;
@@ -41,7 +42,7 @@ TEST(MethodDefaults, CalmsTableBeatsAConfigFileButNotTheCommandLine) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     app.parse(static_cast<int>(argv.size()), argv.data());
-    return o.WithMethodDefaults();
+    return o.WithMethodDefaults(&replaced);
   };
   const std::string config = dir / "paper.yaml";
   // The config file's values are CSI's table: CALM's own table replaces them.
@@ -49,14 +50,17 @@ TEST(MethodDefaults, CalmsTableBeatsAConfigFileButNotTheCommandLine) {
   EXPECT_EQ(calm.learning_rate, 2e-5);
   EXPECT_EQ(calm.gamma, 0.99);
   EXPECT_EQ(calm.minibatch_size, 16384);
-  // A value on the command line wins.
+  EXPECT_EQ(replaced, nlohmann::json({{"learning_rate", 2e-5}, {"gamma", 0.99}, {"minibatch_size", 16384}}));
+  // A value on the command line wins, and is not reported as replaced.
   calm = parse({"--dataset", "d.npz", "-o", "run", "--method", "calm", "--config", config, "--learning_rate", "1e-4"});
   EXPECT_EQ(calm.learning_rate, 1e-4);
   EXPECT_EQ(calm.gamma, 0.99);
+  EXPECT_FALSE(replaced.contains("learning_rate"));
   // CSI keeps the file's values.
   TrainOptions csi = parse({"--dataset", "d.npz", "-o", "run", "--config", config});
   EXPECT_EQ(csi.learning_rate, 5e-5);
   EXPECT_EQ(csi.gamma, 0.95);
+  EXPECT_TRUE(replaced.empty());
 }
 
 TEST(LearningRateSchedule, FixedBeforeItsStartThenAdaptive) {

@@ -19,6 +19,16 @@ grep -q '"best": "Marching"' "$tmp/stdout" || fail "march command did not rank M
 run 0 "text with the checkpoint's dataset" - -- "$tool" --checkpoint "$ck" --text "stand still"
 grep -q '"best": "Stand Still"' "$tmp/stdout" || fail "stand command did not rank Stand Still first"
 
+# --text with WordNet loads no libtorch: the policy and the NLI backend are a module loaded on
+# demand (lib/command/torch_module.h). A copy of the tool without its module still answers
+# --text, and a rollout then fails naming the module, writing nothing.
+if ldd "$tool" | grep -q torch; then fail "csi-command links libtorch: $(ldd "$tool" | grep torch | head -1)"; fi
+mkdir -p "$tmp/alone/bin" && cp "$tool" "$tmp/alone/bin/"
+run 0 "text without the libtorch module" - -- "$tmp/alone/bin/csi-command" --checkpoint "$ck" --text "stand still"
+grep -q '"best": "Stand Still"' "$tmp/stdout" || fail "the tool without its module did not rank Stand Still first"
+run 1 "rollout without the libtorch module" "$tmp/out.npz" -- "$tmp/alone/bin/csi-command" --checkpoint "$ck" --script <(printf "0\tstand still\n") -o "$tmp/out.npz"
+grep -q "libcsi_command_torch.so' is missing" "$tmp/stderr" || fail "no message naming the missing module: $(head -c 300 "$tmp/stderr")"
+
 # Two commands: Stand Still from 0 s, Marching from 2 s = step 100 at 50 Hz; 4 s more after it.
 printf '# demo script\n0\tstand still\n2.0\tnow march in place lifting your knees\n' > "$tmp/cmds.txt"
 run 0 "scripted rollout" - -- "$tool" --checkpoint "$ck" --script "$tmp/cmds.txt" -o "$tmp/cmd.npz"

@@ -1,0 +1,30 @@
+// libcsi_command_torch.so: csi-command's libtorch side (lib/command/torch_module.h).
+#include "command/torch_module.h"
+
+#include "language/nli_entailment.h"
+#include "rl/env/env.h"
+
+namespace csi::command {
+namespace {
+
+class TorchModuleImpl final : public TorchModule {
+ public:
+  std::shared_ptr<language::EntailmentScorer> NliScorer(const std::string& model_dir) const override {
+    return std::make_shared<language::NliEntailment>(model_dir);
+  }
+  double ControlRate(const nlohmann::json& checkpoint_header) const override {
+    const rl::EnvOptions env = rl::EnvOptionsFromJson(checkpoint_header.value("env", nlohmann::json::object()));
+    return 1.0 / (env.sim.physics_dt * env.sim.physics_steps_per_control);
+  }
+  formats::Artifact Rollout(const rl::RolloutOptions& options, const rl::LabelSchedule& schedule) const override {
+    return rl::Rollout(options, schedule);
+  }
+};
+
+}  // namespace
+}  // namespace csi::command
+
+extern "C" const csi::command::TorchModule* csi_command_torch_module() {
+  static const csi::command::TorchModuleImpl module;
+  return &module;
+}
