@@ -20,7 +20,7 @@
 
 namespace csi::command {
 
-void CommandOptions::Register(CLI::App& app) {
+void Options::Register(CLI::App& app) {
   app.add_option("--dataset", dataset, "dataset .npz whose captions the text is matched against");
   app.add_option("--checkpoint", checkpoint, "csi-train checkpoint: roll out under the commands");
   app.add_option("--text", text, "one command: print the ranked skills as JSON");
@@ -43,7 +43,7 @@ void CommandOptions::Register(CLI::App& app) {
   core::AddSeedOption(app, &seed);
 }
 
-void CommandOptions::Check() const {
+void Options::Check() const {
   const int modes = !text.empty() + !script.empty() + interactive;
   if (modes != 1) throw core::UsageError("give exactly one of --text, --script and --interactive");
   if (text.empty() && checkpoint.empty()) throw core::UsageError("--script and --interactive roll out a policy: give --checkpoint");
@@ -104,7 +104,7 @@ int SkillIndex(const std::vector<language::SkillCaptions>& skills, const std::st
   throw core::UsageError(std::string(option) + " '" + name + "' is not a skill of the dataset", "one of: " + names);
 }
 
-std::shared_ptr<language::EntailmentScorer> MakeScorer(const CommandOptions& options) {
+std::shared_ptr<language::EntailmentScorer> MakeScorer(const Options& options) {
   if (options.backend == "nli") return LoadTorchModule().NliScorer(options.model);
   const std::string dir = options.wordnet.empty() ? language::WordNet::DefaultDirectory() : options.wordnet;
   return std::make_shared<language::LexicalEntailment>(std::make_shared<const language::WordNet>(dir));
@@ -112,7 +112,7 @@ std::shared_ptr<language::EntailmentScorer> MakeScorer(const CommandOptions& opt
 
 }  // namespace
 
-void RunCommand(const CommandOptions& options) {
+void Run(const Options& options) {
   options.Check();
   nlohmann::json header;
   if (!options.checkpoint.empty()) header = formats::ReadCheckpointHeader(options.checkpoint);

@@ -10,7 +10,7 @@
 
 namespace csi::command {
 
-struct CommandOptions {
+struct Options {
   std::string dataset;     // captions (default with --checkpoint: the checkpoint's dataset)
   std::string checkpoint;  // csi-train checkpoint: roll out under the commands
   std::string text;        // one command: ranked skills as JSON on stdout
@@ -46,6 +46,6 @@ struct ScriptLine {
 // FormatError naming the file and line.
 std::vector<ScriptLine> ParseScript(const std::string& path);
 
-void RunCommand(const CommandOptions& options);
+void Run(const Options& options);
 
 }  // namespace csi::command

@@ -47,7 +47,7 @@ std::vector<DeploySkill> Skills(const nlohmann::json& header, const std::string&
 
 }  // namespace
 
-void ExportOptions::Register(CLI::App& app) {
+void Options::Register(CLI::App& app) {
   app.add_option("--checkpoint", checkpoint, "checkpoint_N.pt of csi-train")->required();
   app.add_option("-o,--output", output, "policy file to write: .onnx (--format onnx) or .pt (--format torchscript)")->required();
   app.add_option("--format", format, "onnx or torchscript");
@@ -56,7 +56,7 @@ void ExportOptions::Register(CLI::App& app) {
   app.add_option("--dataset", dataset, "dataset for the skills' captions (default: the checkpoint's)");
 }
 
-void ExportOptions::Check() const {
+void Options::Check() const {
   if (format != "onnx" && format != "torchscript") {
     throw core::UsageError("--format '" + format + "' is not onnx or torchscript");
   }
@@ -69,12 +69,12 @@ void ExportOptions::Check() const {
   if (ConfigPath() == output) throw core::UsageError("--deploy_config must differ from the output");
 }
 
-std::string ExportOptions::ConfigPath() const {
+std::string Options::ConfigPath() const {
   if (!config.empty()) return config;
   return std::filesystem::path(output).replace_extension(".yaml").string();
 }
 
-void RunExport(const ExportOptions& options) {
+void Run(const Options& options) {
   options.Check();
   const rl::Checkpoint checkpoint = rl::LoadCheckpoint(options.checkpoint);
   const nlohmann::json& header = checkpoint.header;

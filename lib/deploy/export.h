@@ -8,7 +8,7 @@
 
 namespace csi::deploy {
 
-struct ExportOptions {
+struct Options {
   std::string checkpoint;  // checkpoint_N.pt (its .json sidecar beside it)
   std::string output;      // policy.onnx (onnx) or policy.pt (torchscript)
   std::string format = "onnx";
@@ -21,6 +21,6 @@ struct ExportOptions {
   std::string ConfigPath() const;
 };
 
-void RunExport(const ExportOptions& options);
+void Run(const Options& options);
 
 }  // namespace csi::deploy

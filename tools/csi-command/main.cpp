@@ -3,8 +3,8 @@
 #include "core/run_tool.h"
 
 int main(int argc, char** argv) {
-  csi::command::CommandOptions options;
+  csi::command::Options options;
   return csi::core::RunTool(
       argc, argv, {"csi-command", "Language-directed skill control: text -> skill (zero-shot NLI), scripted rollouts"},
-      [&](CLI::App& app) { options.Register(app); }, [&] { csi::command::RunCommand(options); });
+      [&](CLI::App& app) { options.Register(app); }, [&] { csi::command::Run(options); });
 }

@@ -3,9 +3,9 @@
 #include "deploy/export.h"
 
 int main(int argc, char** argv) {
-  csi::deploy::ExportOptions options;
+  csi::deploy::Options options;
   return csi::core::RunTool(
       argc, argv,
       {"csi-export", "Export a trained policy as ONNX or TorchScript (observation + skill -> PD joint targets) with its deploy config"},
-      [&](CLI::App& app) { options.Register(app); }, [&] { csi::deploy::RunExport(options); });
+      [&](CLI::App& app) { options.Register(app); }, [&] { csi::deploy::Run(options); });
 }
