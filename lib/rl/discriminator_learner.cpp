@@ -33,7 +33,7 @@ DiscriminatorLoss DiscriminatorLearner::Update(const Replay& replay, const Runni
                                                const std::function<void(const torch::Tensor&)>& check_total) {
   const bool calm = options_.method == Method::kCalm;
   const int64_t batch = options_.batch, width = options_.window_width;
-  auto one_hot = [&](const torch::Tensor& l) { return torch::one_hot(l.to(torch::kLong), options_.labels).to(torch::kFloat); };
+  auto one_hot = [&](const torch::Tensor& l) { return LabelConditions(l, options_.labels); };
   DiscriminatorLoss last;
   for (int k = 0; k < options_.updates; ++k) {
     torch::Tensor ri = torch::randint(0, reference_.windows.size(0), {batch}, generator, torch::kLong);

@@ -63,7 +63,7 @@ torch::Tensor MismatchedLabels(const torch::Tensor& labels, int64_t num_labels, 
   // An offset in [1, L-1] added modulo L never lands on the true label, and is uniform over the rest.
   torch::Tensor offset = torch::randint(1, num_labels, labels.sizes(), generator, torch::kLong);
   torch::Tensor other = (labels.to(torch::kLong) + offset).remainder(num_labels);
-  return torch::one_hot(other, num_labels).to(torch::kFloat);
+  return LabelConditions(other, num_labels);
 }
 
 torch::Tensor StyleReward(const torch::Tensor& output, Method method) {

@@ -106,4 +106,12 @@ torch::Tensor ActorCriticImpl::Value(const torch::Tensor& observations, const to
   return value->forward(torch::cat({observations, Latent(conditions)}, -1)).squeeze(-1);
 }
 
+torch::Tensor LabelConditions(const torch::Tensor& labels, int64_t num_labels) {
+  return torch::one_hot(labels.to(torch::kLong), num_labels).to(torch::kFloat);
+}
+
+torch::Tensor PolicyInput(const torch::Tensor& conditions, bool blind) {
+  return blind ? torch::zeros_like(conditions) : conditions;
+}
+
 }  // namespace csi::rl

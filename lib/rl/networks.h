@@ -59,4 +59,12 @@ struct ActorCriticImpl : torch::nn::Module {
 };
 TORCH_MODULE(ActorCritic);
 
+// The actor-critic's skill input for `labels` (CSI, the baselines, CAMP): one-hot over
+// `num_labels`, as float. CALM's input is a latent instead (calm.h). csi-train, csi-rollout and
+// csi-command build it here, so a policy sees in rollouts what it was trained on.
+torch::Tensor LabelConditions(const torch::Tensor& labels, int64_t num_labels);
+// What the policy and the value see of `conditions`: zeros for a blind policy (csi-train
+// --blind_policy, the control; the discriminator keeps the label).
+torch::Tensor PolicyInput(const torch::Tensor& conditions, bool blind);
+
 }  // namespace csi::rl

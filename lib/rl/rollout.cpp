@@ -164,10 +164,9 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
         }
         cond = latents;
       } else {
-        cond = torch::one_hot(torch::tensor(now, torch::kLong), labels).to(torch::kFloat);
+        cond = LabelConditions(torch::tensor(now, torch::kLong), labels);
       }
-      if (blind) cond = torch::zeros_like(cond);
-      torch::Tensor action = checkpoint.model->Mean(obs, cond);
+      torch::Tensor action = checkpoint.model->Mean(obs, PolicyInput(cond, blind));
       if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
       action = action.contiguous();
       envs.Step(action.data_ptr<float>());

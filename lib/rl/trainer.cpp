@@ -535,11 +535,11 @@ torch::Tensor Trainer::Labels() const {
 
 torch::Tensor Trainer::Conditions(const torch::Tensor& labels) const {
   if (calm_) return latents_->latents().clone();
-  return torch::one_hot(labels, labels_).to(torch::kFloat);
+  return LabelConditions(labels, labels_);
 }
 
 torch::Tensor Trainer::PolicyConditions(const torch::Tensor& conditions) const {
-  return options_.blind_policy ? torch::zeros_like(conditions) : conditions;
+  return PolicyInput(conditions, options_.blind_policy);
 }
 
 double Trainer::DMean(const torch::Tensor& logit) const {

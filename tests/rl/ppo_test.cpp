@@ -100,5 +100,16 @@ TEST(Ppo, EntropyBonusKeepsTheActionNoiseUp) {
   EXPECT_GT(bonus.reward, -0.05);
 }
 
+// The one skill input of csi-train, csi-rollout and csi-command: one-hot rows whatever the labels'
+// integer type, and zeros of the same shape for a blind policy.
+TEST(Conditions, LabelsOneHotAndABlindPolicySeesZeros) {
+  const torch::Tensor c = LabelConditions(torch::tensor({2, 0}, torch::kInt), 3);
+  ASSERT_EQ(c.sizes(), (std::vector<int64_t>{2, 3}));
+  EXPECT_EQ(c.scalar_type(), torch::kFloat);
+  EXPECT_TRUE(torch::equal(c, torch::tensor({{0.f, 0.f, 1.f}, {1.f, 0.f, 0.f}})));
+  EXPECT_TRUE(torch::equal(PolicyInput(c, false), c));
+  EXPECT_TRUE(torch::equal(PolicyInput(c, true), torch::zeros({2, 3})));
+}
+
 }  // namespace
 }  // namespace csi::rl
