@@ -9,7 +9,7 @@
 #include <random>
 
 #include "core/thread_pool.h"
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
 #include "timing.h"
 
 using namespace csi;
@@ -23,11 +23,11 @@ int main(int argc, char** argv) {
     robot::Robot robot = robot::LoadRobot(root + "/data/robots/" + name + "/" + name + ".yaml", {}, false);
     double one_thread = 0;
     for (int threads : {1, 2}) {
-      rl::EnvOptions options;
+      env::EnvOptions options;
       options.max_episode_steps = 100000;  // no time-outs: both sides simulate the same states
       // Two identical sets of worlds (same seed): one stepped raw, one through the VecEnv, with
       // the same random action sequence.
-      rl::VecEnv raw(robot, nullptr, 1, envs, threads, options, 1), vec(robot, nullptr, 1, envs, threads, options, 1);
+      env::VecEnv raw(robot, nullptr, 1, envs, threads, options, 1), vec(robot, nullptr, 1, envs, threads, options, 1);
       std::vector<std::vector<float>> sequence(steps, std::vector<float>(envs * vec.action_size()));
       std::mt19937 rng(1);
       std::normal_distribution<float> noise(0.0f, 0.05f);  // small enough that nobody falls
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   // (the cost grows linearly, so the paper's 4096 pay 16 times this).
   {
     robot::Robot robot = robot::LoadRobot(root + "/data/robots/h1/h1.yaml", {}, false);
-    rl::VecEnv vec(robot, nullptr, 1, 256, 2, rl::EnvOptions{}, 1);
+    env::VecEnv vec(robot, nullptr, 1, 256, 2, env::EnvOptions{}, 1);
     std::vector<float> zero(256 * vec.action_size(), 0.0f);
     for (int k = 0; k < 10; ++k) vec.Step(zero.data());
     double round_trip = Seconds([&] { vec.Restore(vec.Snapshot()); });

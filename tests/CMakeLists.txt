@@ -51,18 +51,18 @@ csi_test(render render SOURCES render/render_test.cpp LIBS csi_render csi_robot 
 add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_render_test.sh
   $<TARGET_FILE:csi-render> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)
-csi_test(rl env SOURCES rl/env_test.cpp LIBS csi_rl_env csi_skills csi_motion)
+csi_test(env env SOURCES env/env_test.cpp LIBS csi_env csi_skills csi_motion)
 csi_test(rl losses SOURCES rl/losses_test.cpp LIBS csi_rl)
 csi_test(rl ppo SOURCES rl/ppo_test.cpp LIBS csi_rl)
 csi_test(rl rollout_storage SOURCES rl/rollout_storage_test.cpp LIBS csi_rl)
 csi_test(rl discriminator_learner SOURCES rl/discriminator_learner_test.cpp LIBS csi_rl)
-csi_test(rl checkpoint SOURCES rl/checkpoint_test.cpp LIBS csi_rl)
+csi_test(policy checkpoint SOURCES policy/checkpoint_test.cpp LIBS csi_policy)
 csi_test(rl training_health SOURCES rl/training_health_test.cpp LIBS csi_rl)
 csi_test(rl numerical_health SOURCES rl/numerical_health_test.cpp LIBS csi_rl)
 csi_test(rl training_eval SOURCES rl/training_eval_test.cpp LIBS csi_rl)
 csi_test(rl training_log SOURCES rl/training_log_test.cpp LIBS csi_rl)
-csi_test(rl schedules SOURCES rl/schedules_test.cpp LIBS csi_rl csi_rl_env csi_skills)
-csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_rl_env csi_skills)
+csi_test(rl schedules SOURCES rl/schedules_test.cpp LIBS csi_rl csi_env csi_skills)
+csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_env csi_skills)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
   $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label>)
 csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-data)
@@ -94,7 +94,7 @@ set_tests_properties(tools/learning-check-humanoid PROPERTIES LABELS "locomotion
 add_test(NAME tools/locomotion-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/locomotion_smoke_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(tools/locomotion-smoke PROPERTIES LABELS shared-data TIMEOUT 900)
 csi_test(rl calm SOURCES rl/calm_test.cpp LIBS csi_rl csi_skills csi_features)
-csi_test(rl skill_sampling SOURCES rl/skill_sampling_test.cpp LIBS csi_rl csi_rl_env)
+csi_test(rl skill_sampling SOURCES rl/skill_sampling_test.cpp LIBS csi_rl csi_env)
 csi_test(rl discriminator_windows SOURCES rl/discriminator_windows_test.cpp LIBS csi_rl csi_skills csi_features)
 # csi-export: the exported graphs against csi's own policy (OpenCV DNN, torch::jit), and the tool.
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
@@ -105,3 +105,5 @@ csi_test(report claims SOURCES report/claims_test.cpp LIBS csi_report)
 
 # Every parser's fuzz target; here (without CSI_FUZZ) each replays its kept corpus.
 add_subdirectory(fuzz)
+# The include graph of lib/ follows the layers of STYLE.md (no new arrows).
+add_test(NAME tools/layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,6 @@ add_library(csi_command STATIC command.cpp torch_module_loader.cpp)
 target_link_libraries(csi_command PUBLIC csi_core PRIVATE csi_language csi_formats ${CMAKE_DL_LIBS})
 
 add_library(csi_command_torch MODULE torch_module.cpp)
-target_link_libraries(csi_command_torch PRIVATE csi_language_nli csi_rl_policy csi_rl_env csi_formats)
+target_link_libraries(csi_command_torch PRIVATE csi_language_nli csi_policy csi_env csi_formats)
 set_target_properties(csi_command_torch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/csi)
 install(TARGETS csi_command_torch LIBRARY DESTINATION lib/csi)

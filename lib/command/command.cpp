@@ -171,7 +171,7 @@ void Run(const Options& options) {
 
   size_t next = 0;
   int64_t next_read = 0, end_step = -1;
-  rl::RolloutOptions rollout;
+  policy::RolloutOptions rollout;
   rollout.checkpoint = options.checkpoint;
   rollout.dataset = dataset_path;
   rollout.robot = options.robot;

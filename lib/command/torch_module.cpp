@@ -2,7 +2,7 @@
 #include "command/torch_module.h"
 
 #include "language/nli_entailment.h"
-#include "rl/env/env.h"
+#include "env/env.h"
 
 namespace csi::command {
 namespace {
@@ -13,11 +13,10 @@ class TorchModuleImpl final : public TorchModule {
     return std::make_shared<language::NliEntailment>(model_dir);
   }
   double ControlRate(const nlohmann::json& checkpoint_header) const override {
-    const rl::EnvOptions env = rl::EnvOptionsFromJson(checkpoint_header.value("env", nlohmann::json::object()));
-    return 1.0 / (env.sim.physics_dt * env.sim.physics_steps_per_control);
+    return env::ControlRate(env::EnvOptionsFromJson(checkpoint_header.value("env", nlohmann::json::object())));
   }
-  formats::Artifact Rollout(const rl::RolloutOptions& options, const rl::LabelSchedule& schedule) const override {
-    return rl::Rollout(options, schedule);
+  formats::Artifact Rollout(const policy::RolloutOptions& options, const policy::LabelSchedule& schedule) const override {
+    return policy::Rollout(options, schedule);
   }
 };
 

@@ -12,7 +12,7 @@
 
 #include "formats/artifact.h"
 #include "language/entailment.h"
-#include "rl/rollout.h"
+#include "policy/rollout.h"
 
 namespace csi::command {
 
@@ -24,8 +24,8 @@ class TorchModule {
   // The policy's control steps per second in the environment it was trained in (the header's
   // `env`; the simulation's defaults for checkpoints without one).
   virtual double ControlRate(const nlohmann::json& checkpoint_header) const = 0;
-  // rl::Rollout under `schedule`.
-  virtual formats::Artifact Rollout(const rl::RolloutOptions& options, const rl::LabelSchedule& schedule) const = 0;
+  // policy::Rollout under `schedule`.
+  virtual formats::Artifact Rollout(const policy::RolloutOptions& options, const policy::LabelSchedule& schedule) const = 0;
 };
 
 // The module, loaded on the first call and kept for the process's life. FailureError naming the

@@ -10,7 +10,7 @@
 #include "deploy/onnx_writer.h"
 #include "deploy/torchscript_writer.h"
 #include "formats/artifact.h"
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 #include "features/features.h"
 
 namespace csi::deploy {
@@ -76,7 +76,7 @@ std::string Options::ConfigPath() const {
 
 void Run(const Options& options) {
   options.Check();
-  const rl::Checkpoint checkpoint = rl::LoadCheckpoint(options.checkpoint);
+  const policy::Checkpoint checkpoint = policy::LoadCheckpoint(options.checkpoint);
   const nlohmann::json& header = checkpoint.header;
   const std::string robot_name = header.value("robot", std::string());
   const std::string robot_path = options.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.robot;
@@ -85,7 +85,7 @@ void Run(const Options& options) {
     throw core::UsageError("robot '" + robot_path + "' is " + robot.config.name + ", the checkpoint was trained on " + robot_name,
                            "pass the checkpoint's robot with --robot");
   }
-  rl::CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);
+  policy::CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);
   const ExportedPolicy policy = ExportPolicy(checkpoint, robot.DefaultPose());
   const std::string dataset = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
 

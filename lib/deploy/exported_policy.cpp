@@ -7,7 +7,7 @@ namespace csi::deploy {
 namespace {
 
 // The Linear layers of an Mlp in order; ReLU after every one but the last (MlpImpl's shape).
-std::vector<DenseLayer> DenseLayers(const rl::Mlp& mlp) {
+std::vector<DenseLayer> DenseLayers(const policy::Mlp& mlp) {
   std::vector<DenseLayer> layers;
   for (const auto& module : mlp->layers->children()) {
     if (auto* linear = module->as<torch::nn::LinearImpl>()) {
@@ -29,7 +29,7 @@ torch::Tensor Apply(const std::vector<DenseLayer>& layers, torch::Tensor x) {
 
 }  // namespace
 
-ExportedPolicy ExportPolicy(const rl::Checkpoint& checkpoint, const Eigen::VectorXd& default_pose) {
+ExportedPolicy ExportPolicy(const policy::Checkpoint& checkpoint, const Eigen::VectorXd& default_pose) {
   torch::NoGradGuard no_grad;
   const nlohmann::json& header = checkpoint.header;
   ExportedPolicy out;
@@ -37,7 +37,7 @@ ExportedPolicy ExportPolicy(const rl::Checkpoint& checkpoint, const Eigen::Vecto
   out.action_size = header.at("action_size").get<int64_t>();
   const bool calm = header.value("method", std::string()) == "calm";
   out.skill_input = calm ? "latent" : "one_hot";
-  out.skill_size = calm ? header.value("latent_size", rl::CalmOptions().latent)
+  out.skill_size = calm ? header.value("latent_size", policy::CalmOptions().latent)
                         : static_cast<int64_t>(header.at("label_names").size());
   out.blind = header.value("blind_policy", false);
   out.observation_mean = checkpoint.observations.mean.detach().to(torch::kFloat).clone();

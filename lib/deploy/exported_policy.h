@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 
 namespace csi::deploy {
 
@@ -37,7 +37,7 @@ struct ExportedPolicy {
 };
 
 // The controller of a loaded checkpoint; `default_pose` from the robot it was trained on.
-ExportedPolicy ExportPolicy(const rl::Checkpoint& checkpoint, const Eigen::VectorXd& default_pose);
+ExportedPolicy ExportPolicy(const policy::Checkpoint& checkpoint, const Eigen::VectorXd& default_pose);
 
 struct PolicyOutputs {
   torch::Tensor action;         // [B, na]: what the next observation's previous-action field holds

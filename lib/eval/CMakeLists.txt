@@ -1,4 +1,4 @@
-# csi-match and csi-apd: no Bullet, no libtorch (the features come from lib/rl/env's feature library).
+# csi-match and csi-apd: no Bullet, no libtorch (the features come from lib/features).
 add_library(csi_eval STATIC evaluate.cpp matching.cpp skill_motion.cpp)
 # Eigen hands its matrix products to the system BLAS (OpenBLAS, installed by install-deps.sh).
 find_library(BLAS_LIBRARY blas REQUIRED)

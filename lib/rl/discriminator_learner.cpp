@@ -6,7 +6,7 @@ namespace csi::rl {
 
 namespace {
 
-std::vector<torch::Tensor> LearnedParameters(Mlp& discriminator, MotionEncoder& encoder) {
+std::vector<torch::Tensor> LearnedParameters(policy::Mlp& discriminator, policy::MotionEncoder& encoder) {
   std::vector<torch::Tensor> parameters = discriminator->parameters();
   if (encoder) {  // the encoder learns through the discriminator's loss
     for (const auto& p : encoder->parameters()) parameters.push_back(p);
@@ -16,7 +16,7 @@ std::vector<torch::Tensor> LearnedParameters(Mlp& discriminator, MotionEncoder& 
 
 }  // namespace
 
-DiscriminatorLearner::DiscriminatorLearner(Mlp discriminator, MotionEncoder encoder, const ReferenceWindows* windows,
+DiscriminatorLearner::DiscriminatorLearner(policy::Mlp discriminator, policy::MotionEncoder encoder, const policy::ReferenceWindows* windows,
                                            ReferenceTransitions reference, const DiscriminatorLearnerOptions& options,
                                            const Distributed& ranks)
     : discriminator_(std::move(discriminator)),
@@ -28,12 +28,12 @@ DiscriminatorLearner::DiscriminatorLearner(Mlp discriminator, MotionEncoder enco
       parameters_(LearnedParameters(discriminator_, encoder_)),
       optimizer_(parameters_, torch::optim::AdamOptions(options.learning_rate)) {}
 
-DiscriminatorLoss DiscriminatorLearner::Update(const Replay& replay, const RunningNormalizer& states,
+DiscriminatorLoss DiscriminatorLearner::Update(const Replay& replay, const policy::RunningNormalizer& states,
                                                torch::Generator& generator,
                                                const std::function<void(const torch::Tensor&)>& check_total) {
   const bool calm = options_.method == Method::kCalm;
   const int64_t batch = options_.batch, width = options_.window_width;
-  auto one_hot = [&](const torch::Tensor& l) { return LabelConditions(l, options_.labels); };
+  auto one_hot = [&](const torch::Tensor& l) { return policy::LabelConditions(l, options_.labels); };
   DiscriminatorLoss last;
   for (int k = 0; k < options_.updates; ++k) {
     torch::Tensor ri = torch::randint(0, reference_.windows.size(0), {batch}, generator, torch::kLong);

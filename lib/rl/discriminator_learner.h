@@ -14,7 +14,7 @@
 #include "rl/discriminator_windows.h"
 #include "rl/distributed.h"
 #include "rl/losses.h"
-#include "rl/networks.h"
+#include "policy/networks.h"
 #include "rl/replay.h"
 
 namespace csi::rl {
@@ -27,18 +27,18 @@ struct DiscriminatorLearnerOptions {
   int64_t batch = 512;      // real and fake samples per step on this rank
   int64_t labels = 0;       // the skill count (one-hot width)
   int64_t window_width = 0; // K x ds: a replay row's window, before CALM's latent
-  CalmOptions calm;         // CALM's window, shifts and encoder coefficient
+  policy::CalmOptions calm;         // CALM's window, shifts and encoder coefficient
 };
 
 class DiscriminatorLearner {
  public:
   // `encoder` and `windows` are CALM's (nullptr otherwise); `reference` the real windows.
-  DiscriminatorLearner(Mlp discriminator, MotionEncoder encoder, const ReferenceWindows* windows,
+  DiscriminatorLearner(policy::Mlp discriminator, policy::MotionEncoder encoder, const policy::ReferenceWindows* windows,
                        ReferenceTransitions reference, const DiscriminatorLearnerOptions& options,
                        const Distributed& ranks = Distributed::Single());
   // The iteration's updates against the replay's filled rows; `check_total` sees each step's
   // loss before its backward pass (csi-train's numerical health check). Returns the last loss.
-  DiscriminatorLoss Update(const Replay& replay, const RunningNormalizer& states, torch::Generator& generator,
+  DiscriminatorLoss Update(const Replay& replay, const policy::RunningNormalizer& states, torch::Generator& generator,
                            const std::function<void(const torch::Tensor&)>& check_total);
 
   torch::optim::Adam& optimizer() { return optimizer_; }
@@ -46,9 +46,9 @@ class DiscriminatorLearner {
   const std::vector<torch::Tensor>& parameters() const { return parameters_; }
 
  private:
-  Mlp discriminator_;
-  MotionEncoder encoder_;
-  const ReferenceWindows* windows_;
+  policy::Mlp discriminator_;
+  policy::MotionEncoder encoder_;
+  const policy::ReferenceWindows* windows_;
   ReferenceTransitions reference_;
   DiscriminatorLearnerOptions options_;
   const Distributed& ranks_;

@@ -31,7 +31,7 @@ torch::Tensor LastTransition(const torch::Tensor& windows, int64_t state_size) {
   return windows.slice(1, windows.size(1) - 2 * state_size, windows.size(1));
 }
 
-torch::Tensor NormalizeWindows(const torch::Tensor& windows, const RunningNormalizer& states) {
+torch::Tensor NormalizeWindows(const torch::Tensor& windows, const policy::RunningNormalizer& states) {
   const int64_t ds = states.mean.size(0);
   return states.Normalize(windows.reshape({-1, ds})).view(windows.sizes());
 }

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "features/reference.h"
-#include "rl/networks.h"
+#include "policy/networks.h"
 
 namespace csi::rl {
 
@@ -30,7 +30,7 @@ ReferenceTransitions BuildReferenceTransitions(const robot::Robot& robot, const 
 torch::Tensor LastTransition(const torch::Tensor& windows, int64_t state_size);
 
 // Each state of windows [B, K * ds] normalised by `states` (the discriminator's input).
-torch::Tensor NormalizeWindows(const torch::Tensor& windows, const RunningNormalizer& states);
+torch::Tensor NormalizeWindows(const torch::Tensor& windows, const policy::RunningNormalizer& states);
 
 // Each environment's last K - 1 states, which turn a step's (s_t, s_t+1) into a window of K. An
 // episode's window starts as its first state repeated (ASE fills it from the reference motion

@@ -1,5 +1,6 @@
 #include "rl/distributed.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 
@@ -124,6 +125,25 @@ void Distributed::Abort(int code) const {
   if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
 #endif
   std::exit(code);
+}
+
+void UpdateNormalizer(policy::RunningNormalizer* normalizer, const torch::Tensor& batch, const Distributed& ranks) {
+  if (ranks.size() == 1) return normalizer->Update(batch);
+  torch::NoGradGuard no_grad;
+  const int64_t width = normalizer->mean.size(0);
+  torch::Tensor d = batch.to(torch::kDouble);
+  std::vector<double> moments(1 + 2 * width);
+  moments[0] = static_cast<double>(batch.size(0));
+  torch::Tensor sums = d.sum(0), squares = d.pow(2).sum(0);
+  std::copy(sums.data_ptr<double>(), sums.data_ptr<double>() + width, moments.begin() + 1);
+  std::copy(squares.data_ptr<double>(), squares.data_ptr<double>() + width, moments.begin() + 1 + width);
+  ranks.Sum(&moments);
+  const double n = moments[0];
+  if (n == 0) return;
+  torch::Tensor all_sums = torch::tensor(std::vector<double>(moments.begin() + 1, moments.begin() + 1 + width));
+  torch::Tensor all_squares = torch::tensor(std::vector<double>(moments.begin() + 1 + width, moments.end()));
+  normalizer->Merge(n, (all_sums / n).to(torch::kFloat),
+                    (all_squares / n - (all_sums / n).pow(2)).clamp_min(0.0).to(torch::kFloat));
 }
 
 }  // namespace csi::rl

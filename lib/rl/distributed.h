@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "policy/networks.h"
+
 namespace csi::rl {
 
 class Distributed {
@@ -46,5 +48,10 @@ class Distributed {
   int rank_ = 0, size_ = 1;
   mutable double seconds_ = 0;
 };
+
+// Adds every rank's batch [B, size] to `normalizer`: the merged moments are exactly those of the
+// concatenated batches (count, sums and sums of squares in double), so all ranks keep the same
+// statistics. One rank: RunningNormalizer::Update.
+void UpdateNormalizer(policy::RunningNormalizer* normalizer, const torch::Tensor& batch, const Distributed& ranks);
 
 }  // namespace csi::rl

@@ -23,7 +23,7 @@ DiscriminatorWeights DiscriminatorWeights::For(Method method) {
   return w;
 }
 
-DiscriminatorLoss ComputeDiscriminatorLoss(Mlp& discriminator, const torch::Tensor& real, const torch::Tensor& real_labels,
+DiscriminatorLoss ComputeDiscriminatorLoss(policy::Mlp& discriminator, const torch::Tensor& real, const torch::Tensor& real_labels,
                                            const torch::Tensor& fake, const torch::Tensor& fake_labels,
                                            const torch::Tensor& mismatched, Method method,
                                            const DiscriminatorWeights& weights) {
@@ -63,7 +63,7 @@ torch::Tensor MismatchedLabels(const torch::Tensor& labels, int64_t num_labels, 
   // An offset in [1, L-1] added modulo L never lands on the true label, and is uniform over the rest.
   torch::Tensor offset = torch::randint(1, num_labels, labels.sizes(), generator, torch::kLong);
   torch::Tensor other = (labels.to(torch::kLong) + offset).remainder(num_labels);
-  return LabelConditions(other, num_labels);
+  return policy::LabelConditions(other, num_labels);
 }
 
 torch::Tensor StyleReward(const torch::Tensor& output, Method method) {

@@ -4,7 +4,7 @@
 
 #include <torch/torch.h>
 
-#include "rl/networks.h"
+#include "policy/networks.h"
 
 namespace csi::rl {
 
@@ -29,7 +29,7 @@ struct DiscriminatorLoss {
 // Inputs: [B, K ds] windows of states (K = 2: transitions (s_t, s_t+1)) already normalised,
 // [B, L] one-hot labels (or CALM's latents).
 // `mismatched` are one-hot labels that differ from `real_labels` row by row.
-DiscriminatorLoss ComputeDiscriminatorLoss(Mlp& discriminator, const torch::Tensor& real, const torch::Tensor& real_labels,
+DiscriminatorLoss ComputeDiscriminatorLoss(policy::Mlp& discriminator, const torch::Tensor& real, const torch::Tensor& real_labels,
                                            const torch::Tensor& fake, const torch::Tensor& fake_labels,
                                            const torch::Tensor& mismatched, Method method,
                                            const DiscriminatorWeights& weights);

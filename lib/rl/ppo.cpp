@@ -5,7 +5,7 @@
 
 namespace csi::rl {
 
-PpoLearner::PpoLearner(ActorCritic model, const PpoOptions& options, const Distributed& ranks)
+PpoLearner::PpoLearner(policy::ActorCritic model, const PpoOptions& options, const Distributed& ranks)
     : model_(std::move(model)), options_(options),
       optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {}
 

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "rl/distributed.h"
-#include "rl/networks.h"
+#include "policy/networks.h"
 
 namespace csi::rl {
 
@@ -57,16 +57,16 @@ struct PpoStats {
 // its gradients are averaged before clipping, so the update equals one rank's on all samples.
 class PpoLearner {
  public:
-  PpoLearner(ActorCritic model, const PpoOptions& options, const Distributed& ranks = Distributed::Single());
+  PpoLearner(policy::ActorCritic model, const PpoOptions& options, const Distributed& ranks = Distributed::Single());
   PpoStats Update(const PpoBatch& batch, torch::Generator& generator);
-  ActorCritic& model() { return model_; }
+  policy::ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return optimizer_; }
   double learning_rate();
   // A schedule that starts late (TrainOptions::desired_kl_start) switches the adaptive rate on.
   void set_desired_kl(double desired_kl) { options_.desired_kl = desired_kl; }
 
  private:
-  ActorCritic model_;
+  policy::ActorCritic model_;
   PpoOptions options_;
   torch::optim::Adam optimizer_;
   const Distributed& ranks_;

@@ -10,6 +10,7 @@
 
 namespace csi::rl {
 namespace fs = std::filesystem;
+using env::EnvSnapshot;
 namespace {
 
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "rl/calm.h"
-#include "rl/env/env.h"
+#include "env/env.h"
 
 namespace csi::rl {
 
@@ -21,7 +21,7 @@ struct TrainState {
   // format "train_state", format_version, iteration, and what must match for the continuation
   // to be exact: num_envs (this rank's), ranks, rank, replay_size, method.
   nlohmann::json header;
-  std::vector<EnvSnapshot> envs;
+  std::vector<env::EnvSnapshot> envs;
   long blow_ups = 0;
   torch::Tensor generator;          // the trainer's CPU generator (Generator::get_state)
   torch::Tensor default_generator;  // torch's global CPU generator

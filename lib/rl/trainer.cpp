@@ -19,10 +19,10 @@
 #include "formats/artifact.h"
 #include "formats/checkpoint_header.h"
 #include "rl/calm.h"
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 #include "rl/discriminator_learner.h"
 #include "rl/discriminator_windows.h"
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
 #include "rl/losses.h"
 #include "rl/numerical_health.h"
 #include "rl/ppo.h"
@@ -37,6 +37,8 @@
 
 namespace csi::rl {
 namespace fs = std::filesystem;
+using env::EnvOptions;
+using env::VecEnv;
 namespace {
 
 torch::Tensor FromVector(const std::vector<float>& v, int64_t rows, int64_t cols) {
@@ -127,7 +129,7 @@ PpoOptions PpoOptionsFrom(const TrainOptions& options) {
 
 // The discriminator's step as the method has it; `labels` skills, windows of `window_width`
 // floats, the batch split over the ranks (their gradients are averaged).
-DiscriminatorLearnerOptions DiscriminatorOptionsFrom(const TrainOptions& options, Method method, const CalmOptions& calm,
+DiscriminatorLearnerOptions DiscriminatorOptionsFrom(const TrainOptions& options, Method method, const policy::CalmOptions& calm,
                                                      int64_t labels, int64_t window_width, const Distributed& ranks) {
   DiscriminatorLearnerOptions disc;
   disc.method = method;
@@ -190,18 +192,6 @@ RunStart PrepareRun(const TrainOptions& given_options, const Distributed& ranks)
   return start;
 }
 
-// Policy, value and discriminator (and CALM's encoder), as the header `sizes` describes them.
-struct Networks {
-  ActorCritic model{nullptr};
-  Mlp discriminator{nullptr};
-  MotionEncoder encoder{nullptr};
-};
-Networks BuildAllNetworks(const nlohmann::json& sizes) {
-  Networks networks;
-  BuildNetworks(sizes, &networks.model, &networks.discriminator, &networks.encoder);
-  return networks;
-}
-
 // What one iteration measured, beside the log's record: the tensors its phases hand on.
 struct Iteration {
   int number = 0;  // 1-based: the iteration this one completes
@@ -252,7 +242,7 @@ class Trainer {
   const Distributed& ranks_;
   const Method method_;
   const bool calm_;
-  const CalmOptions calm_options_;
+  const policy::CalmOptions calm_options_;
   const std::optional<NanInjection> inject_;
   const std::pair<std::string, int> resume_from_;
   const uint64_t seed_;
@@ -270,11 +260,11 @@ class Trainer {
   VecEnv envs_;
   const int64_t n_, na_, no_, ds_, window_width_;
   nlohmann::json sizes_;  // the checkpoint header's network part
-  Networks nets_;
-  std::unique_ptr<ReferenceWindows> windows_;  // CALM's
+  policy::Networks nets_;
+  std::unique_ptr<policy::ReferenceWindows> windows_;  // CALM's
   PpoLearner ppo_;
   DiscriminatorLearner disc_;
-  RunningNormalizer obs_norm_, state_norm_;
+  policy::RunningNormalizer obs_norm_, state_norm_;
   Replay replay_;
   StateHistory history_;
   std::vector<double> label_weights_;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
@@ -287,7 +277,7 @@ class Trainer {
 };
 
 nlohmann::json NetworkSizes(const TrainOptions& options, const VecEnv& envs, const features::ReferenceMotions& refs,
-                            const robot::Robot& robot, const EnvOptions& env_options, const CalmOptions& calm,
+                            const robot::Robot& robot, const EnvOptions& env_options, const policy::CalmOptions& calm,
                             bool is_calm) {
   nlohmann::json sizes = {{"observation_size", envs.observation_size()}, {"action_size", envs.action_size()},
                           {"label_names", refs.label_names()}, {"state_layout", features::StateLayout(robot)},
@@ -328,10 +318,10 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
       ds_(envs_.state_size()),
       window_width_(window_states_ * ds_),
       sizes_(NetworkSizes(options_, envs_, refs_, robot_, env_options_, calm_options_, calm_)),
-      nets_(BuildAllNetworks(sizes_)),
-      windows_(calm_ ? std::make_unique<ReferenceWindows>(robot_, refs_, calm_options_.window) : nullptr),
+      nets_(policy::BuildNetworks(sizes_)),
+      windows_(calm_ ? std::make_unique<policy::ReferenceWindows>(robot_, refs_, calm_options_.window) : nullptr),
       ppo_(nets_.model, PpoOptionsFrom(options_), ranks),
-      disc_(nets_.discriminator, calm_ ? nets_.encoder : MotionEncoder{nullptr}, windows_.get(), reference_,
+      disc_(nets_.discriminator, nets_.motion_encoder, windows_.get(), reference_,
             DiscriminatorOptionsFrom(options_, method_, calm_options_, labels_, window_width_, ranks), ranks),
       obs_norm_(no_),
       state_norm_(ds_),
@@ -355,7 +345,7 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
   if (ranks_.size() > 1) core::LogInfo(ranks_.size(), " ranks x ", n_, " environments");
   if (ranks_.is_root()) OpenRunDirectory();
   if (calm_) {
-    latents_ = std::make_unique<CalmLatents>(*windows_, nets_.encoder, calm_options_, n_, seed_ ^ 0x9e3779b97f4a7c15ull);
+    latents_ = std::make_unique<CalmLatents>(*windows_, nets_.motion_encoder, calm_options_, n_, seed_ ^ 0x9e3779b97f4a7c15ull);
     latents_->RefreshAll(state_norm_);
   }
   if (options_.resume) ContinueExactly();
@@ -365,12 +355,12 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
 // The networks, optimisers, normalisers and step count from the checkpoint resumed.
 void Trainer::Resume() {
   const std::string& path = resume_from_.first;
-  Checkpoint saved = LoadCheckpoint(path);
+  policy::Checkpoint saved = policy::LoadCheckpoint(path);
   const nlohmann::json& h = saved.header;
-  CheckObservationSize(h, no_, path);
+  policy::CheckObservationSize(h, no_, path);
   CheckResumable(h, path, options_, robot_.config.name, refs_.label_names(), na_);
-  if (!RestoreTrainingState(path, saved, nets_.model, nets_.discriminator, ppo_.optimizer(), disc_.optimizer(),
-                            calm_ ? &nets_.encoder : nullptr)) {
+  if (!policy::RestoreTrainingState(path, saved, nets_.model, nets_.discriminator, ppo_.optimizer(), disc_.optimizer(),
+                            calm_ ? &nets_.motion_encoder : nullptr)) {
     core::LogWarning(path, " holds no optimiser states: Adam restarts from zero moments");
   }
   obs_norm_ = saved.observations;
@@ -474,10 +464,10 @@ void Trainer::WriteCheckpoint(int done) {
   SaveTrainState(TrainStatePath(options_.run_dir, done, ranks_.rank(), ranks_.size()), st);
   ranks_.Barrier();
   if (ranks_.is_root()) {
-    Checkpoint c;
+    policy::Checkpoint c;
     c.model = nets_.model;
     c.discriminator = nets_.discriminator;
-    c.motion_encoder = nets_.encoder;
+    c.motion_encoder = nets_.motion_encoder;
     c.observations = obs_norm_;
     c.states = state_norm_;
     c.policy_optimizer = &ppo_.optimizer();
@@ -486,7 +476,7 @@ void Trainer::WriteCheckpoint(int done) {
     c.header.update({{"format", formats::kCheckpointFormat}, {"format_version", formats::kCheckpointVersion}, {"producer", core::Invocation()},
                      {"iteration", done}, {"env_steps", env_steps_}, {"robot", robot_.config.name},
                      {"dataset", options_.dataset}});
-    SaveCheckpoint(options_.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
+    policy::SaveCheckpoint(options_.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
   }
   ranks_.Barrier();
   for (const auto& entry : fs::directory_iterator(options_.run_dir)) {
@@ -535,11 +525,11 @@ torch::Tensor Trainer::Labels() const {
 
 torch::Tensor Trainer::Conditions(const torch::Tensor& labels) const {
   if (calm_) return latents_->latents().clone();
-  return LabelConditions(labels, labels_);
+  return policy::LabelConditions(labels, labels_);
 }
 
 torch::Tensor Trainer::PolicyConditions(const torch::Tensor& conditions) const {
-  return PolicyInput(conditions, options_.blind_policy);
+  return policy::PolicyInput(conditions, options_.blind_policy);
 }
 
 double Trainer::DMean(const torch::Tensor& logit) const {
@@ -555,7 +545,7 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
   for (int step = 0; step < options_.horizon; ++step) {
     torch::Tensor obs = FromVector(envs_.observations(), n_, no_);
     CheckFinite(obs, "observation", iteration.number);
-    obs_norm_.Update(obs, ranks_);
+    UpdateNormalizer(&obs_norm_, obs, ranks_);
     torch::Tensor obs_n = obs_norm_.Normalize(obs);
     torch::Tensor label = Labels();
     torch::Tensor cond = Conditions(label);
@@ -677,7 +667,7 @@ void Trainer::UpdateDiscriminator(Iteration& iteration) {
   const auto t0 = std::chrono::steady_clock::now();
   replay_.Add(calm_ ? torch::cat({iteration.transitions, iteration.conditions}, -1) : iteration.transitions,
               iteration.labels);
-  state_norm_.Update(iteration.transitions.slice(1, window_width_ - ds_, window_width_), ranks_);
+  UpdateNormalizer(&state_norm_, iteration.transitions.slice(1, window_width_ - ds_, window_width_), ranks_);
   const DiscriminatorLoss last = disc_.Update(replay_, state_norm_, generator_, [&](const torch::Tensor& total) {
     CheckFinite(total, "discriminator_loss", iteration.number);
   });

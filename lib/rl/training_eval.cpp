@@ -12,7 +12,7 @@
 #include "core/json.h"
 #include "core/log.h"
 #include "eval/evaluate.h"
-#include "rl/rollout.h"
+#include "policy/rollout.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
@@ -128,7 +128,7 @@ void TrainingEvaluator::KeepIfBest(const std::string& checkpoint, int iteration,
 }
 
 std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int iteration, long env_steps) {
-  RolloutOptions rollout;
+  policy::RolloutOptions rollout;
   rollout.checkpoint = checkpoint;
   rollout.dataset = dataset_path_;
   rollout.robot = robot_path_;
@@ -143,7 +143,7 @@ std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int itera
   // just written) must continue as if no evaluation had run, or a resumed run would differ.
   at::Generator global = at::detail::getDefaultCPUGenerator();
   const at::Tensor saved_state = global.get_state();
-  formats::Artifact trajectories = Rollout(rollout);
+  formats::Artifact trajectories = policy::Rollout(rollout);
   global.set_state(saved_state);
   nlohmann::json m = eval::MatchMetrics(trajectories, formats::ReadArtifact(dataset_path_, "dataset"), robot_path_);
   core::SetLogLevel(level);

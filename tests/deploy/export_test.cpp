@@ -25,7 +25,7 @@ constexpr int64_t kLabels = 4;
 
 struct Fixture {
   robot::Robot robot = robot::LoadRobot(std::string(CSI_SOURCE_DIR) + "/data/robots/bruce/bruce.yaml", {}, false);
-  rl::Checkpoint checkpoint;
+  policy::Checkpoint checkpoint;
   int64_t no = 0, na = 0, skill_size = kLabels;
 
   // method: csi (label encoder), camp (one-hot straight in) or calm (a 16-D latent).
@@ -35,11 +35,11 @@ struct Fixture {
     no = 3 * na + 6;
     const bool calm = method == "calm";
     if (calm) skill_size = 16;
-    checkpoint.model = rl::ActorCritic(no, skill_size, na, /*one_hot_conditions=*/method != "csi");
+    checkpoint.model = policy::ActorCritic(no, skill_size, na, /*one_hot_conditions=*/method != "csi");
     // Weights large enough that every ReLU switches across the batch.
     torch::NoGradGuard no_grad;
     for (auto& p : checkpoint.model->parameters()) p.mul_(3.0);
-    checkpoint.observations = rl::RunningNormalizer(no);
+    checkpoint.observations = policy::RunningNormalizer(no);
     checkpoint.observations.Update(torch::randn({500, no}) * 2.0 + 0.5);
     checkpoint.header = {{"method", method}, {"observation_size", no}, {"action_size", na},
                          {"label_names", {"a", "b", "c", "d"}}, {"blind_policy", blind},

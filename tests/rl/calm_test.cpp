@@ -14,14 +14,14 @@ namespace csi::rl {
 namespace {
 
 TEST(Calm, LatentsLieOnTheUnitSphere) {
-  torch::Tensor z = NormalizeLatent(torch::tensor({{3.0f, 4.0f}, {0.0f, -2.0f}, {0.0f, 0.0f}}));
+  torch::Tensor z = policy::NormalizeLatent(torch::tensor({{3.0f, 4.0f}, {0.0f, -2.0f}, {0.0f, 0.0f}}));
   EXPECT_NEAR(z[0][0].item<float>(), 0.6f, 1e-6);
   EXPECT_NEAR(z[0][1].item<float>(), 0.8f, 1e-6);
   EXPECT_NEAR(z[1][1].item<float>(), -1.0f, 1e-6);
   EXPECT_TRUE(torch::isfinite(z[2]).all().item<bool>());  // a zero vector stays finite
-  CalmOptions options;
+  policy::CalmOptions options;
   options.encoder_hidden = {8};
-  MotionEncoder encoder(12, options);
+  policy::MotionEncoder encoder(12, options);
   torch::Tensor out = encoder->forward(torch::randn({5, 12}));
   ASSERT_EQ(out.sizes(), (std::vector<int64_t>{5, 64}));
   EXPECT_TRUE(torch::allclose(out.norm(2, -1), torch::ones({5}), 1e-5, 1e-5));
@@ -52,9 +52,9 @@ TEST(Calm, WindowsStayInsideTheirClip) {
   options.output = "unused.npz";
   formats::Artifact dataset = skills::BuildDataset(options);
   features::ReferenceMotions refs(robot, dataset);
-  ReferenceWindows windows(robot, refs, 5);
+  policy::ReferenceWindows windows(robot, refs, 5);
   const int ds = features::DiscriminatorStateSize(robot);
-  RunningNormalizer identity(ds);  // mean 0, var 1: Normalize only clamps to [-5, 5]
+  policy::RunningNormalizer identity(ds);  // mean 0, var 1: Normalize only clamps to [-5, 5]
   const features::ReferenceClip& second = refs.clips()[1];
   // A window ending at a clip's second frame repeats its first frame: none from the previous clip.
   torch::Tensor w = windows.Windows(torch::tensor({static_cast<int64_t>(second.start + 1)}), identity).view({5, ds});
@@ -73,14 +73,14 @@ TEST(Calm, LatentsAreHeldThenRedrawnAndASnapshotContinuesExactly) {
   label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");
   label.output = "unused.npz";
   features::ReferenceMotions refs(robot, skills::BuildDataset(label));
-  ReferenceWindows windows(robot, refs, 3);
-  CalmOptions options;
+  policy::ReferenceWindows windows(robot, refs, 3);
+  policy::CalmOptions options;
   options.latent = 4;
   options.encoder_hidden = {8};
   options.hold_min = 2;
   options.hold_max = 3;
-  RunningNormalizer states(features::DiscriminatorStateSize(robot));
-  CalmLatents latents(windows, MotionEncoder(windows.window_width(), options), options, 6, 11);
+  policy::RunningNormalizer states(features::DiscriminatorStateSize(robot));
+  CalmLatents latents(windows, policy::MotionEncoder(windows.window_width(), options), options, 6, 11);
   latents.RefreshAll(states);
   ASSERT_EQ(latents.latents().sizes(), (std::vector<int64_t>{6, 4}));
   EXPECT_TRUE(torch::allclose(latents.latents().norm(2, -1), torch::ones({6}), 1e-5, 1e-5));

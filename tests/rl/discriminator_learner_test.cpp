@@ -40,7 +40,7 @@ TEST(Replay, WrapsAtTheEndAndKeepsTheNewestRows) {
 TEST(DiscriminatorLearner, LearnsToTellReferenceFromReplayAndChecksEveryStep) {
   torch::manual_seed(3);
   const int64_t ds = 3, window = 2 * ds, labels = 1;
-  Mlp discriminator(window + labels, std::vector<int64_t>{32, 32}, 1);
+  policy::Mlp discriminator(window + labels, std::vector<int64_t>{32, 32}, 1);
   ReferenceTransitions reference;
   reference.labels = torch::zeros({64}, torch::kLong);
   reference.windows = torch::ones({64, window});
@@ -53,9 +53,9 @@ TEST(DiscriminatorLearner, LearnsToTellReferenceFromReplayAndChecksEveryStep) {
   options.batch = 32;
   options.labels = labels;
   options.window_width = window;
-  DiscriminatorLearner learner(discriminator, MotionEncoder{nullptr}, nullptr, reference, options);
+  DiscriminatorLearner learner(discriminator, policy::MotionEncoder{nullptr}, nullptr, reference, options);
   EXPECT_EQ(learner.parameters().size(), discriminator->parameters().size());
-  RunningNormalizer states(ds);
+  policy::RunningNormalizer states(ds);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(5);
   int checked = 0;
   DiscriminatorLoss last;

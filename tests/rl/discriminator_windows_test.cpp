@@ -94,7 +94,7 @@ TEST(StateHistory, TwoStatesAreThePapersTransition) {
 }
 
 TEST(NormalizeWindows, EachStateIsNormalisedAlike) {
-  RunningNormalizer states(2);
+  policy::RunningNormalizer states(2);
   states.Update(torch::tensor({{0.f, 10.f}, {2.f, 30.f}}));
   torch::Tensor windows = torch::tensor({{1.f, 20.f, 2.f, 30.f, 0.f, 10.f}});
   torch::Tensor got = NormalizeWindows(windows, states);

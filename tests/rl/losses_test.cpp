@@ -9,8 +9,8 @@ namespace {
 
 // A discriminator whose every weight is zero and whose output bias is b: D = sigmoid(b) for
 // every input, so each loss term has a closed form.
-Mlp ConstantDiscriminator(int64_t in, double bias) {
-  Mlp d(in, std::vector<int64_t>{4}, 1);
+policy::Mlp ConstantDiscriminator(int64_t in, double bias) {
+  policy::Mlp d(in, std::vector<int64_t>{4}, 1);
   torch::NoGradGuard no_grad;
   for (auto& p : d->parameters()) p.zero_();
   d->named_parameters()["layers.2.bias"].fill_(bias);
@@ -21,7 +21,7 @@ double Sigmoid(double x) { return 1 / (1 + std::exp(-x)); }
 
 TEST(DiscriminatorLoss, TermsMatchHandComputedValues) {
   const double b = 0.7;
-  Mlp d = ConstantDiscriminator(6 + 3, b);
+  policy::Mlp d = ConstantDiscriminator(6 + 3, b);
   torch::Tensor real = torch::randn({5, 6}), fake = torch::randn({7, 6});
   torch::Tensor labels = torch::one_hot(torch::tensor({0, 1, 2, 0, 1}), 3).to(torch::kFloat);
   torch::Tensor fake_labels = torch::one_hot(torch::tensor({0, 1, 2, 0, 1, 2, 0}), 3).to(torch::kFloat);
@@ -41,7 +41,7 @@ TEST(DiscriminatorLoss, TermsMatchHandComputedValues) {
 
 TEST(DiscriminatorLoss, WeightDecayIsTheSumOfSquaredWeights) {
   torch::manual_seed(1);
-  Mlp d(9, std::vector<int64_t>{8, 4}, 1);
+  policy::Mlp d(9, std::vector<int64_t>{8, 4}, 1);
   torch::Tensor real = torch::randn({4, 6}), labels = torch::one_hot(torch::tensor({0, 1, 2, 0}), 3).to(torch::kFloat);
   DiscriminatorLoss loss = ComputeDiscriminatorLoss(d, real, labels, real, labels, torch::Tensor(), Method::kCsi,
                                                     DiscriminatorWeights::For(Method::kCsi));
@@ -58,7 +58,7 @@ TEST(DiscriminatorLoss, WeightDecayIsTheSumOfSquaredWeights) {
 
 TEST(DiscriminatorLoss, GradientPenaltyMatchesFiniteDifferencesAndIsDifferentiable) {
   torch::manual_seed(2);
-  Mlp d(4 + 2, std::vector<int64_t>{16}, 1);
+  policy::Mlp d(4 + 2, std::vector<int64_t>{16}, 1);
   torch::Tensor real = torch::randn({3, 4}, torch::kDouble), labels = torch::one_hot(torch::tensor({0, 1, 1}), 2).to(torch::kDouble);
   d->to(torch::kDouble);
   DiscriminatorLoss loss = ComputeDiscriminatorLoss(d, real, labels, real, labels, torch::Tensor(), Method::kBaselineI,

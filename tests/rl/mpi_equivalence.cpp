@@ -15,6 +15,7 @@
 #include "rl/ppo.h"
 
 using namespace csi::rl;
+namespace policy = csi::policy;
 
 namespace {
 
@@ -60,8 +61,8 @@ int main(int argc, char** argv) {
   torch::Tensor real = torch::randn({rows, 2 * ds}), fake = torch::randn({rows, 2 * ds}) + 0.5;
   auto mismatch_generator = torch::make_generator<torch::CPUGeneratorImpl>(5);
   torch::Tensor mismatched = MismatchedLabels(label, labels, mismatch_generator);
-  ActorCritic model(no, labels, na, false, 8, std::vector<int64_t>{32, 32}, std::vector<int64_t>{16, 16});
-  Mlp discriminator(2 * ds + labels, std::vector<int64_t>{32, 32}, 1);
+  policy::ActorCritic model(no, labels, na, false, 8, std::vector<int64_t>{32, 32}, std::vector<int64_t>{16, 16});
+  policy::Mlp discriminator(2 * ds + labels, std::vector<int64_t>{32, 32}, 1);
   torch::Tensor log_probs;
   {
     torch::NoGradGuard no_grad;
@@ -70,8 +71,8 @@ int main(int argc, char** argv) {
   const int64_t share = rows / ranks.size(), begin = ranks.rank() * share;
   auto mine = [&](const torch::Tensor& t) { return t.slice(0, begin, begin + share); };
 
-  RunningNormalizer normalizer(no);
-  normalizer.Update(mine(obs), ranks);
+  policy::RunningNormalizer normalizer(no);
+  UpdateNormalizer(&normalizer, mine(obs), ranks);
   PpoOptions options;
   options.epochs = 1;
   options.minibatch_size = rows;  // one minibatch of all rows: its mean gradient is order-free

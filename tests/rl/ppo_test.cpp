@@ -18,7 +18,7 @@ struct TrainResult {
 TrainResult Train(bool learn, double desired_kl = 0.0, double entropy_coefficient = 0.0) {
   torch::manual_seed(0);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(0);
-  ActorCritic model(int64_t{2}, int64_t{1}, int64_t{2}, /*one_hot_conditions=*/false, int64_t{4}, std::vector<int64_t>{32, 32},
+  policy::ActorCritic model(int64_t{2}, int64_t{1}, int64_t{2}, /*one_hot_conditions=*/false, int64_t{4}, std::vector<int64_t>{32, 32},
                     std::vector<int64_t>{8}, 0.5);
   PpoOptions options;
   options.learning_rate = 3e-3;
@@ -103,12 +103,12 @@ TEST(Ppo, EntropyBonusKeepsTheActionNoiseUp) {
 // The one skill input of csi-train, csi-rollout and csi-command: one-hot rows whatever the labels'
 // integer type, and zeros of the same shape for a blind policy.
 TEST(Conditions, LabelsOneHotAndABlindPolicySeesZeros) {
-  const torch::Tensor c = LabelConditions(torch::tensor({2, 0}, torch::kInt), 3);
+  const torch::Tensor c = policy::LabelConditions(torch::tensor({2, 0}, torch::kInt), 3);
   ASSERT_EQ(c.sizes(), (std::vector<int64_t>{2, 3}));
   EXPECT_EQ(c.scalar_type(), torch::kFloat);
   EXPECT_TRUE(torch::equal(c, torch::tensor({{0.f, 0.f, 1.f}, {1.f, 0.f, 0.f}})));
-  EXPECT_TRUE(torch::equal(PolicyInput(c, false), c));
-  EXPECT_TRUE(torch::equal(PolicyInput(c, true), torch::zeros({2, 3})));
+  EXPECT_TRUE(torch::equal(policy::PolicyInput(c, false), c));
+  EXPECT_TRUE(torch::equal(policy::PolicyInput(c, true), torch::zeros({2, 3})));
 }
 
 }  // namespace

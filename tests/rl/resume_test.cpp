@@ -8,7 +8,7 @@
 
 #include "core/log.h"
 #include "formats/artifact.h"
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 #include "rl/train.h"
 #include "rl/train_state.h"
 #include "skills/label.h"
@@ -69,7 +69,7 @@ bool SameModule(const torch::nn::Module& a, const torch::nn::Module& b) {
 
 bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) {
   const std::string name = "/checkpoint_" + std::to_string(iteration) + ".pt";
-  Checkpoint a = LoadCheckpoint(a_dir + name), b = LoadCheckpoint(b_dir + name);
+  policy::Checkpoint a = policy::LoadCheckpoint(a_dir + name), b = policy::LoadCheckpoint(b_dir + name);
   bool same = SameModule(*a.model, *b.model) && SameModule(*a.discriminator, *b.discriminator) &&
               torch::equal(a.observations.mean, b.observations.mean) && torch::equal(a.states.var, b.states.var) &&
               a.observations.count == b.observations.count;

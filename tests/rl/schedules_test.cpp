@@ -5,7 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/options.h"
-#include "rl/env/env.h"
+#include "env/env.h"
 #include "rl/skill_velocity.h"
 #include "rl/train.h"
 #include "skills/label.h"
@@ -13,6 +13,9 @@
 
 namespace csi::rl {
 namespace {
+using env::EnvOptions;
+using env::EnvOptionsFromJson;
+using env::EnvOptionsToJson;
 
 TEST(PenaltyRamp, OffBeforeTheStartThenLinearToFull) {
   TrainOptions o;

@@ -4,12 +4,14 @@
 
 #include <numeric>
 
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
 #include "rl/skill_sampling.h"
 #include "test_util.h"
 
 namespace csi::rl {
 namespace {
+using env::EnvOptions;
+using env::VecEnv;
 
 TEST(SkillSampling, WeightsMixUniformWithTheShortfall) {
   // Shortfalls 0.1 and 0.9: r = 1 gives (0.1, 0.9), r = 0.5 gives (0.3, 0.7), r = 0 uniform.

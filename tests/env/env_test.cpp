@@ -4,11 +4,11 @@
 #include <random>
 
 #include "motion/robot_motion.h"
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
 #include "skills/label.h"
 #include "test_util.h"
 
-namespace csi::rl {
+namespace csi::env {
 namespace {
 
 robot::Robot Load(const std::string& name) {
@@ -174,6 +174,16 @@ TEST(Features, AFixedBaseSeesItsReferencesOnTheMountedRoot) {
   CheckFeatureEquality(fixed, dataset);  // set into the fixed simulation, the same features
 }
 
+TEST(Env, ControlRateIsThePhysicsRateOverItsStepsPerControl) {
+  EnvOptions options;  // 200 Hz physics, 4 steps per control
+  EXPECT_DOUBLE_EQ(ControlRate(options), 50.0);
+  options.sim.physics_dt = 0.002;
+  options.sim.physics_steps_per_control = 10;
+  EXPECT_DOUBLE_EQ(ControlRate(options), 50.0);
+  options.sim.physics_steps_per_control = 5;
+  EXPECT_DOUBLE_EQ(ControlRate(EnvOptionsFromJson(EnvOptionsToJson(options))), 100.0);
+}
+
 TEST(Env, FallingTerminatesAndStandingTimesOut) {
   robot::Robot robot = Load("bruce");
   EnvOptions options;
@@ -241,4 +251,4 @@ TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {
 }
 
 }  // namespace
-}  // namespace csi::rl
+}  // namespace csi::env

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "core/thread_pool.h"
-#include "rl/env/env.h"
+#include "env/env.h"
 
-namespace csi::rl {
+namespace csi::env {
 
 class VecEnv {
  public:
@@ -59,4 +59,4 @@ class VecEnv {
   long blow_ups_ = 0;
 };
 
-}  // namespace csi::rl
+}  // namespace csi::env

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace csi::rl {
+namespace csi::policy {
 
 // Linear + ReLU hidden layers and a linear output.
 struct MlpImpl : torch::nn::Module {
@@ -20,14 +20,12 @@ struct MlpImpl : torch::nn::Module {
 TORCH_MODULE(Mlp);
 
 // Running mean and variance of observations (Welford / Chan merge), applied as (x - mu) / sigma.
-class Distributed;
-
 struct RunningNormalizer {
   explicit RunningNormalizer(int64_t size = 0);
-  // Adds a batch [B, size]; with several ranks, every rank's batch (the merged moments are
-  // exactly those of the concatenated batches, so all ranks keep the same statistics).
+  // Adds a batch [B, size] (several ranks' batches: rl::UpdateNormalizer).
   void Update(const torch::Tensor& batch);
-  void Update(const torch::Tensor& batch, const Distributed& ranks);
+  // Adds the moments of `n` rows (mean and biased variance, [size]); n = 0 changes nothing.
+  void Merge(double n, const torch::Tensor& batch_mean, const torch::Tensor& batch_var);
   torch::Tensor Normalize(const torch::Tensor& x) const;
   torch::Tensor mean, var;
   double count = 1e-4;
@@ -67,4 +65,4 @@ torch::Tensor LabelConditions(const torch::Tensor& labels, int64_t num_labels);
 // --blind_policy, the control; the discriminator keeps the label).
 torch::Tensor PolicyInput(const torch::Tensor& conditions, bool blind);
 
-}  // namespace csi::rl
+}  // namespace csi::policy

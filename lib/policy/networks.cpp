@@ -1,10 +1,9 @@
-#include "rl/networks.h"
+#include "policy/networks.h"
 
 #include <cmath>
 
-#include "rl/distributed.h"
 
-namespace csi::rl {
+namespace csi::policy {
 
 MlpImpl::MlpImpl(int64_t in, const std::vector<int64_t>& hidden, int64_t out) {
   int64_t width = in;
@@ -30,33 +29,15 @@ std::vector<torch::Tensor> MlpImpl::weights() const {
 RunningNormalizer::RunningNormalizer(int64_t size)
     : mean(torch::zeros({size})), var(torch::ones({size})) {}
 
-void RunningNormalizer::Update(const torch::Tensor& batch) { Update(batch, Distributed::Single()); }
-
-void RunningNormalizer::Update(const torch::Tensor& batch, const Distributed& ranks) {
+void RunningNormalizer::Update(const torch::Tensor& batch) {
   torch::NoGradGuard no_grad;
-  double n = static_cast<double>(batch.size(0));
-  torch::Tensor batch_mean, batch_var;
-  if (ranks.size() == 1) {
-    if (n == 0) return;
-    batch_mean = batch.mean(0);
-    batch_var = batch.var(0, /*unbiased=*/false);
-  } else {
-    // Count, sums and sums of squares over every rank's rows, in double.
-    const int64_t width = mean.size(0);
-    torch::Tensor d = batch.to(torch::kDouble);
-    std::vector<double> moments(1 + 2 * width);
-    moments[0] = n;
-    torch::Tensor sums = d.sum(0), squares = d.pow(2).sum(0);
-    std::copy(sums.data_ptr<double>(), sums.data_ptr<double>() + width, moments.begin() + 1);
-    std::copy(squares.data_ptr<double>(), squares.data_ptr<double>() + width, moments.begin() + 1 + width);
-    ranks.Sum(&moments);
-    n = moments[0];
-    if (n == 0) return;
-    torch::Tensor all_sums = torch::tensor(std::vector<double>(moments.begin() + 1, moments.begin() + 1 + width));
-    torch::Tensor all_squares = torch::tensor(std::vector<double>(moments.begin() + 1 + width, moments.end()));
-    batch_mean = (all_sums / n).to(torch::kFloat);
-    batch_var = (all_squares / n - (all_sums / n).pow(2)).clamp_min(0.0).to(torch::kFloat);
-  }
+  if (batch.size(0) == 0) return;
+  Merge(static_cast<double>(batch.size(0)), batch.mean(0), batch.var(0, /*unbiased=*/false));
+}
+
+void RunningNormalizer::Merge(double n, const torch::Tensor& batch_mean, const torch::Tensor& batch_var) {
+  if (n == 0) return;
+  torch::NoGradGuard no_grad;
   torch::Tensor delta = batch_mean - mean;
   const double total = count + n;
   mean = mean + delta * (n / total);
@@ -114,4 +95,4 @@ torch::Tensor PolicyInput(const torch::Tensor& conditions, bool blind) {
   return blind ? torch::zeros_like(conditions) : conditions;
 }
 
-}  // namespace csi::rl
+}  // namespace csi::policy

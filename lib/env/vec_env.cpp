@@ -1,8 +1,8 @@
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
 
 #include "core/error.h"
 
-namespace csi::rl {
+namespace csi::env {
 
 VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, int num_envs, int threads,
                const EnvOptions& options, uint64_t seed)
@@ -100,4 +100,4 @@ void VecEnv::Step(const float* actions) {
   for (uint8_t b : blown_) blow_ups_ += b;
 }
 
-}  // namespace csi::rl
+}  // namespace csi::env

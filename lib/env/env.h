@@ -13,7 +13,7 @@
 #include "features/reference.h"
 #include "sim/simulation.h"
 
-namespace csi::rl {
+namespace csi::env {
 
 struct EnvOptions {
   sim::SimOptions sim;
@@ -27,6 +27,8 @@ struct EnvOptions {
 // policy was trained in; keys a header lacks keep their defaults (checkpoints before them).
 nlohmann::json EnvOptionsToJson(const EnvOptions& options);
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
+// Policy steps per second (Hz): the physics rate over the physics steps of one control step.
+double ControlRate(const EnvOptions& options);
 
 struct StepResult {
   bool terminated = false;  // fell: no bootstrapping
@@ -91,4 +93,4 @@ class Env {
   std::vector<double> label_weights_;
 };
 
-}  // namespace csi::rl
+}  // namespace csi::env

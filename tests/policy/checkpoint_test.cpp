@@ -8,9 +8,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 
-namespace csi::rl {
+namespace csi::policy {
 namespace {
 
 constexpr int64_t kObservations = 6, kLabels = 2, kActions = 3, kState = 4;
@@ -118,4 +118,4 @@ TEST(CheckpointHeader, ObservationSizeOfAnotherBuildIsRefusedWithTheSizes) {
 }
 
 }  // namespace
-}  // namespace csi::rl
+}  // namespace csi::policy

@@ -1,9 +1,9 @@
-#include "rl/env/env.h"
+#include "env/env.h"
 
 #include "core/error.h"
 #include "core/random_state.h"
 
-namespace csi::rl {
+namespace csi::env {
 
 Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, const EnvOptions& options,
          uint64_t seed)
@@ -49,6 +49,10 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
     throw core::FormatError("checkpoint 'env' options out of range: " + json.dump(), "the checkpoint's sidecar is damaged");
   }
   return o;
+}
+
+double ControlRate(const EnvOptions& options) {
+  return 1.0 / (options.sim.physics_dt * options.sim.physics_steps_per_control);
 }
 
 features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
@@ -165,4 +169,4 @@ StepResult Env::Step(const Eigen::VectorXd& action) {
   return result;
 }
 
-}  // namespace csi::rl
+}  // namespace csi::env

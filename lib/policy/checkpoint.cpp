@@ -1,4 +1,4 @@
-#include "rl/checkpoint.h"
+#include "policy/checkpoint.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "formats/checkpoint_header.h"
 
-namespace csi::rl {
+namespace csi::policy {
 namespace fs = std::filesystem;
 
 void SaveCheckpoint(const std::string& path, const Checkpoint& c) {
@@ -50,7 +50,10 @@ Checkpoint LoadCheckpoint(const std::string& path) {
   const int64_t no = c.header["observation_size"];
   int64_t ds = 0;
   for (const auto& segment : c.header["state_layout"]) ds += segment["size"].get<int64_t>();
-  BuildNetworks(c.header, &c.model, &c.discriminator, &c.motion_encoder);
+  Networks networks = BuildNetworks(c.header);
+  c.model = networks.model;
+  c.discriminator = networks.discriminator;
+  c.motion_encoder = networks.motion_encoder;
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path);
@@ -79,7 +82,7 @@ Checkpoint LoadCheckpoint(const std::string& path) {
   return c;
 }
 
-void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discriminator, MotionEncoder* encoder) {
+Networks BuildNetworks(const nlohmann::json& header) {
   const int64_t no = header["observation_size"], na = header["action_size"];
   const int64_t labels = header["label_names"].size();
   int64_t ds = 0;
@@ -90,13 +93,10 @@ void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discri
     CalmOptions calm;
     calm.latent = header.value("latent_size", calm.latent);
     calm.window = header.value("window", calm.window);
-    *model = ActorCritic(no, calm.latent, na, /*one_hot_conditions=*/true, 8, calm.hidden);
-    *discriminator = Mlp(window + calm.latent, calm.hidden, 1);
-    *encoder = MotionEncoder(calm.window * ds, calm);
-  } else {
-    *model = ActorCritic(no, labels, na, method == "camp");
-    *discriminator = Mlp(window + labels, std::vector<int64_t>{512, 256}, 1);
+    return {ActorCritic(no, calm.latent, na, /*one_hot_conditions=*/true, 8, calm.hidden),
+            Mlp(window + calm.latent, calm.hidden, 1), MotionEncoder(calm.window * ds, calm)};
   }
+  return {ActorCritic(no, labels, na, method == "camp"), Mlp(window + labels, std::vector<int64_t>{512, 256}, 1), nullptr};
 }
 
 namespace {
@@ -131,4 +131,4 @@ bool RestoreTrainingState(const std::string& path, const Checkpoint& from, Actor
   return true;
 }
 
-}  // namespace csi::rl
+}  // namespace csi::policy

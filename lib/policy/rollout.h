@@ -9,7 +9,7 @@
 
 #include "formats/artifact.h"
 
-namespace csi::rl {
+namespace csi::policy {
 
 struct RolloutOptions {
   std::string checkpoint;        // checkpoint_N.pt (its .json sidecar beside it)
@@ -44,4 +44,4 @@ using LabelSchedule = std::function<bool(int64_t first, int64_t step, int num_la
 formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& schedule);
 void RunRollout(const RolloutOptions& options);
 
-}  // namespace csi::rl
+}  // namespace csi::policy

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "rl/calm.h"
-#include "rl/networks.h"
+#include "policy/motion_encoder.h"
+#include "policy/networks.h"
 
-namespace csi::rl {
+namespace csi::policy {
 
 struct Checkpoint {
   nlohmann::json header;
@@ -40,7 +40,13 @@ void CheckObservationSize(const nlohmann::json& header, int64_t observation_size
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
                           torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,
                           MotionEncoder* encoder = nullptr);
+// Policy and value, discriminator, and CALM's motion encoder (null for the other methods).
+struct Networks {
+  ActorCritic model{nullptr};
+  Mlp discriminator{nullptr};
+  MotionEncoder motion_encoder{nullptr};
+};
 // The networks a checkpoint header describes (sizes, method), untrained.
-void BuildNetworks(const nlohmann::json& header, ActorCritic* model, Mlp* discriminator, MotionEncoder* encoder);
+Networks BuildNetworks(const nlohmann::json& header);
 
-}  // namespace csi::rl
+}  // namespace csi::policy

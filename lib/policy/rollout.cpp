@@ -1,4 +1,4 @@
-#include "rl/rollout.h"
+#include "policy/rollout.h"
 
 #include <random>
 
@@ -7,11 +7,11 @@
 #include "core/log.h"
 #include "core/options.h"
 #include "core/progress.h"
-#include "rl/calm.h"
-#include "rl/checkpoint.h"
-#include "rl/env/vec_env.h"
+#include "env/vec_env.h"
+#include "policy/checkpoint.h"
+#include "policy/motion_encoder.h"
 
-namespace csi::rl {
+namespace csi::policy {
 
 void RolloutOptions::Register(CLI::App& app) {
   app.add_option("--checkpoint", checkpoint, "checkpoint_N.pt of csi-train")->required();
@@ -113,11 +113,11 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
 
   CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);  // before building the environments
-  EnvOptions env_options = EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
+  env::EnvOptions env_options = env::EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   if (options.default_start) env_options.reference_start_probability = 0.0;
   const int batch = std::min(options.batch, options.num_trajectories);
-  VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
+  env::VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();
   const int64_t n_traj = options.num_trajectories;
   int64_t steps = options.steps;
@@ -158,8 +158,9 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
       if (calm) {
         for (int64_t i = 0; i < batch; ++i) {
           if (now[i] == latent_skill[i]) continue;
-          auto ends = windows->RandomEnds(1, now[i], latent_rng).first;
-          latents[i].copy_(checkpoint.motion_encoder->forward(windows->Windows(ends, checkpoint.states))[0]);
+          const EncodedWindows one =
+              EncodeRandomWindows(*windows, checkpoint.motion_encoder, checkpoint.states, 1, now[i], latent_rng);
+          latents[i].copy_(one.latents[0]);
           latent_skill[i] = now[i];
         }
         cond = latents;
@@ -194,7 +195,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   }
   formats::Artifact out("trajectories");
   out.meta()["robot"] = robot.config.name;
-  out.meta()["fps"] = 1.0 / (env_options.sim.physics_dt * env_options.sim.physics_steps_per_control);
+  out.meta()["fps"] = env::ControlRate(env_options);
   out.meta()["state_layout"] = features::StateLayout(robot);
   out.meta()["label_names"] = header["label_names"];
   out.meta()["checkpoint"] = options.checkpoint;
@@ -217,4 +218,4 @@ void RunRollout(const RolloutOptions& options) {
   std::printf("%s\n", options.output.c_str());
 }
 
-}  // namespace csi::rl
+}  // namespace csi::policy

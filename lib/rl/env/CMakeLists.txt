@@ -1,3 +1,0 @@
-# The only code that touches lib/sim: environments for csi-train and csi-rollout.
-add_library(csi_rl_env STATIC env.cpp vec_env.cpp)
-target_link_libraries(csi_rl_env PUBLIC csi_features csi_sim)
