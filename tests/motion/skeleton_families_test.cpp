@@ -213,6 +213,54 @@ const Rename kCharacterCreator =
            {"Head", "CC_Base_Head"}, {"LeftCollar", "CC_Base_L_Clavicle"}, {"LeftShoulder", "CC_Base_L_Upperarm"},
            {"LeftElbow", "CC_Base_L_Forearm"}, {"LeftWrist", "CC_Base_L_Hand"}});
 
+// cgspeed's Daz-friendly release: lower-case l/r names, a buttock connector above each thigh, and
+// no toe joint (the foot's End Site is the toe tip; WithoutJoint below takes the demo's toes out).
+const Rename kDaz = {{"Hips", "hip"},         {"lowerback", "abdomen"},   {"Chest2", "chest"},      {"Neck", "neck"},
+                     {"Head", "head"},        {"LHipJoint", "lButtock"},  {"LeftHip", "lThigh"},    {"LeftKnee", "lShin"},
+                     {"LeftAnkle", "lFoot"},  {"RHipJoint", "rButtock"},  {"RightHip", "rThigh"},   {"RightKnee", "rShin"},
+                     {"RightAnkle", "rFoot"}, {"LeftCollar", "lCollar"},  {"LeftShoulder", "lShldr"}, {"LeftElbow", "lForeArm"},
+                     {"LeftWrist", "lHand"},  {"RightCollar", "rCollar"}, {"RightShoulder", "rShldr"}, {"RightElbow", "rForeArm"},
+                     {"RightWrist", "rHand"}};
+
+// The clip without joint `name`: its children hang off its parent, carried through its transform
+// at each frame (a leaf's offset, which BVH keeps constant, through its first frame's).
+mocap::Clip WithoutJoint(const mocap::Clip& clip, const std::string& name) {
+  const int drop = clip.skeleton.Find(name);
+  EXPECT_GT(drop, 0) << name;
+  const int n = clip.skeleton.size();
+  std::vector<int> kept, index(n, -1);
+  for (int j = 0; j < n; ++j)
+    if (j != drop) index[j] = static_cast<int>(kept.size()), kept.push_back(j);
+  mocap::Clip out = clip;
+  out.skeleton.joints.clear();
+  for (int j : kept) {
+    mocap::MocapJoint joint = clip.skeleton.joints[j];
+    if (joint.parent == drop) {
+      joint.rest_translation = clip.skeleton.joints[drop].rest_translation +
+                               clip.skeleton.joints[drop].rest_rotation * joint.rest_translation;
+      joint.rest_rotation = clip.skeleton.joints[drop].rest_rotation * joint.rest_rotation;
+      joint.parent = clip.skeleton.joints[drop].parent;
+    }
+    if (joint.parent >= 0) joint.parent = index[joint.parent];
+    out.skeleton.joints.push_back(joint);
+  }
+  out.translations.clear();
+  out.rotations.clear();
+  for (int f = 0; f < clip.num_frames; ++f) {
+    for (int j : kept) {
+      Eigen::Vector3d t = clip.translation(f, j);
+      Eigen::Quaterniond r = clip.rotation(f, j);
+      if (clip.skeleton.joints[j].parent == drop) {
+        t = clip.translation(f, drop) + clip.rotation(f, drop) * t;
+        r = clip.rotation(f, drop) * r;
+      }
+      out.translations.push_back(t);
+      out.rotations.push_back(r);
+    }
+  }
+  return out;
+}
+
 // The same clip as CMU ASF/AMC (`NN.asf` + `NN_01.amc`, `length 0.45`: a unit is 0.0254 / 0.45 m,
 // the CMU unit, so the clip's values go in as they are; degrees). An ASF joint sits at its parent bone's tip, so each BVH joint becomes one
 // bone per distinct child offset (the first keeps the joint's name, the others `NAME_2`, ...,
@@ -318,7 +366,9 @@ void CheckFamily(const Family& family, const std::string& robot_name, const std:
   csi::testing::TempDir dir;
   const std::string path = dir / ("clip." + format);
   const Rename none;
-  (format == "fbx" ? WriteFbx : WriteBvh)(path, DemoWalk(), family.rename ? *family.rename : none, family.prefix,
+  mocap::Clip walk = DemoWalk();
+  if (family.rename == &kDaz) walk = WithoutJoint(WithoutJoint(walk, "LeftToe"), "RightToe");
+  (format == "fbx" ? WriteFbx : WriteBvh)(path, walk, family.rename ? *family.rename : none, family.prefix,
                                           0.056444 / family.metres_per_unit, Turn(family.up, family.forward));
   SourceClip source = LoadSourceClip(path, "auto", robot_name);
   EXPECT_EQ(source.map.family, family.name);
@@ -345,10 +395,12 @@ TEST(SkeletonFamilies, EachHumanFamilyIsFoundWithItsUnitsAndAxes) {
       {"mixamo", &kMixamo, "mixamorig:", 1.0, "+z", "-y"},
       {"character_creator", &kCharacterCreator, "", 0.01, "+y", "+z"},
       {"cmu_cgspeed_bvh", nullptr, "", 0.0254, "-x", "+y"},  // inches, an odd exporter
+      {"cmu_daz", &kDaz, "", 0.056444, "+y", "+z"},          // cgspeed's Daz-friendly release
   };
   for (const auto& family : families) CheckFamily(family, "h1");
   CheckFamily(families[1], "bruce");
   CheckFamily(families[3], "bruce");
+  CheckFamily(families[8], "bruce");
 }
 
 // The FBX files users have: CMU in the MotionBuilder naming with `_end` leaves in the units of
