@@ -7,12 +7,15 @@
 #   Walk Forward   07_01 whole (0.67 m/s), 002_01 whole (0.54)
 #   Run            002_03 whole (1.24 m/s, flight phases), 09_11 whole (1.67)
 #   Walk Backward  006_06 whole (-0.54 m/s)
-#   Sidestep       006_08 whole (+0.53 m/s to the left)
-#   Turn Left      006_10 2-7.5 s: turning on the spot, 1.0 rad/s, forward < 0.05 m/s. Its steps
-#                  lift the feet 3-4 cm on a human, 1.5-2.5 cm at BRUCE's scale (0.42): under the
-#                  retargeting's default contact height (3 cm) they were held on the floor and the
-#                  feet slid round at 0.3-0.5 m/s, which no policy can follow under friction; the
-#                  clip's contact_height of 1 cm keeps the steps (docs/learning.md)
+#   Sidestep Left  006_08 whole (+0.53 m/s to the left); Sidestep Right its mirror image (-0.53)
+#   No turn: the only turns in ../shared/data are pivots. 006_10 (2-7.5 s, 1.15 rad/s) keeps both
+#                  feet down in 89 % of its frames and turns the line between them 68 % of the
+#                  way while both are down, the stance feet sliding at 0.07-0.08 m/s; stepping
+#                  alone gives 0.37 rad/s, what seeds 10-13 learned (0.03-0.57 of 1.15). 006_11
+#                  pivots the same way, 01_01 turns round on planted feet between jumps, 005_02 is
+#                  a dance spin (2 pi in 1.3 s), 131_03 a hopping turn, 131_01 changes direction
+#                  while walking (docs/learning.md, "Why the humanoid check has no turn"). A
+#                  stepping turn in place (CMU 69_16-69_19) would bring it back.
 #   Stand Still    002_04 2.4-4.0 s: the quiet stand after the jumps (|v| < 0.06, |yaw| < 0.05)
 robot: ../robots/bruce/bruce.yaml
 fps: 50
@@ -28,8 +31,7 @@ clips:
   - {name: backward_006_06, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_06.bvh', map: ../maps/character_creator_bruce.yaml, loop: true,
      label: Walk Backward, captions: [walk backward, step back]}
   - {name: sidestep_006_08, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_08.bvh', map: ../maps/character_creator_bruce.yaml, loop: true,
-     label: Sidestep Left, captions: [sidestep to the left, walk sideways to the left]}
-  - {name: turn_006_10, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_10.bvh', map: ../maps/character_creator_bruce.yaml, start: 2.0, end: 7.5, loop: true, contact_height: 0.01,
-     label: Turn Left in Place, captions: [turn left in place, rotate left on the spot]}
+     label: Sidestep Left, captions: [sidestep to the left, walk sideways to the left],
+     mirror: {label: Sidestep Right, captions: [sidestep to the right, walk sideways to the right]}}
   - {name: stand_002_04, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/002_04.bvh', map: ../maps/character_creator_bruce.yaml, start: 2.4, end: 4.0, loop: true,
      label: Stand Still, captions: [stand still, stand]}
