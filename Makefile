@@ -10,7 +10,7 @@ CMAKE_FLAGS ?=
 CTEST_FLAGS ?=
 BIN := $(BUILD)/bin
 
-.PHONY: all deps configure build test test-slow test-locomotion fuzz demo clean
+.PHONY: all deps configure build test test-slow test-locomotion test-sanitize fuzz demo clean
 all: build
 
 deps:
@@ -33,12 +33,32 @@ test-slow: build
 test-locomotion: build
 	cd $(BUILD) && ctest --output-on-failure -L locomotion $(CTEST_FLAGS)
 
+# The test suite built with ASan + UBSan in $(SANITIZE_BUILD) (GCC, the same labels as `make
+# test`), then the thread pool, the vector environments and MPI training built with
+# ThreadSanitizer in $(TSAN_BUILD). A report fails the test it came from. Suppressions (reports
+# inside Debian's uninstrumented libraries only): tests/sanitize/.
+SANITIZE_BUILD ?= build-sanitize
+TSAN_BUILD ?= build-tsan
+SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSI_BUILD_BENCH=OFF
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCSI_SANITIZE=ON $(SANITIZE_CMAKE)
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS) -LE 'slow|locomotion' $(CTEST_FLAGS)
+	cmake -S . -B $(TSAN_BUILD) -DCSI_TSAN=ON $(SANITIZE_CMAKE)
+	cmake --build $(TSAN_BUILD) -j$(JOBS) --target test_core_core test_env_env mpi_equivalence csi-label csi-train
+	cd $(TSAN_BUILD) && TSAN_OPTIONS="suppressions=$(CURDIR)/tests/sanitize/tsan.supp halt_on_error=1" \
+	  ctest --output-on-failure -R '^(core/ThreadPool|env/|tools/mpi$$)'
+
 # Every parser's libFuzzer target (tests/fuzz) built with clang, ASan and UBSan in
 # $(FUZZ_BUILD), each run FUZZ_SECONDS; a finding fails it and keeps the input in
 # tests/fuzz/findings/. `make test` replays the kept corpus without clang.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= artifact npy zip bvh fbx keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json
+FUZZ_TARGETS ?= artifact npy zip bvh fbx keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json \
+  checkpoint_header config_yaml command_script tokenizer wordnet
 fuzz:
 	bash scripts/install-deps.sh --fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCSI_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -59,6 +59,9 @@ void Options::Check() const {
   }
 }
 
+// A day: longer would overflow the control steps the times become.
+constexpr double kMaxScriptSeconds = 86400.0;
+
 std::vector<ScriptLine> ParseScript(const std::string& path) {
   if (!core::FileExists(path)) throw core::InputError("command script '" + path + "' not found");
   std::istringstream in(core::ReadFile(path));
@@ -74,6 +77,11 @@ std::vector<ScriptLine> ParseScript(const std::string& path) {
     if (tab == std::string::npos || end == time.c_str() || *end != '\0' || !(t >= 0) || !std::isfinite(t)) {
       throw core::FormatError(path + ":" + std::to_string(number) + ": '" + line + "' is not 'time_s<TAB>text'",
                               "e.g. '2.5\\twave with your left hand'");
+    }
+    if (t > kMaxScriptSeconds) {
+      throw core::FormatError(path + ":" + std::to_string(number) + ": time " + time + " s is past the longest script (" +
+                                  std::to_string(static_cast<int>(kMaxScriptSeconds)) + " s)",
+                              "times are seconds from the start of the rollout");
     }
     ScriptLine s{t, line.substr(tab + 1), number};
     if (s.text.find_first_not_of(" \t") == std::string::npos) throw core::FormatError(path + ":" + std::to_string(number) + ": empty command text");

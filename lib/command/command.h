@@ -42,7 +42,8 @@ struct ScriptLine {
   std::string text;
   int line = 0;
 };
-// Parses "time_s<TAB>text" lines ('#' comments and blank lines skipped); times must not decrease.
+// Parses "time_s<TAB>text" lines ('#' comments and blank lines skipped); times must not decrease
+// and lie within a day.
 // FormatError naming the file and line.
 std::vector<ScriptLine> ParseScript(const std::string& path);
 

@@ -57,7 +57,11 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
   if (!root.IsMap()) throw UsageError("config file must be a YAML map of option names to values");
   for (const auto& entry : root) {
     CLI::ConfigItem item;
-    item.name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw UsageError("config file has a key that is not an option name: " + YAML::Dump(entry.first).substr(0, 80),
+                       "config files are flat maps of option names to values");
+    }
+    item.name = entry.first.Scalar();
     const YAML::Node& value = entry.second;
     if (value.IsSequence()) {
       for (const auto& element : value) item.inputs.push_back(ScalarText(element, item.name));

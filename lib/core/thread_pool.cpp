@@ -31,10 +31,18 @@ void ThreadPool::ParallelFor(int n, const std::function<void(int, int)>& fn) {
     ++generation_;
   }
   start_.notify_all();
-  fn(0, n / slices);  // the caller's own slice
+  std::exception_ptr caller_error;
+  try {
+    fn(0, n / slices);  // the caller's own slice
+  } catch (...) {
+    caller_error = std::current_exception();  // the workers still run `fn`: wait for them first
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
+  std::exception_ptr error = caller_error ? caller_error : worker_error_;
+  worker_error_ = nullptr;
+  if (error) std::rethrow_exception(error);
 }
 
 void ThreadPool::Work(int worker) {
@@ -51,9 +59,15 @@ void ThreadPool::Work(int worker) {
       n = n_;
     }
     const int slices = size();
-    (*job)(static_cast<int>(static_cast<long>(n) * worker / slices), static_cast<int>(static_cast<long>(n) * (worker + 1) / slices));
+    std::exception_ptr error;
+    try {
+      (*job)(static_cast<int>(static_cast<long>(n) * worker / slices), static_cast<int>(static_cast<long>(n) * (worker + 1) / slices));
+    } catch (...) {
+      error = std::current_exception();
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !worker_error_) worker_error_ = error;
       if (--pending_ == 0) done_.notify_one();
     }
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -18,7 +19,9 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
-  // fn(begin, end) on size() contiguous slices of [0, n); returns when all are done.
+  // fn(begin, end) on size() contiguous slices of [0, n); returns when all are done. An exception
+  // from a slice is rethrown here once every slice has finished (the caller's own first, else
+  // the first a worker threw); the pool stays usable.
   void ParallelFor(int n, const std::function<void(int, int)>& fn);
 
  private:
@@ -31,6 +34,7 @@ class ThreadPool {
   long generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;
+  std::exception_ptr worker_error_;  // the first exception a worker's slice threw in this job
 };
 
 }  // namespace csi::core

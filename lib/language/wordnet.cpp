@@ -50,7 +50,10 @@ WordNet::WordNet(const std::string& dict_dir) : dir_(dict_dir) {
     // Drop the licence header (lines starting with two spaces) so the rest is sorted.
     std::string text = core::ReadFile(index);
     size_t begin = 0;
-    while (begin < text.size() && text.compare(begin, 2, "  ") == 0) begin = text.find('\n', begin) + 1;
+    while (begin < text.size() && text.compare(begin, 2, "  ") == 0) {
+      const size_t end = text.find('\n', begin);
+      begin = end == std::string::npos ? text.size() : end + 1;
+    }
     index_[p] = text.substr(begin);
     for (size_t at = 0; at < index_[p].size(); at = index_[p].find('\n', at) + 1) {
       line_starts_[p].push_back(static_cast<uint32_t>(at));
@@ -89,8 +92,9 @@ std::vector<SynsetId> WordNet::Synsets(const std::string& lemma, PartOfSpeech po
   std::string word, letter, symbol;
   int synsets = 0, pointers = 0, senses = 0, tagged = 0;
   in >> word >> letter >> synsets >> pointers;
-  for (int i = 0; i < pointers; ++i) in >> symbol;
+  for (int i = 0; i < pointers && in; ++i) in >> symbol;
   in >> senses >> tagged;
+  if (!in) throw core::FormatError(dir_ + ": corrupt index line for '" + lemma + "'");
   for (int i = 0; i < synsets; ++i) {
     uint32_t offset = 0;
     if (!(in >> offset)) throw core::FormatError(dir_ + ": corrupt index line for '" + lemma + "'");
@@ -141,6 +145,7 @@ const Synset& WordNet::Get(const SynsetId& id) const {
   for (int i = 0; i < words; ++i) {
     std::string word, lex_id;
     in >> word >> lex_id;
+    if (!in) throw core::FormatError(where + ": truncated word list");
     word = word.substr(0, word.find('('));  // adjective markers: galore(ip)
     std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
     synset->lemmas.push_back(word);

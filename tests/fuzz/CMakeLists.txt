@@ -7,7 +7,9 @@ set(fuzz_targets
   bvh:csi_mocap fbx:csi_mocap keypoints:csi_mocap asf_amc:csi_mocap
   urdf:csi_robot robot_yaml:csi_robot
   map_yaml:csi_motion frames_json:csi_motion
-  manifest:csi_skills)
+  manifest:csi_skills
+  checkpoint_header:csi_formats config_yaml:csi_core command_script:csi_command
+  tokenizer:csi_language wordnet:csi_language)
 foreach(entry IN LISTS fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 target)

@@ -12,8 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -27,6 +29,36 @@ inline std::string AsFile(const uint8_t* data, size_t size, const std::string& e
       std::string(dir && *dir ? dir : "/tmp") + "/csi_fuzz_" + std::to_string(::getpid()) + extension;
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
   return path;
+}
+
+// The input cut at its first `parts - 1` NUL bytes, for readers of several files (ASF + AMC,
+// a tokenizer's vocabulary + merges, a WordNet index + data); missing parts are empty.
+inline std::vector<std::string> SplitAtNul(const uint8_t* data, size_t size, size_t parts) {
+  std::vector<std::string> out;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  size_t begin = 0;
+  while (out.size() + 1 < parts) {
+    const size_t nul = text.find('\0', begin);
+    if (nul == std::string::npos) break;
+    out.push_back(text.substr(begin, nul - begin));
+    begin = nul + 1;
+  }
+  out.push_back(begin <= text.size() ? text.substr(begin) : "");
+  out.resize(parts);
+  return out;
+}
+
+// A directory of this process's own holding exactly `files` (name, content): what an earlier
+// input left there is removed first.
+inline std::string AsDirectory(const std::vector<std::pair<std::string, std::string>>& files) {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/csi_fuzz_dir_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, content] : files) {
+    std::ofstream(dir + "/" + name, std::ios::binary | std::ios::trunc).write(content.data(), content.size());
+  }
+  return dir;
 }
 
 // Runs `read`; a csi error is the expected refusal of bad input, any other exception aborts

@@ -30,14 +30,17 @@ seeds() {
     map_yaml) find "$src/data/maps" -name '*.yaml' ;;
     manifest) find "$src/data/skills" -name '*.yaml' ;;
     frames_json) [ -d "$shared/reference" ] && find "$shared/reference" -name '*.txt' -size -64k | head -10 ;;
+    config_yaml) find "$src/data/train" -name '*.yaml' ;;
+    command_script) find "$src/data/language" -name '*.tsv' ;;
+    checkpoint_header | tokenizer | wordnet) ;;  # the kept seeds (corpus/TARGET)
   esac
 }
 dictionary() {
   case $1 in
     bvh) echo "-dict=$src/tests/fuzz/bvh.dict" ;;
     urdf) echo "-dict=$src/tests/fuzz/xml.dict" ;;
-    robot_yaml | map_yaml | manifest) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
-    artifact | frames_json) echo "-dict=$src/tests/fuzz/json.dict" ;;
+    robot_yaml | map_yaml | manifest | config_yaml) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
+    artifact | frames_json | checkpoint_header | tokenizer) echo "-dict=$src/tests/fuzz/json.dict" ;;
   esac
 }
 
