@@ -1,25 +1,36 @@
 #!/usr/bin/env bash
-# The learning check (slow, about 12 minutes on 2 cores): CSI trained on the demo task
-# (data/skills/check_h1.yaml: wave right, wave left, stand on the fixed-base H1, seed 1) must
-# perform the commanded skill in >= 90 % of 60 rollouts by csi-match. A label-blind policy
-# cannot pass it: it would do one wave for both wave labels (at most 2 of 3 right).
+# A locomotion learning check at full scale (labels locomotion and shared-data; make
+# test-locomotion runs the AlienGo one, about 55 minutes on 2 cores; the humanoid one takes
+# about 1.5 hours): make learning-check-NAME trains data/train/check_NAME.yaml, rolls out the
+# checkpoint the run measured best (60 x 200, uniform labels), matches the rollouts and enforces
+# scripts/check-locomotion.py's criteria (commanded-skill accuracy, every skill's own row, falls,
+# root rates against the references; docs/learning.md). Skips when the check's data is absent.
+# usage: locomotion_check_test.sh SRC BUILD NAME SHARED_SUBDIR
 set -u
 src=$1
 build=$2
-threshold=${3:-0.9}
+name=$3
+needs=$4
 source "$(dirname "$0")/common.sh" make
 cd "$src" || exit 1
-make --no-print-directory BUILD="$build" OUT="$tmp/out" learning-check > "$tmp/make.log" 2>&1 || { tail -20 "$tmp/make.log"; fail "make learning-check"; finish; exit 1; }
-d="$tmp/out/demo/check_h1/csi"
-python3 - "$d/coverage.json" "$d/transitions.json" "$threshold" <<'PY' || fail "commanded-skill accuracy below the threshold"
+shared=$(cd .. && pwd)/shared/data
+if [ ! -d "$shared/$needs" ]; then
+  echo "skipped: $shared/$needs is absent"
+  exit 0
+fi
+make --no-print-directory BUILD="$build" OUT="$tmp/out" SHARED_DATA="$shared" "learning-check-$name" > "$tmp/make.log" 2>&1 ||
+  { tail -30 "$tmp/make.log"; fail "make learning-check-$name (check-locomotion.py --enforce: a criterion failed)"; }
+summary=$tmp/out/check_$name/summary.json
+if [ -s "$summary" ]; then
+  /usr/bin/python3 - "$summary" <<'PY' || fail "learning-check-$name: the summary does not pass"
 import json, sys
-coverage, transitions, threshold = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), float(sys.argv[3])
-names = coverage["label_names"]
-print("accuracy %.3f (threshold %.2f), coverage entropy %.3f" % (coverage["accuracy"], threshold,
-      coverage["coverage"]["normalized_entropy"]))
-for name, row in zip(names, coverage["confusion"]):
-    print("  commanded %-16s matched %s" % (name, " ".join("%.2f" % x for x in row)))
-print("transitions %d / %d" % (transitions["transitions"]["occurring"], transitions["transitions"]["possible"]))
-sys.exit(0 if coverage["accuracy"] >= threshold else 1)
+s = json.load(open(sys.argv[1]))
+print(json.dumps({k: v for k, v in s.items() if k != "skills"}, indent=1))
+for skill in s.get("skills", []):
+    print(" ", json.dumps(skill))
+sys.exit(0 if s.get("passed") else 1)
 PY
+else
+  fail "learning-check-$name: no summary.json"
+fi
 finish
