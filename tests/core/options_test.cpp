@@ -56,6 +56,11 @@ TEST(YamlConfig, UnknownKeysNestedMapsAndBadYamlAreUsageErrors) {
   EXPECT_EQ(Parse({"t", "--config", dir / "nested.yaml"}).rc, 2);
   EXPECT_EQ(Parse({"t", "--config", dir / "bad.yaml"}).rc, 2);
   EXPECT_NE(Parse({"t", "--config", dir / "missing.yaml"}).rc, 0);
+  // A key that is not a name (a list, a map) was yaml-cpp's raw "bad conversion", exit 1.
+  std::ofstream(dir / "list_key.yaml") << "? [a, b]\n: 3\n";
+  std::ofstream(dir / "map_key.yaml") << "{a: 1}: 2\n";
+  EXPECT_EQ(Parse({"t", "--config", dir / "list_key.yaml"}).rc, 2);
+  EXPECT_EQ(Parse({"t", "--config", dir / "map_key.yaml"}).rc, 2);
 }
 
 TEST(ResolvedOptions, AreTypedJson) {
