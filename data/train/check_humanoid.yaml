@@ -33,6 +33,8 @@
 # checkpoint (23.8M steps) recognises all six skills (accuracy 1.00) but falls in 8.3 % of its
 # rollouts, walks backward at -0.32 of -0.54 m/s and drifts in yaw on the right sidestep
 # (docs/learning.md, "Why the humanoid check has no turn").
+# The paper's skill sampling (--adjust_ratio 0.5, seed 15) was not better: accuracy 1.00 at one
+# checkpoint (2500) with 10 % falls, more falls mid-run (25-45 %), the walks no faster; it stays 0.
 num_envs: 256
 horizon: 32
 iterations: 3000
