@@ -21,12 +21,17 @@
 
 namespace csi::fuzz {
 
+// $TMPDIR (else /tmp) / PREFIX + this process's id: one per process, so that parallel fuzzing
+// jobs do not share their inputs.
+inline std::string ProcessTempPath(const std::string& prefix) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir && *dir ? dir : "/tmp") + "/" + prefix + std::to_string(::getpid());
+}
+
 // The input as a file with `extension` (the readers dispatch on it and open paths), one per
 // process so that parallel fuzzing jobs do not share it.
 inline std::string AsFile(const uint8_t* data, size_t size, const std::string& extension) {
-  const char* dir = std::getenv("TMPDIR");
-  const std::string path =
-      std::string(dir && *dir ? dir : "/tmp") + "/csi_fuzz_" + std::to_string(::getpid()) + extension;
+  const std::string path = ProcessTempPath("csi_fuzz_") + extension;
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
   return path;
 }
@@ -51,8 +56,7 @@ inline std::vector<std::string> SplitAtNul(const uint8_t* data, size_t size, siz
 // A directory of this process's own holding exactly `files` (name, content): what an earlier
 // input left there is removed first.
 inline std::string AsDirectory(const std::vector<std::pair<std::string, std::string>>& files) {
-  const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/csi_fuzz_dir_" + std::to_string(::getpid());
+  const std::string dir = ProcessTempPath("csi_fuzz_dir_");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   for (const auto& [name, content] : files) {
