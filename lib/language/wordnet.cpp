@@ -94,12 +94,11 @@ std::vector<SynsetId> WordNet::Synsets(const std::string& lemma, PartOfSpeech po
   in >> word >> letter >> synsets >> pointers;
   for (int i = 0; i < pointers && in; ++i) in >> symbol;
   in >> senses >> tagged;
-  if (!in) throw core::FormatError(dir_ + ": corrupt index line for '" + lemma + "'");
-  for (int i = 0; i < synsets; ++i) {
+  for (int i = 0; i < synsets && in; ++i) {
     uint32_t offset = 0;
-    if (!(in >> offset)) throw core::FormatError(dir_ + ": corrupt index line for '" + lemma + "'");
-    out.push_back({pos, offset});
+    if (in >> offset) out.push_back({pos, offset});
   }
+  if (!in) throw core::FormatError(dir_ + ": corrupt index line for '" + lemma + "'");
   return out;
 }
 

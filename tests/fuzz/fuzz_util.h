@@ -35,6 +35,9 @@ inline std::string AsFile(const uint8_t* data, size_t size, const std::string& e
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
   return path;
 }
+inline std::string AsFile(const std::string& content, const std::string& extension) {
+  return AsFile(reinterpret_cast<const uint8_t*>(content.data()), content.size(), extension);
+}
 
 // The input cut at its first `parts - 1` NUL bytes, for readers of several files (ASF + AMC,
 // a tokenizer's vocabulary + merges, a WordNet index + data); missing parts are empty.

@@ -24,7 +24,8 @@ seeds() {
     # the smallest real FBX clips (binary, 300-400 kB) beside the kept ASCII seed
     fbx) [ -d "$shared/mocap" ] && find "$shared/mocap" -name '*.fbx' -size -400k | head -3 ;;
     keypoints) [ -d "$shared" ] && find "$shared" -path '*motion_imitation*' -name '*.txt' -size -64k | head -10 ;;
-    asf_amc) ;;
+    # skeletons; each seed is one with the first 10 frames of its first motion (below)
+    asf_amc) [ -d "$shared/mocap" ] && find "$shared/mocap" -name '*.asf' | head -3 ;;
     urdf) find "$src/data/robots" -name '*.urdf' ;;
     robot_yaml) find "$src/data/robots" -name '*.yaml' ;;
     map_yaml) find "$src/data/maps" -name '*.yaml' ;;
@@ -52,6 +53,10 @@ for target in "$@"; do
   seeds "$target" | while read -r f; do
     if [ "$target" = bvh ]; then  # the hierarchy and the first 10 frames
       awk 'n && ++n > 11 {exit} /^Frames:/ {print "Frames: 10"; next} {print} /^Frame Time:/ {n = 1}' "$f" \
+        > "$corpus/seed_$(basename "$f")"
+    elif [ "$target" = asf_amc ]; then  # the skeleton, a NUL, the first 10 frames of its motion
+      amc=$(ls "${f%.asf}"_*.amc 2>/dev/null | head -1)
+      { cat "$f"; printf '\0'; [ -n "$amc" ] && awk '/^[0-9]+$/ && $1 > 10 {exit} {print}' "$amc"; } \
         > "$corpus/seed_$(basename "$f")"
     else
       cp "$f" "$corpus/seed_$(basename "$f")"
