@@ -86,7 +86,13 @@ Clip ImportAsfAmc(const std::string& asf_path, const std::string& amc_path, doub
     } else if (section == ":root") {
       if (key == "order") {
         std::string v;
-        while (in >> v) root_order.push_back(Upper(v));
+        while (in >> v) {
+          v = Upper(v);
+          if (v != "TX" && v != "TY" && v != "TZ" && v != "RX" && v != "RY" && v != "RZ") {
+            Bad(asf_path, line_no, "unknown root order channel '" + v + "' (expected TX TY TZ RX RY RZ)");
+          }
+          root_order.push_back(v);
+        }
       } else if (key == "axis") {
         in >> root_axis;
         root_axis = Upper(root_axis);

@@ -226,6 +226,18 @@ TEST(AsfAmc, BadFilesNameTheLine) {
   core::WriteFileAtomically(dir / "09.asf", asf.substr(0, asf.find("  end\n  begin")));
   core::WriteFileAtomically(dir / "09_01.amc", "1\nroot 0 0 0 0 0 0\n");
   EXPECT_THROW(LoadMocap(dir / "09_01.amc", ZUp()), core::FormatError);
+  // A root channel the ASF grammar does not have ("R"; fuzzing): it once indexed past the root's
+  // three coordinates.
+  std::string bad_order = kAsf;
+  bad_order.replace(bad_order.find("order TX TY TZ RX RY RZ"), 23, "order TX TY R RX RY RZ");
+  core::WriteFileAtomically(dir / "11.asf", bad_order);
+  core::WriteFileAtomically(dir / "11_01.amc", "1\nroot 0 0 0 0 0 0\n");
+  try {
+    LoadMocap(dir / "11_01.amc", ZUp());
+    ADD_FAILURE() << "a root order with channel 'R' was read";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown root order channel 'R'"), std::string::npos) << e.what();
+  }
   core::WriteFileAtomically(dir / "10_01.amc", "1\n");
   EXPECT_THROW(LoadMocap(dir / "10_01.amc", ZUp()), core::InputError);  // no 10.asf
 }
