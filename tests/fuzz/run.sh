@@ -44,6 +44,13 @@ dictionary() {
     artifact | frames_json | checkpoint_header | tokenizer) echo "-dict=$src/tests/fuzz/json.dict" ;;
   esac
 }
+# assimp has no frame pointers: the fast unwinder stops at the zlib or libc frame it calls, and
+# lsan.supp's libassimp.so line then misses its leaks; the slow one unwinds through it.
+unwind() {
+  case $1 in
+    bvh | fbx) echo ":fast_unwind_on_malloc=0" ;;
+  esac
+}
 
 failed=()
 for target in "$@"; do
@@ -64,7 +71,7 @@ for target in "$@"; do
   done
   echo "== fuzz_$target: $(ls "$corpus" | wc -l) seeds, $seconds s"
   # ASan's leak check stays on; UBSan halts on the first report (-fno-sanitize-recover).
-  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp" \
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1$(unwind "$target") LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp" \
     TMPDIR="$build" \
     "$build/tests/fuzz/fuzz_$target" "$corpus" $(dictionary "$target") -max_total_time="$seconds" -timeout=2 \
     -rss_limit_mb=2048 -malloc_limit_mb=1024 -artifact_prefix="$findings/$target-" -print_final_stats=1 \
