@@ -7,7 +7,9 @@
 #   Walk Forward   07_01 whole (0.67 m/s), 002_01 whole (0.54)
 #   Run            002_03 whole (1.24 m/s, flight phases), 09_11 whole (1.67)
 #   Walk Backward  006_06 whole (-0.54 m/s)
-#   Sidestep Left  006_08 whole (+0.53 m/s to the left); Sidestep Right its mirror image (-0.53)
+#   Sidestep Left  006_08 whole (+0.53 m/s to the left); Sidestep Right its mirror image (-0.53).
+#                  A stepping sidestep for 1 s, then a sideways skip with flight phases (17 % of
+#                  its frames airborne): where the check's falls come from (docs/learning.md)
 #   No turn: the only turns in ../shared/data are pivots. 006_10 (2-7.5 s, 1.15 rad/s) keeps both
 #                  feet down in 89 % of its frames and turns the line between them 68 % of the
 #                  way while both are down, the stance feet sliding at 0.07-0.08 m/s; stepping
