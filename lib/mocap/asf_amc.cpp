@@ -1,8 +1,10 @@
 #include "mocap/asf_amc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -39,6 +41,19 @@ Eigen::Matrix3d Euler(const Eigen::Vector3d& xyz, const std::string& order) {
 std::string Upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
+}
+
+// The channel names the ASF grammar allows, in the order the error message lists them.
+const std::vector<std::string> kRootChannels = {"TX", "TY", "TZ", "RX", "RY", "RZ"};
+const std::vector<std::string> kBoneDofs = {"rx", "ry", "rz", "tx", "ty", "tz", "l"};
+
+// `token`, checked against `allowed`: anything else is the file's error on `line`.
+std::string CheckToken(const std::string& token, const std::vector<std::string>& allowed, const char* what,
+                       const std::string& path, int line) {
+  if (std::find(allowed.begin(), allowed.end(), token) != allowed.end()) return token;
+  std::string expected;
+  for (const std::string& a : allowed) expected += (expected.empty() ? "" : " ") + a;
+  Bad(path, line, std::string("unknown ") + what + " '" + token + "' (expected " + expected + ")");
 }
 
 bool ValidOrder(const std::string& order) {
@@ -86,13 +101,7 @@ Clip ImportAsfAmc(const std::string& asf_path, const std::string& amc_path, doub
     } else if (section == ":root") {
       if (key == "order") {
         std::string v;
-        while (in >> v) {
-          v = Upper(v);
-          if (v != "TX" && v != "TY" && v != "TZ" && v != "RX" && v != "RY" && v != "RZ") {
-            Bad(asf_path, line_no, "unknown root order channel '" + v + "' (expected TX TY TZ RX RY RZ)");
-          }
-          root_order.push_back(v);
-        }
+        while (in >> v) root_order.push_back(CheckToken(Upper(v), kRootChannels, "root order channel", asf_path, line_no));
       } else if (key == "axis") {
         in >> root_axis;
         root_axis = Upper(root_axis);
@@ -123,12 +132,7 @@ Clip ImportAsfAmc(const std::string& asf_path, const std::string& amc_path, doub
         bone->axis = Euler(a * angle_unit, bone->axis_order);
       } else if (key == "dof") {
         std::string d;
-        while (in >> d) {
-          if (d != "rx" && d != "ry" && d != "rz" && d != "tx" && d != "ty" && d != "tz" && d != "l") {
-            Bad(asf_path, line_no, "unknown dof '" + d + "'");
-          }
-          bone->dofs.push_back(d);
-        }
+        while (in >> d) bone->dofs.push_back(CheckToken(d, kBoneDofs, "dof", asf_path, line_no));
       } else if (key == "end") {
         if (bone->name.empty()) Bad(asf_path, line_no, "a bone without a name");
         if (bones.count(bone->name)) Bad(asf_path, line_no, "bone '" + bone->name + "' defined twice");
@@ -154,7 +158,7 @@ Clip ImportAsfAmc(const std::string& asf_path, const std::string& amc_path, doub
   }
   if (bone) Bad(asf_path, line_no, "unterminated bone block (truncated file?)");
   if (children["root"].empty()) Bad(asf_path, line_no, "no :hierarchy below root (truncated file?)");
-  if (root_order.empty()) root_order = {"TX", "TY", "TZ", "RX", "RY", "RZ"};
+  if (root_order.empty()) root_order = kRootChannels;
   const double to_m = 0.0254 / length_unit;  // Acclaim lengths are inches times the multiplier
 
   // Skeleton: root, then bones depth-first; leaf bones get an end joint at their tip.

@@ -204,40 +204,35 @@ TEST(AsfAmc, UnitsAxesAndDofSubsets) {
 
 TEST(AsfAmc, BadFilesNameTheLine) {
   csi::testing::TempDir dir;
-  core::WriteFileAtomically(dir / "07.asf", kAsf);
-  auto expect_format_error = [&](const std::string& amc, const std::string& message) {
+  // Each case rewrites the skeleton (07.asf) and the motion (07_02.amc) that LoadMocap pairs.
+  auto expect_format_error = [&](const std::string& asf, const std::string& amc, const std::string& message) {
+    core::WriteFileAtomically(dir / "07.asf", asf);
     core::WriteFileAtomically(dir / "07_02.amc", amc);
     try {
       LoadMocap(dir / "07_02.amc", ZUp());
-      ADD_FAILURE() << "accepted: " << amc;
+      ADD_FAILURE() << "accepted: " << message;
     } catch (const core::FormatError& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   };
-  expect_format_error("1\nroot 1 2 3 0 0 0\nthigh 0 0 0\n", "07_02.amc:3: 'thigh' has 3 values, the ASF declares 2");
-  expect_format_error("1\nroot 1 2 3 0 0 0\nfemur 0 0\n", "unknown bone 'femur'");
-  expect_format_error("1\nroot 1 2 3 0 0 0\n3\nroot 1 2 3 0 0 0\n", "frame 3 follows frame 1");
-  expect_format_error("1\nroot 1 2 x 0 0 0\n", "non-numeric");
-  expect_format_error("", "no frames");
-  std::string asf = kAsf;
-  core::WriteFileAtomically(dir / "08.asf", asf.substr(0, asf.find(":hierarchy")));
-  core::WriteFileAtomically(dir / "08_01.amc", "1\nroot 0 0 0 0 0 0\n");
-  EXPECT_THROW(LoadMocap(dir / "08_01.amc", ZUp()), core::FormatError);
-  core::WriteFileAtomically(dir / "09.asf", asf.substr(0, asf.find("  end\n  begin")));
-  core::WriteFileAtomically(dir / "09_01.amc", "1\nroot 0 0 0 0 0 0\n");
-  EXPECT_THROW(LoadMocap(dir / "09_01.amc", ZUp()), core::FormatError);
+  const std::string asf = kAsf;
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = asf;
+    return s.replace(s.find(from), from.size(), to);
+  };
+  expect_format_error(asf, "1\nroot 1 2 3 0 0 0\nthigh 0 0 0\n", "07_02.amc:3: 'thigh' has 3 values, the ASF declares 2");
+  expect_format_error(asf, "1\nroot 1 2 3 0 0 0\nfemur 0 0\n", "unknown bone 'femur'");
+  expect_format_error(asf, "1\nroot 1 2 3 0 0 0\n3\nroot 1 2 3 0 0 0\n", "frame 3 follows frame 1");
+  expect_format_error(asf, "1\nroot 1 2 x 0 0 0\n", "non-numeric");
+  expect_format_error(asf, "", "no frames");
+  const std::string one_frame = "1\nroot 0 0 0 0 0 0\n";
+  expect_format_error(asf.substr(0, asf.find(":hierarchy")), one_frame, "no :hierarchy below root");
+  expect_format_error(asf.substr(0, asf.find("  end\n  begin")), one_frame, "unterminated bone block");
   // A root channel the ASF grammar does not have ("R"; fuzzing): it once indexed past the root's
   // three coordinates.
-  std::string bad_order = kAsf;
-  bad_order.replace(bad_order.find("order TX TY TZ RX RY RZ"), 23, "order TX TY R RX RY RZ");
-  core::WriteFileAtomically(dir / "11.asf", bad_order);
-  core::WriteFileAtomically(dir / "11_01.amc", "1\nroot 0 0 0 0 0 0\n");
-  try {
-    LoadMocap(dir / "11_01.amc", ZUp());
-    ADD_FAILURE() << "a root order with channel 'R' was read";
-  } catch (const core::FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown root order channel 'R'"), std::string::npos) << e.what();
-  }
+  expect_format_error(replaced("order TX TY TZ RX RY RZ", "order TX TY R RX RY RZ"), one_frame,
+                      "07.asf:8: unknown root order channel 'R' (expected TX TY TZ RX RY RZ)");
+  expect_format_error(replaced("dof rx rz", "dof rx rw"), one_frame, "unknown dof 'rw' (expected rx ry rz tx ty tz l)");
   core::WriteFileAtomically(dir / "10_01.amc", "1\n");
   EXPECT_THROW(LoadMocap(dir / "10_01.amc", ZUp()), core::InputError);  // no 10.asf
 }
