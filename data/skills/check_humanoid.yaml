@@ -7,9 +7,11 @@
 #   Walk Forward   07_01 whole (0.67 m/s), 002_01 whole (0.54)
 #   Run            002_03 whole (1.24 m/s, flight phases), 09_11 whole (1.67)
 #   Walk Backward  006_06 whole (-0.54 m/s)
-#   Sidestep Left  006_08 whole (+0.53 m/s to the left); Sidestep Right its mirror image (-0.53).
-#                  A stepping sidestep for 1 s, then a sideways skip with flight phases (17 % of
-#                  its frames airborne): where the check's falls come from (docs/learning.md)
+#   Sidestep Left  006_08 0.14-0.94 s (+0.38 m/s to the left); Sidestep Right its mirror image.
+#                  One stepping stride (left stance, right stance, both feet down at each end):
+#                  after its first second the clip is a sideways skip with flight phases (17 % of
+#                  the whole clip's frames airborne, +0.53 m/s), where seeds 14-16's falls came
+#                  from (docs/learning.md); the crop has none airborne. Since seed 17.
 #   No turn: the only turns in ../shared/data are pivots. 006_10 (2-7.5 s, 1.15 rad/s) keeps both
 #                  feet down in 89 % of its frames and turns the line between them 68 % of the
 #                  way while both are down, the stance feet sliding at 0.07-0.08 m/s; stepping
@@ -32,7 +34,7 @@ clips:
      label: Run, captions: [run, jog forward]}
   - {name: backward_006_06, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_06.bvh', map: ../maps/character_creator_bruce.yaml, loop: true,
      label: Walk Backward, captions: [walk backward, step back]}
-  - {name: sidestep_006_08, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_08.bvh', map: ../maps/character_creator_bruce.yaml, loop: true,
+  - {name: sidestep_006_08, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/006_08.bvh', map: ../maps/character_creator_bruce.yaml, start: 0.14, end: 0.94, loop: true,
      label: Sidestep Left, captions: [sidestep to the left, walk sideways to the left],
      mirror: {label: Sidestep Right, captions: [sidestep to the right, walk sideways to the right]}}
   - {name: stand_002_04, source: '{data_dir}/mocap/cmu/bvh_iclone_rig/002_04.bvh', map: ../maps/character_creator_bruce.yaml, start: 2.4, end: 4.0, loop: true,
