@@ -35,6 +35,10 @@
 # (docs/learning.md, "Why the humanoid check has no turn").
 # The paper's skill sampling (--adjust_ratio 0.5, seed 15) was not better: accuracy 1.00 at one
 # checkpoint (2500) with 10 % falls, more falls mid-run (25-45 %), the walks no faster; it stays 0.
+# Seed 17, on the sidesteps cropped to their stepping stride (data/skills/check_humanoid.yaml), with
+# these settings unchanged: no more than 1 of 60 check rollouts falls at any checkpoint checked from
+# 12M steps on, Walk Forward at 0.57-0.63 m/s with 0.86-0.96 of the clips' swing; the best checkpoint
+# (3000) fails on Walk Backward (-0.37 of -0.54 m/s) and Sidestep Right's yaw (docs/learning.md).
 num_envs: 256
 horizon: 32
 iterations: 3000
