@@ -45,7 +45,7 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 }
 
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
-                                  const torch::Tensor& rates, VelocityKernel kernel) {
+                                  const torch::Tensor& rates, VelocityKernel kernel, double width) {
   const int64_t ds = features::DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
   torch::Tensor next = transitions.slice(1, ds, 2 * ds);
@@ -57,7 +57,8 @@ torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor
   torch::Tensor yaw_error = (w - target_w).pow(2);
   // The kernel widens with the target: with legged_gym's fixed 0.25 a 3 m/s canter earns
   // exp(-36) standing still and nothing guides the policy towards it.
-  torch::Tensor velocity_width = 0.25 * (1 + target_v.pow(2).sum(-1)), yaw_width = 0.25 * (1 + target_w.pow(2));
+  const double scale = 0.25 * width * width;
+  torch::Tensor velocity_width = scale * (1 + target_v.pow(2).sum(-1)), yaw_width = scale * (1 + target_w.pow(2));
   if (kernel == VelocityKernel::kLaplace) {
     return 0.5 * (torch::exp(-(velocity_error / velocity_width).sqrt()) + torch::exp(-(yaw_error / yaw_width).sqrt()));
   }

@@ -22,13 +22,17 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 //             75 % of its clip's speed keeps 94 % of the reward and nothing pulls it faster;
 //   laplace   exp(-|e| / sqrt(s)): the same scale, a slope of 1 / sqrt(s) right up to the target
 //             (that walk keeps 77 %), and a wider basin far from it.
+// width (--skill_velocity_width) scales sqrt(s) of both halves: 0.5 halves the error at which the
+// reward falls to 1/e and doubles the laplace kernel's slope, for skills that settle at 65-80 % of
+// their clip's speed or wander in yaw under the default width.
 enum class VelocityKernel { kGaussian, kLaplace };
 // "gaussian" or "laplace"; anything else is a UsageError naming it.
 VelocityKernel ParseVelocityKernel(const std::string& name);
 
 // (k(|v_xy - v_c|, s_v) + k(|w_z - w_c|, s_w)) / 2 of each transition row [s_t, s_t+1] (v_r, w_r of
-// s_t+1) under its label c, k the kernel above; in [0, 1].
+// s_t+1) under its label c, k the kernel above with both widths times width^2; in [0, 1].
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
-                                  const torch::Tensor& rates, VelocityKernel kernel = VelocityKernel::kGaussian);
+                                  const torch::Tensor& rates, VelocityKernel kernel = VelocityKernel::kGaussian,
+                                  double width = 1.0);
 
 }  // namespace csi::rl

@@ -133,6 +133,11 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   const double gaussian_cost = 1.0 - SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates)[1].item<double>();
   const double laplace_cost = 1.0 - SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace)[1].item<double>();
   EXPECT_GT(laplace_cost, 3 * gaussian_cost);
+  // Half the width: the same 0.1 m/s costs e^-x for e^-2x, and on the target it still earns 1.
+  torch::Tensor narrow = SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace, 0.5);
+  EXPECT_NEAR(narrow[0].item<double>(), 1.0, 1e-6);
+  const double half = std::exp(-0.1 / std::sqrt(0.25 * (1.0 + speed2)));
+  EXPECT_NEAR(narrow[1].item<double>(), 0.5 * (half * half + 1.0), 1e-5);
   EXPECT_THROW(ParseVelocityKernel("cosine"), core::UsageError);
 }
 
