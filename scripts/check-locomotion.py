@@ -18,6 +18,11 @@ import sys
 ACCURACY, ROW, FALLS = 0.95, 0.85, 0.05
 
 
+def margin_text(margin, before=",", after=""):
+    """' margin +0.12' for a csi-match margin, nothing for none (an older csi-match, a skill never commanded)."""
+    return "" if margin is None else f"{before} margin {margin:+.2f}{after}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("coverage")
@@ -38,13 +43,14 @@ def main():
         skills.append({"name": name, "matched": confusion[i][i], "row_passed": confusion[i][i] >= ROW,
                        "policy": s["policy"], "reference": s["reference"], "motion_ok": s["ok"],
                        "motion_passed": s["passed"], "drift_m": s["drift_m"], "fall_rate": s["fall_rate"],
-                       "gait": s.get("gait")})
+                       "margin": s.get("margin"), "gait": s.get("gait")})
     criteria = {
         "accuracy": {"value": m["accuracy"], "threshold": ACCURACY, "passed": m["accuracy"] >= ACCURACY},
         "every_row": {"value": min(s["matched"] for s in skills), "threshold": ROW,
                       "passed": all(s["row_passed"] for s in skills)},
         "fall_rate": {"value": motion["fall_rate"], "threshold": FALLS, "passed": motion["fall_rate"] < FALLS},
-        "motion": {"passed": motion["passed"]},
+        # margin: how far inside its tolerances the closest skill moves (csi-match's; 0 the edge)
+        "motion": {"passed": motion["passed"], "margin": motion.get("margin")},
     }
     passed = all(c["passed"] for c in criteria.values())
     summary = {"coverage": os.path.abspath(args.coverage), "distance": m.get("distance", "?"), "passed": passed,
@@ -65,8 +71,9 @@ def main():
                       f" ({g['cycles_per_s']['reference']:.1f}) /s")
         print(f"  {s['name']:<16} matched {s['matched']:.2f}  forward {p['forward']:+.2f} ({r['forward']:+.2f})  "
               f"lateral {p['lateral']:+.2f} ({r['lateral']:+.2f})  yaw {p['yaw_rate']:+.2f} ({r['yaw_rate']:+.2f})"
-              f"{drift}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")
-    print("learning check " + ("passed" if passed else "FAILED"))
+              f"{drift}{margin_text(s['margin'])}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")
+    margin = motion.get("margin")
+    print("learning check " + ("passed" if passed else "FAILED") + margin_text(margin, " (motion", ")"))
     return 1 if args.enforce and not passed else 0
 
 

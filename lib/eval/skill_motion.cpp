@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -94,6 +95,10 @@ bool WithinTolerance(double policy, double reference, double relative, double fl
   return std::abs(policy - reference) <= std::max(relative * std::abs(reference), floor);
 }
 
+double ToleranceMargin(double policy, double reference, double relative, double floor) {
+  return 1.0 - std::abs(policy - reference) / std::max(relative * std::abs(reference), floor);
+}
+
 nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
                                   const features::ReferenceMotions& references, const MotionTolerance& tol) {
   const nlohmann::json layout = features::StateLayout(robot);
@@ -133,6 +138,7 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
   long falls = 0;
   for (uint8_t f : fell) falls += f;
   bool all_passed = true;
+  nlohmann::json all_margin = std::numeric_limits<double>::infinity();
   for (int l = 0; l < labels; ++l) {
     std::vector<uint8_t> ref_use(references.frames().size(), 0);
     for (const auto& clip : references.clips()) {
@@ -205,16 +211,29 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
     bool passed = policy.samples > 0;
     for (const auto& [key, value] : ok.items()) passed = passed && value.get<bool>();
     all_passed = all_passed && passed;
+    nlohmann::json margin;  // null: nothing to measure
+    if (policy.samples > 0) {
+      double smallest = std::min({ToleranceMargin(policy.forward, reference.forward, tol.relative, tol.speed),
+                                  ToleranceMargin(policy.lateral, reference.lateral, tol.relative, tol.speed),
+                                  ToleranceMargin(policy.yaw_rate, reference.yaw_rate, tol.relative, tol.yaw_rate)});
+      if (stationary && measured) smallest = std::min(smallest, 1.0 - drift / measured / tol.stand_radius);
+      margin = smallest;
+    }
+    if (margin.is_null() || all_margin.is_null()) {
+      all_margin = nullptr;
+    } else {
+      all_margin = std::min(all_margin.get<double>(), margin.get<double>());
+    }
     skills.push_back({{"name", references.label_names()[l]}, {"policy", RatesJson(policy)},
                       {"reference", RatesJson(reference)}, {"stationary", stationary}, {"trajectories", count},
                       {"fall_rate", count ? double(skill_falls) / count : 0.0}, {"drift_m", drift_json}, {"ok", ok},
-                      {"passed", passed}, {"gait", gait}});
+                      {"passed", passed}, {"margin", margin}, {"gait", gait}});
   }
   return {{"tolerance",
            {{"relative", tol.relative}, {"speed_m_s", tol.speed}, {"yaw_rate_rad_s", tol.yaw_rate},
             {"stand_radius_m", tol.stand_radius}, {"settle_s", tol.settle_s}}},
           {"trajectories", n}, {"falls", falls}, {"fall_rate", n ? double(falls) / n : 0.0}, {"skills", skills},
-          {"passed", all_passed}};
+          {"passed", all_passed}, {"margin", labels ? all_margin : nlohmann::json()}};
 }
 
 }  // namespace csi::eval

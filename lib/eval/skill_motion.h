@@ -45,11 +45,17 @@ Gait MeasureGait(const float* states, int64_t rows, int ds, int q_offset, int jo
 // Whether a policy value is within tolerance of its reference: |p - r| <= max(relative |r|,
 // floor). For |r| >= floor that also means the same sign.
 bool WithinTolerance(double policy, double reference, double relative, double floor);
+// How far inside that tolerance: 1 - |p - r| / max(relative |r|, floor), 1 on the reference, 0
+// on the tolerance's edge, negative outside (-1: off by twice the tolerance). A skill's margin
+// is its rates' (and a stationary skill's drift's, 1 - drift / stand_radius) smallest, so a
+// checkpoint passing by 0.01 m/s can be told from one passing by 0.1.
+double ToleranceMargin(double policy, double reference, double relative, double floor);
 
 // {tolerance, fall_rate, falls, trajectories, skills: [{name, policy, reference, stationary,
 // trajectories, fall_rate, drift_m (null without root_pos), ok: {forward, lateral, yaw_rate,
-// drift}, passed, gait: {joint, amplitude: {policy, reference, ratio}, cycles_per_s: {policy,
-// reference}}}], passed}. A trajectory falls when any of its steps terminated. The gait is
+// drift}, passed, margin (null when no step was commanded the skill), gait: {joint, amplitude:
+// {policy, reference, ratio}, cycles_per_s: {policy, reference}}}], passed, margin (the skills'
+// smallest; null when one is null)}. A trajectory falls when any of its steps terminated. The gait is
 // reported, not judged: its policy side is the mean over the upright trajectories commanded the
 // skill throughout (null when there are none), its reference side the mean over the skill's
 // clips, and its joint the one that swings most in them.

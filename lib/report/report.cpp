@@ -202,8 +202,10 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
        << Fixed(motion["tolerance"].value("speed_m_s", 0.1), 2) << " m/s / "
        << Fixed(motion["tolerance"].value("yaw_rate_rad_s", 0.1), 2) << " rad/s; drift: a stationary skill's mean "
        << "largest distance from its start (at most " << Fixed(motion["tolerance"].value("stand_radius_m", 0.3), 2)
-       << " m). Fall rate " << Fixed(100.0 * motion.value("fall_rate", 0.0), 1) << " %.\n\n";
-    md << "| skill | forward | lateral | yaw rate | drift | falls | passed |\n|---|---|---|---|---|---|---|\n";
+       << " m). Fall rate " << Fixed(100.0 * motion.value("fall_rate", 0.0), 1) << " %. Margin: how far inside "
+       << "those tolerances the skill moves (1 on its references, 0 on the edge, negative outside).\n\n";
+    md << "| skill | forward | lateral | yaw rate | drift | falls | margin | passed |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
     for (const auto& skill : motion["skills"]) {
       const auto &p = skill["policy"], &r = skill["reference"];
       auto cell = [&](const char* key, const char* ok) {
@@ -214,7 +216,8 @@ std::string RenderReport(const ReportOptions& options, const std::vector<std::pa
       md << "| " << skill.value("name", std::string()) << " | " << cell("forward", "forward") << " | "
          << cell("lateral", "lateral") << " | " << cell("yaw_rate", "yaw_rate") << " | " << drift
          << (skill["ok"].value("drift", true) ? "" : " !") << " | " << Fixed(100.0 * skill.value("fall_rate", 0.0), 1)
-         << " % | " << (skill.value("passed", false) ? "yes" : "no") << " |\n";
+         << " % | " << (skill.value("margin", nlohmann::json()).is_number() ? Fixed(skill["margin"].get<double>(), 2) : dash)
+         << " | " << (skill.value("passed", false) ? "yes" : "no") << " |\n";
     }
   }
   for (const char* kind : {"coverage", "transitions"}) {

@@ -1,6 +1,7 @@
 #include "rl/training_eval.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,12 +49,14 @@ CheckpointScore ScoreOf(const nlohmann::json& metrics) {
   score.fall_rate = metrics["motion"]["fall_rate"].get<double>();
   score.falls_ok = score.fall_rate < 0.05;
   score.accuracy = metrics["accuracy"].get<double>();
+  const nlohmann::json margin = metrics["motion"].value("margin", nlohmann::json());
+  if (margin.is_number()) score.margin = margin.get<double>();
   return score;
 }
 
 bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b) {
-  return std::make_tuple(a.skills_passed, a.falls_ok, a.accuracy, -a.fall_rate) >=
-         std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy, -b.fall_rate);
+  return std::make_tuple(a.skills_passed, a.falls_ok, a.accuracy >= 0.95, a.margin, a.accuracy, -a.fall_rate) >=
+         std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy >= 0.95, b.margin, b.accuracy, -b.fall_rate);
 }
 
 namespace {
@@ -93,6 +96,8 @@ void TrainingEvaluator::Start(bool resume, int iteration) {
     if (resume && readable && best["iteration"].get<int>() <= iteration) {
       best_ = CheckpointScore{best["skills_passed"].get<int>(), best["fall_rate"].get<double>() < 0.05,
                               best["accuracy"].get<double>(), best["fall_rate"].get<double>()};
+      // A record from before the margin had none: any margin then beats it at equal passes.
+      if (best.value("margin", nlohmann::json()).is_number()) best_->margin = best["margin"].get<double>();
     } else {
       for (const std::string& stale : {record, run_dir_ + kBestCheckpoint, run_dir_ + kBestCheckpoint + ".json"}) {
         std::filesystem::remove(stale);
@@ -121,8 +126,10 @@ void TrainingEvaluator::KeepIfBest(const std::string& checkpoint, int iteration,
                            {"skills_passed", score.skills_passed},
                            {"accuracy", score.accuracy},
                            {"fall_rate", score.fall_rate},
+                           {"margin", std::isfinite(score.margin) ? nlohmann::json(score.margin) : nlohmann::json()},
                            {"rule", "most skills passing (row >= 0.85 and motion as the references), then falls < 5 %, "
-                                    "then accuracy, then fewer falls; ties to the later checkpoint"}};
+                                    "then accuracy >= 0.95, then the motion's margin to its tolerances, then accuracy, "
+                                    "then fewer falls; ties to the later checkpoint"}};
   core::WriteFileAtomically(run_dir_ + kBestRecord, record.dump(2) + "\n");
   best_ = score;
 }

@@ -11,6 +11,7 @@
 // draw from that cycle, and a user evaluates or deploys the checkpoint the run measured best.
 #pragma once
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -29,11 +30,16 @@ void TruncateRunCsv(const std::string& path, int iteration, const std::string& h
 
 // How well one checkpoint did, by the locomotion check's criteria (scripts/check-locomotion.py):
 // compared first by the skills that pass (>= 0.85 on their own row of the confusion and moving
-// as their references do), then by fewer than 5 % falls, then accuracy, then fewer falls.
+// as their references do), then by fewer than 5 % falls, then by an accuracy of at least 95 %,
+// then by the motion's margin (csi-match's, the smallest over the skills of how far inside its
+// tolerances each moves), then accuracy, then fewer falls. The margin before the accuracy:
+// among checkpoints passing alike, the one passing by 0.1 m/s is the one that still passes on
+// other rollouts, where one passing by 0.01 m/s is a coin toss (rollout noise is 0.03-0.04 m/s).
 struct CheckpointScore {
   int skills_passed = 0;
   bool falls_ok = false;
   double accuracy = 0.0, fall_rate = 1.0;
+  double margin = -std::numeric_limits<double>::infinity();  // none measured: the lowest
 };
 // From csi-match's metrics (eval::MatchMetrics).
 CheckpointScore ScoreOf(const nlohmann::json& metrics);

@@ -197,6 +197,23 @@ TEST(SkillMotion, ReferenceCopiesMatchTheirClipsRatesAndReversedOnesFail) {
   EXPECT_FALSE(bad["skills"][0]["ok"]["forward"].get<bool>());
   EXPECT_FALSE(bad["skills"][3]["ok"]["yaw_rate"].get<bool>());
   EXPECT_FALSE(bad["passed"].get<bool>());
+  // The margins: a skill's is its rates' smallest, 1 - |p - r| / tolerance. The copies' rates are
+  // near their clips' (after the settling steps, a part of the clip), so every skill's margin is
+  // positive; reversed, the walk is off by about twice its speed, some eight tolerances.
+  auto rates_margin = [](const nlohmann::json& skill) {
+    double smallest = 1.0;
+    for (const char* rate : {"forward", "lateral", "yaw_rate"}) {
+      smallest = std::min(smallest, ToleranceMargin(skill["policy"][rate].get<double>(),
+                                                    skill["reference"][rate].get<double>(), 0.25, 0.1));
+    }
+    return smallest;
+  };
+  EXPECT_NEAR(walk["margin"].get<double>(), rates_margin(walk), 1e-9) << walk.dump();
+  EXPECT_GT(walk["margin"].get<double>(), 0.5) << walk.dump();
+  EXPECT_GT(m["margin"].get<double>(), 0.0) << m.dump();
+  EXPECT_NEAR(bad["skills"][0]["margin"].get<double>(), rates_margin(bad["skills"][0]), 1e-9);
+  EXPECT_LT(bad["skills"][0]["margin"].get<double>(), -6.0) << bad["skills"][0].dump();
+  EXPECT_LE(bad["margin"].get<double>(), bad["skills"][0]["margin"].get<double>());
 }
 
 TEST(SkillMotion, FallsAndDriftAreCounted) {
@@ -223,7 +240,13 @@ TEST(SkillMotion, FallsAndDriftAreCounted) {
   protocol.motion.stand_radius = 0.29;
   EXPECT_FALSE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
   protocol.motion.stand_radius = 0.31;
-  EXPECT_TRUE(MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2]["ok"]["drift"].get<bool>());
+  const nlohmann::json wider = MatchMetrics(t, Dataset(), kRobot, protocol)["motion"]["skills"][2];
+  EXPECT_TRUE(wider["ok"]["drift"].get<bool>());
+  // Its margin is the drift's, 1 - 0.3 / 0.31, where the copied clip's rates have margin 1.
+  EXPECT_NEAR(wider["margin"].get<double>(), 1.0 - 0.3 / 0.31, 1e-4) << wider.dump();
+  // Skills no step was commanded have no margin, nor then has the check.
+  EXPECT_TRUE(m["skills"][0]["margin"].is_null());
+  EXPECT_TRUE(m["margin"].is_null());
 }
 
 TEST(Gait, ASineGivesItsSpreadAndRateAndNoiseAroundTheMeanDoesNotCount) {
@@ -276,6 +299,10 @@ TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {
   EXPECT_FALSE(WithinTolerance(0.7, 1.0, 0.25, 0.1));
   EXPECT_TRUE(WithinTolerance(0.05, -0.02, 0.25, 0.1));  // near zero: the floor
   EXPECT_FALSE(WithinTolerance(-0.01, 0.2, 0.25, 0.1));  // the wrong way
+  EXPECT_NEAR(ToleranceMargin(1.0, 1.0, 0.25, 0.1), 1.0, 1e-12);
+  EXPECT_NEAR(ToleranceMargin(0.8, 1.0, 0.25, 0.1), 0.2, 1e-12);   // 0.2 of a 0.25 tolerance
+  EXPECT_NEAR(ToleranceMargin(0.7, 1.0, 0.25, 0.1), -0.2, 1e-12);  // outside
+  EXPECT_NEAR(ToleranceMargin(0.05, -0.02, 0.25, 0.1), 0.3, 1e-12);
 }
 
 TEST(Apd, IdenticalTrajectoriesGiveZeroAndTwoKnownOnesTheirDistance) {

@@ -12,10 +12,13 @@ namespace csi::rl {
 namespace {
 
 // csi-match's metrics for two skills: their rows' diagonal, whether each moves as its references.
-nlohmann::json Metrics(double row0, double row1, bool moves0, bool moves1, double accuracy, double fall_rate) {
+// The motion's margin null unless given (csi-match's before it had one).
+nlohmann::json Metrics(double row0, double row1, bool moves0, bool moves1, double accuracy, double fall_rate,
+                       nlohmann::json margin = nullptr) {
   return {{"accuracy", accuracy},
           {"confusion", {{row0, 1 - row0}, {1 - row1, row1}}},
-          {"motion", {{"fall_rate", fall_rate}, {"skills", {{{"passed", moves0}}, {{"passed", moves1}}}}}}};
+          {"motion",
+           {{"fall_rate", fall_rate}, {"margin", margin}, {"skills", {{{"passed", moves0}}, {{"passed", moves1}}}}}}};
 }
 
 TEST(CheckpointScore, CountsSkillsThatAreMatchedAndMoveAsTheirReferences) {
@@ -42,6 +45,17 @@ TEST(CheckpointScore, PassingSkillsOutrankAccuracyAndFallsOutrankAccuracy) {
                              ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.03))));
   EXPECT_FALSE(AtLeastAsGood(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.03)),
                              ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0))));
+  // Passing alike, an accuracy under 95 % (the check's criterion) loses to any margin; over it,
+  // the larger margin wins over a higher accuracy, and a margin over none.
+  EXPECT_FALSE(AtLeastAsGood(ScoreOf(Metrics(0.9, 0.9, true, true, 0.9, 0.0, 0.6)),
+                             ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0, 0.1))));
+  EXPECT_TRUE(AtLeastAsGood(ScoreOf(Metrics(0.95, 0.95, true, true, 0.95, 0.0, 0.3)),
+                            ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0, 0.1))));
+  EXPECT_FALSE(AtLeastAsGood(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0, 0.1)),
+                             ScoreOf(Metrics(0.95, 0.95, true, true, 0.95, 0.0, 0.3))));
+  EXPECT_TRUE(AtLeastAsGood(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0, -0.5)),
+                            ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0))));
+  EXPECT_DOUBLE_EQ(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0, 0.25)).margin, 0.25);
   // A tie goes to the later checkpoint: equal scores rank as at least as good.
   EXPECT_TRUE(AtLeastAsGood(ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0)),
                             ScoreOf(Metrics(1.0, 1.0, true, true, 1.0, 0.0))));

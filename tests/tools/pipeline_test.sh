@@ -39,6 +39,8 @@ done
 grep -q "Language-directed rollout" "$d/report.md" || fail "demo report lacks the language section"
 grep -q "Matching protocol: grouped distance" "$d/report.md" || fail "demo report does not name the matching protocol"
 grep -q "## Motion by skill: csi" "$d/report.md" || fail "demo report lacks the motion table"
+grep -qF "| skill | forward | lateral | yaw rate | drift | falls | margin | passed |" "$d/report.md" ||
+  fail "demo report's motion table lacks the margin"
 grep -q "The paper's claims against these numbers" "$d/report.md" && grep -q '"verdict"' "$d/report.json" ||
   fail "demo report does not judge the paper's claims"
 "${mk[@]}" -q demo-artifacts SCALE=smoke ||
