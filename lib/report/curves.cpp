@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -231,6 +232,15 @@ void RunCurves(const CurvesOptions& options) {
       if (c.rfind("matched_", 0) == 0) matched.push_back({c, skill(c.substr(8))});
     }
     panels.push_back(Panel("per skill: share matched to the commanded skill", Pick(eval, matched)));
+    if (eval.values.count("motion_margin")) {
+      // Drawn from -1 up (a skill off by twice its tolerance): the early margins of -10 and
+      // below would flatten the part that decides, around 0.
+      std::vector<Series> margin = Pick(eval, {{"motion_margin", "motion margin"}});
+      for (Series& series : margin) {
+        for (double& y : series.y) y = std::isfinite(y) ? std::max(y, -1.0) : y;
+      }
+      panels.push_back(Panel("worst skill's motion margin (0: its tolerance's edge; clipped at -1)", margin));
+    }
   }
   panels.push_back(Panel("reward per step, by term (weighted, ramp applied)", Pick(log, contributions)));
   panels.push_back(Panel("penalty ramp and skill-velocity weight",

@@ -77,6 +77,7 @@ TrainingEvaluator::TrainingEvaluator(const TrainingEvalOptions& options, std::st
       table_.Add(std::string(column) + "_" + std::to_string(l), 3);
     }
   }
+  table_.Add("motion_margin", 3);  // csi-match's motion.margin; appended, so older eval.csv files resume
 }
 
 void TrainingEvaluator::Start(bool resume, int iteration) {
@@ -162,6 +163,8 @@ std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int itera
     values.push_back(m["confusion"][l][l].get<double>());
     for (const char* rate : {"forward", "lateral", "yaw_rate"}) values.push_back(p[rate].get<double>());
   }
+  const nlohmann::json& margin = m["motion"]["margin"];  // null: a skill was never commanded (nan in the CSV)
+  values.push_back(margin.is_number() ? margin.get<double>() : std::numeric_limits<double>::quiet_NaN());
   const std::string row = table_.Row(values);
   std::ofstream(run_dir_ + "/eval.csv", std::ios::app) << row << "\n" << std::flush;
   KeepIfBest(checkpoint, iteration, env_steps, ScoreOf(m));

@@ -13,6 +13,8 @@ cd "$src" || exit 1
 [ "$(wc -l < "$tmp/run/eval.csv")" -eq 3 ] || fail "eval.csv does not hold a header and 2 rows"
 head -1 "$tmp/run/eval.csv" | grep -q "^iteration,env_steps,accuracy,fall_rate,coverage_entropy,motion_passed,matched_0" ||
   fail "eval.csv header: $(head -1 "$tmp/run/eval.csv")"
+head -1 "$tmp/run/eval.csv" | grep -q ",motion_margin$" || fail "eval.csv lacks the motion margin: $(head -1 "$tmp/run/eval.csv")"
+grep -q '"margin"' "$tmp/run/best.json" || fail "best.json lacks the margin: $(cat "$tmp/run/best.json")"
 # The best checkpoint so far, with the record of which one and why.
 [ -s "$tmp/run/checkpoint_best.pt" ] && [ -s "$tmp/run/checkpoint_best.pt.json" ] || fail "no checkpoint_best.pt"
 grep -q '"checkpoint": "checkpoint_[12].pt"' "$tmp/run/best.json" && grep -q '"skills_passed"' "$tmp/run/best.json" ||
