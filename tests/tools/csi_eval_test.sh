@@ -32,6 +32,25 @@ grep -q '"iteration": 1,' "$tmp/resumed_1/best.json" || fail "resume lost the be
 grep -q '"iteration": 3,' "$tmp/resumed_99/best.json" || fail "resume kept a best from after its checkpoint"
 head -1 "$tmp/run/log.csv" | grep -q "penalty_scale,reward_skill_velocity,w_skill_velocity" || fail "log.csv lacks the schedule columns"
 ck="$tmp/run/checkpoint_2.pt"
+# scripts/check-checkpoints.py: the check of each checkpoint into one table; a second call
+# reuses the checks it finds; bad arguments exit 2 and write nothing.
+checks=(python3 "$src/scripts/check-checkpoints.py" "$tmp/run" --dataset "$tmp/demo.npz" -o "$tmp/checks"
+        --trajectories 4 --steps 6 --bin "$bin")
+run 0 "check-checkpoints" - -- "${checks[@]}"
+[ "$(grep -c '^| [12] (' "$tmp/checks/checks.md")" -eq 2 ] && [ -s "$tmp/checks/2/summary.json" ] &&
+  [ ! -e "$tmp/checks/2/rollouts.npz" ] || fail "check-checkpoints: $(cat "$tmp/checks/checks.md")"
+python3 -c "import json, sys; rows = json.load(open(sys.argv[1])); assert [r['iteration'] for r in rows] == [1, 2]" \
+  "$tmp/checks/checks.json" || fail "check-checkpoints: checks.json"
+touch -d '2000-01-01' "$tmp/checks/1/summary.json"
+run 0 "check-checkpoints again" - -- "${checks[@]}"
+[ "$(stat -c %Y "$tmp/checks/1/summary.json")" = "$(date -d '2000-01-01' +%s)" ] || fail "check-checkpoints checked 1 again"
+for bad in "--from 99" "--every 0" "--dataset $tmp/none.npz"; do
+  python3 "$src/scripts/check-checkpoints.py" "$tmp/run" --dataset "$tmp/demo.npz" -o "$tmp/checks_bad" --bin "$bin" \
+    $bad >/dev/null 2>"$tmp/stderr"
+  got=$?
+  [ "$got" -eq 2 ] && grep -q "^check-checkpoints: error: " "$tmp/stderr" && [ ! -e "$tmp/checks_bad" ] ||
+    fail "check-checkpoints $bad: exit $got, $(cat "$tmp/stderr")"
+done
 run 0 "rollout of the best checkpoint" - -- "$bin/csi-rollout" --checkpoint "$tmp/run/checkpoint_best.pt" --dataset "$tmp/demo.npz" -o "$tmp/best.npz" --num_trajectories 2 --steps 5
 run 0 "rollout, random labels" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/random.npz" --num_trajectories 12 --steps 20
 run 0 "rollout, label switches" - -- "$bin/csi-rollout" --checkpoint "$ck" --dataset "$tmp/demo.npz" -o "$tmp/switch.npz" --num_trajectories 12 --steps 20 --schedule switch
