@@ -40,7 +40,7 @@
 # 12M steps on, Walk Forward at 0.57-0.63 m/s with 0.86-0.96 of the clips' swing; the best checkpoint
 # (3000) fails on Walk Backward (-0.37 of -0.54 m/s) and Sidestep Right's yaw (docs/learning.md).
 # Half the skill-velocity kernel's width (--skill_velocity_width 0.5, seed 18) kept the speeds
-# (backward -0.46..-0.53 m/s in training) but every gait became a shuffle (Walk Forward 0.2-0.5 of
+# (backward -0.46..-0.53 m/s in training) but every gait became a shuffle (Walk Forward 0.2-0.52 of
 # its clip's swing) with 5-13 % falls; the default width stays.
 num_envs: 256
 horizon: 32
