@@ -23,8 +23,9 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 //   laplace   exp(-|e| / sqrt(s)): the same scale, a slope of 1 / sqrt(s) right up to the target
 //             (that walk keeps 77 %), and a wider basin far from it.
 // width (--skill_velocity_width) scales sqrt(s) of both halves: 0.5 halves the error at which the
-// reward falls to 1/e and doubles the laplace kernel's slope, for skills that settle at 65-80 % of
-// their clip's speed or wander in yaw under the default width.
+// reward falls to 1/e and doubles the laplace kernel's slope. Measured on the humanoid check at
+// 0.5 (seed 18, docs/learning.md): the walks kept their speed through the penalty ramp, but as
+// shuffles (a fifth to a half of the clips' joint swing) and with more falls; 1 stays the default.
 enum class VelocityKernel { kGaussian, kLaplace };
 // "gaussian" or "laplace"; anything else is a UsageError naming it.
 VelocityKernel ParseVelocityKernel(const std::string& name);
