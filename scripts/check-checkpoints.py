@@ -69,8 +69,10 @@ def row_of(iteration, summary, sidecar):
             "fall_rate": c["fall_rate"]["value"], "skills_passing": sum(passing), "skills": len(skills),
             "margin": c["motion"].get("margin"), "env_steps": sidecar.get("env_steps"),
             "failing": [s["name"] for s, ok in zip(skills, passing) if not ok],
+            "accuracy_passed": c["accuracy"]["passed"], "falls_passed": c["fall_rate"]["passed"],
             "rates": [{"name": s["name"], "policy": s["policy"], "reference": s["reference"], "ok": s["motion_ok"],
-                       "matched": s["matched"], "drift_m": s["drift_m"]} for s in skills]}
+                       "matched": s["matched"], "row_passed": s["row_passed"], "drift_m": s["drift_m"]}
+                      for s in skills]}
 
 
 def cell(rate):
@@ -89,7 +91,7 @@ def cell(rate):
     if rate["drift_m"] is not None and "drift" in ok:
         text = f"drift {rate['drift_m']:.2f} m"
         parts.append(text if ok["drift"] else f"**{text}**")
-    if rate["matched"] < 0.85:
+    if not rate["row_passed"]:
         parts.append(f"**row {rate['matched']:.2f}**")
     return ", ".join(parts)
 
@@ -107,8 +109,8 @@ def markdown(rows, args):
              "|" + "---|" * (5 + len(names))]
     for r in rows:
         margin = "-" if r["margin"] is None else f"{r['margin']:+.2f}"
-        acc = f"{r['accuracy']:.2f}" if r["accuracy"] >= 0.95 else f"**{r['accuracy']:.2f}**"
-        falls = f"{100 * r['fall_rate']:.1f} %" if r["fall_rate"] < 0.05 else f"**{100 * r['fall_rate']:.1f} %**"
+        acc = f"{r['accuracy']:.2f}" if r["accuracy_passed"] else f"**{r['accuracy']:.2f}**"
+        falls = f"{100 * r['fall_rate']:.1f} %" if r["falls_passed"] else f"**{100 * r['fall_rate']:.1f} %**"
         steps = "" if r["env_steps"] is None else f" ({r['env_steps'] / 1e6:.1f}M)"
         lines.append(f"| {r['iteration']}{steps}{' passes' if r['passed'] else ''} | {acc} | {falls} | "
                      f"{r['skills_passing']} of {r['skills']} | {margin} | " +

@@ -138,7 +138,8 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
   long falls = 0;
   for (uint8_t f : fell) falls += f;
   bool all_passed = true;
-  nlohmann::json all_margin = std::numeric_limits<double>::infinity();
+  double all_margin = std::numeric_limits<double>::infinity();
+  bool every_skill_measured = true;
   for (int l = 0; l < labels; ++l) {
     std::vector<uint8_t> ref_use(references.frames().size(), 0);
     for (const auto& clip : references.clips()) {
@@ -219,11 +220,8 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
       if (stationary && measured) smallest = std::min(smallest, 1.0 - drift / measured / tol.stand_radius);
       margin = smallest;
     }
-    if (margin.is_null() || all_margin.is_null()) {
-      all_margin = nullptr;
-    } else {
-      all_margin = std::min(all_margin.get<double>(), margin.get<double>());
-    }
+    every_skill_measured = every_skill_measured && !margin.is_null();
+    if (!margin.is_null()) all_margin = std::min(all_margin, margin.get<double>());
     skills.push_back({{"name", references.label_names()[l]}, {"policy", RatesJson(policy)},
                       {"reference", RatesJson(reference)}, {"stationary", stationary}, {"trajectories", count},
                       {"fall_rate", count ? double(skill_falls) / count : 0.0}, {"drift_m", drift_json}, {"ok", ok},
@@ -233,7 +231,7 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
            {{"relative", tol.relative}, {"speed_m_s", tol.speed}, {"yaw_rate_rad_s", tol.yaw_rate},
             {"stand_radius_m", tol.stand_radius}, {"settle_s", tol.settle_s}}},
           {"trajectories", n}, {"falls", falls}, {"fall_rate", n ? double(falls) / n : 0.0}, {"skills", skills},
-          {"passed", all_passed}, {"margin", labels ? all_margin : nlohmann::json()}};
+          {"passed", all_passed}, {"margin", labels && every_skill_measured ? nlohmann::json(all_margin) : nlohmann::json()}};
 }
 
 }  // namespace csi::eval

@@ -163,11 +163,12 @@ std::string TrainingEvaluator::Evaluate(const std::string& checkpoint, int itera
     values.push_back(m["confusion"][l][l].get<double>());
     for (const char* rate : {"forward", "lateral", "yaw_rate"}) values.push_back(p[rate].get<double>());
   }
-  const nlohmann::json& margin = m["motion"]["margin"];  // null: a skill was never commanded (nan in the CSV)
-  values.push_back(margin.is_number() ? margin.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  const CheckpointScore score = ScoreOf(m);
+  // No margin (a skill never commanded) is nan in the CSV, a gap in csi-curves.
+  values.push_back(std::isfinite(score.margin) ? score.margin : std::numeric_limits<double>::quiet_NaN());
   const std::string row = table_.Row(values);
   std::ofstream(run_dir_ + "/eval.csv", std::ios::app) << row << "\n" << std::flush;
-  KeepIfBest(checkpoint, iteration, env_steps, ScoreOf(m));
+  KeepIfBest(checkpoint, iteration, env_steps, score);
   core::LogInfo("iteration ", iteration, ": accuracy ", m["accuracy"].get<double>(), ", fall rate ",
                 m["motion"]["fall_rate"].get<double>());
   return row;
