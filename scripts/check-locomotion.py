@@ -15,6 +15,8 @@ import json
 import os
 import sys
 
+# csi-train keeps its best checkpoint by the same thresholds (rl/training_eval.h kCheck*;
+# tests/rl/training_eval_test fails when they differ).
 ACCURACY, ROW, FALLS = 0.95, 0.85, 0.05
 
 

@@ -15,6 +15,7 @@ Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references
 
 nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
   return {{"reference_start_probability", o.reference_start_probability},
+          {"matched_start_probability", o.matched_start_probability},
           {"max_episode_steps", o.max_episode_steps},
           {"min_height_fraction", o.min_height_fraction},
           {"action_scale", o.action_scale},
@@ -32,6 +33,7 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   if (!json.is_object()) return o;
   try {
     o.reference_start_probability = json.value("reference_start_probability", o.reference_start_probability);
+    o.matched_start_probability = json.value("matched_start_probability", o.matched_start_probability);
     o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
     o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
     o.action_scale = json.value("action_scale", o.action_scale);
@@ -45,7 +47,8 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   } catch (const nlohmann::json::exception& e) {
     throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
   }
-  if (!(o.action_scale > 0) || !(o.sim.physics_dt > 0) || o.sim.physics_steps_per_control < 1 || !(o.sim.gain_scale >= 0)) {
+  if (!(o.action_scale > 0) || !(o.matched_start_probability >= 0 && o.matched_start_probability <= 1) ||
+      !(o.sim.physics_dt > 0) || o.sim.physics_steps_per_control < 1 || !(o.sim.gain_scale >= 0)) {
     throw core::FormatError("checkpoint 'env' options out of range: " + json.dump(), "the checkpoint's sidecar is damaged");
   }
   return o;
@@ -67,15 +70,39 @@ features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim
   return state;
 }
 
+int Env::DrawLabel() {
+  return label_weights_.empty()
+             ? std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_)
+             : std::discrete_distribution<int>(label_weights_.begin(), label_weights_.end())(rng_);
+}
+
+const features::KinematicState& Env::DrawReferenceFrame(int label) {
+  const auto& clips = references_->clips();
+  std::vector<size_t> of_label;
+  if (label >= 0) {
+    for (size_t i = 0; i < clips.size(); ++i) {
+      if (clips[i].label == label) of_label.push_back(i);
+    }
+  }
+  const features::ReferenceClip& clip =
+      of_label.empty() ? clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)]
+                       : clips[of_label[std::uniform_int_distribution<size_t>(0, of_label.size() - 1)(rng_)]];
+  return references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+}
+
 void Env::Reset() {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   sim::RobotState start;
   bool from_reference = references_ && !references_->clips().empty() && unit(rng_) < options_.reference_start_probability;
+  // A matched start draws the skill first and starts from one of its clips; otherwise the label
+  // is drawn independently of the start state (after it: the random stream of runs without
+  // matched starts is unchanged), which is what teaches switching.
+  int label = -1;
+  if (from_reference && options_.matched_start_probability > 0 && unit(rng_) < options_.matched_start_probability) {
+    label = DrawLabel();
+  }
   if (from_reference && robot_.config.floating_base) {
-    const auto& clips = references_->clips();
-    const features::ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
-    const features::KinematicState& ref =
-        references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+    const features::KinematicState& ref = DrawReferenceFrame(label);
     start.world_from_root = ref.world_from_root;
     // Episodes start over the origin whatever the clip's position: only its height matters.
     start.world_from_root.translation().head<2>().setZero();
@@ -85,10 +112,7 @@ void Env::Reset() {
     start.qd = ref.qd;
   } else if (from_reference) {
     // A fixed base stays where it is mounted; only the joints start from the reference.
-    const auto& clips = references_->clips();
-    const features::ReferenceClip& clip = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)];
-    const features::KinematicState& ref =
-        references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+    const features::KinematicState& ref = DrawReferenceFrame(label);
     start.world_from_root.translation().z() = features::MountHeight(robot_);
     start.q = ref.q;
     start.qd = ref.qd;
@@ -99,10 +123,7 @@ void Env::Reset() {
     start.qd = Eigen::VectorXd::Zero(robot_.model.nq());
   }
   sim_->SetState(start);
-  // The label is drawn independently of the start state: this is what teaches switching.
-  label_ = label_weights_.empty()
-               ? std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_)
-               : std::discrete_distribution<int>(label_weights_.begin(), label_weights_.end())(rng_);
+  label_ = label >= 0 ? label : DrawLabel();
   previous_action_.setZero();
   steps_ = 0;
   state_ = ReadKinematicState(robot_, *sim_);

@@ -18,6 +18,9 @@ namespace csi::env {
 struct EnvOptions {
   sim::SimOptions sim;
   double reference_start_probability = 0.7;  // else the default pose
+  // Share of the reference starts drawn from a clip of the episode's own skill (else from any
+  // clip, the paper's independent draw). Training only: rollouts keep the paper's draw.
+  double matched_start_probability = 0.0;
   int max_episode_steps = 300;               // time-out (6 s at 50 Hz)
   double min_height_fraction = 0.4;          // terminate when the root drops below this x base_height
   double action_scale = 1.0;                 // PD target = default pose + action_scale * action
@@ -91,6 +94,10 @@ class Env {
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;
   std::vector<double> label_weights_;
+
+  int DrawLabel();
+  // A random frame of a random clip; of a clip of `label` when one exists and label >= 0.
+  const features::KinematicState& DrawReferenceFrame(int label);
 };
 
 }  // namespace csi::env

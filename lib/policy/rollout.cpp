@@ -116,6 +116,9 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   env::EnvOptions env_options = env::EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   if (options.default_start) env_options.reference_start_probability = 0.0;
+  // Rollouts start as the paper's evaluation does, whatever training did (csi-train
+  // --matched_start_probability): a start state independent of the commanded skill.
+  env_options.matched_start_probability = 0.0;
   const int batch = std::min(options.batch, options.num_trajectories);
   env::VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();

@@ -74,6 +74,9 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--action_scale", action_scale, "PD target = default pose + action_scale * action");
   app.add_option("--reference_start_probability", reference_start_probability,
                  "share of episodes starting from a reference state (else the default pose)");
+  app.add_option("--matched_start_probability", matched_start_probability,
+                 "share of the reference starts drawn from a clip of the episode's commanded skill (0: any clip, "
+                 "the paper's independent draw)");
   app.add_option("--gain_scale", gain_scale, "multiplies every PD gain of the robot yaml");
   app.add_option("--eval_trajectories", eval_trajectories,
                  "rollouts measured at every checkpoint into eval.csv (0: none)");
@@ -160,6 +163,8 @@ void TrainOptions::Check() const {
   Require(gain_scale > 0, "gain_scale", gain_scale, "must be > 0");
   Require(reference_start_probability >= 0 && reference_start_probability <= 1, "reference_start_probability",
           reference_start_probability, "must be in [0, 1]");
+  Require(matched_start_probability >= 0 && matched_start_probability <= 1, "matched_start_probability",
+          matched_start_probability, "must be in [0, 1]");
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
 }
 

@@ -75,6 +75,10 @@ struct TrainOptions {
   // The environment: PD target = default pose + action_scale * action; the share of episodes
   // that start from a reference state; PD gains times gain_scale.
   double action_scale = 1.0, reference_start_probability = 0.7, gain_scale = 1.0;
+  // Share of those reference starts taken from a clip of the episode's commanded skill, as
+  // DeepMimic's reference state initialisation does for its one clip (0: the paper's independent
+  // draw, where a skill of one clip out of N starts in its own motion 1/N of the time).
+  double matched_start_probability = 0.0;
   // Learning curves (rl/training_eval.h): at every checkpoint this many rollouts of eval_steps,
   // measured into eval.csv; 0: none.
   int eval_trajectories = 0, eval_steps = 150;

@@ -112,6 +112,7 @@ EnvOptions EnvOptionsFrom(const TrainOptions& options) {
   env.max_episode_steps = options.max_episode_steps;
   env.action_scale = options.action_scale;
   env.reference_start_probability = options.reference_start_probability;
+  env.matched_start_probability = options.matched_start_probability;
   env.sim.gain_scale = options.gain_scale;
   return env;
 }

@@ -137,6 +137,62 @@ TEST(Env, StartsFromReferencesSeventyPercentWithIndependentLabels) {
   }
 }
 
+// The clip of the reference frame nearest to a start's joints (-1: none within 1e-4 rad).
+int StartClip(const features::ReferenceMotions& refs, const Eigen::VectorXd& q) {
+  int nearest = -1;
+  double best = 1e-4;
+  for (size_t c = 0; c < refs.clips().size(); ++c) {
+    const features::ReferenceClip& clip = refs.clips()[c];
+    for (int f = clip.start; f < clip.start + clip.length; ++f) {
+      const double d = (refs.frames()[f].q - q).cwiseAbs().maxCoeff();
+      if (d < best) best = d, nearest = static_cast<int>(c);
+    }
+  }
+  return nearest;
+}
+
+// Share of reference starts whose clip has the episode's label, and each label's share of
+// the episodes.
+std::pair<double, std::vector<double>> StartsInTheirSkill(const robot::Robot& robot, const features::ReferenceMotions& refs,
+                                                          int labels, double matched, int n) {
+  EnvOptions options;
+  options.reference_start_probability = 1.0;
+  options.matched_start_probability = matched;
+  Env env(robot, &refs, labels, options, 11);
+  int in_skill = 0;
+  std::vector<double> share(labels, 0.0);
+  for (int i = 0; i < n; ++i) {
+    env.Reset();
+    const int clip = StartClip(refs, env.state().q);
+    EXPECT_GE(clip, 0) << "every start is a reference frame";
+    if (clip >= 0) in_skill += refs.clips()[clip].label == env.label();
+    share[env.label()] += 1.0 / n;
+  }
+  return {in_skill / double(n), share};
+}
+
+TEST(Env, MatchedStartsBeginInTheCommandedSkillsOwnClip) {
+  robot::Robot robot = Load("bruce");
+  formats::Artifact dataset = DemoDataset("bruce");
+  features::ReferenceMotions refs(robot, dataset);
+  const int labels = static_cast<int>(refs.label_names().size());
+  ASSERT_GE(labels, 3);
+  // Independent draws: a start is in its own skill 1/labels of the time, however the clips are
+  // spread over the skills.
+  const double chance = 1.0 / labels;
+  const int n = 600;
+  auto [independent, independent_share] = StartsInTheirSkill(robot, refs, labels, 0.0, n);
+  auto [half, half_share] = StartsInTheirSkill(robot, refs, labels, 0.5, n);
+  auto [all, all_share] = StartsInTheirSkill(robot, refs, labels, 1.0, n);
+  EXPECT_NEAR(independent, chance, 0.06);
+  EXPECT_NEAR(half, 0.5 + 0.5 * chance, 0.06);
+  EXPECT_EQ(all, 1.0);
+  for (int l = 0; l < labels; ++l) {  // the skills themselves are drawn as before
+    EXPECT_NEAR(all_share[l], 1.0 / labels, 0.06) << "label " << l;
+    EXPECT_NEAR(half_share[l], 1.0 / labels, 0.06) << "label " << l;
+  }
+}
+
 TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
   robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
   ASSERT_FALSE(robot.config.floating_base);

@@ -145,16 +145,19 @@ TEST(EnvOptionsJson, RoundTripsAndOldHeadersKeepTheDefaults) {
   EnvOptions o;
   o.action_scale = 0.5;
   o.reference_start_probability = 0.9;
+  o.matched_start_probability = 0.5;
   o.sim.gain_scale = 0.75;
   o.max_episode_steps = 500;
   EnvOptions back = EnvOptionsFromJson(EnvOptionsToJson(o));
   EXPECT_EQ(back.action_scale, 0.5);
   EXPECT_EQ(back.reference_start_probability, 0.9);
+  EXPECT_EQ(back.matched_start_probability, 0.5);
   EXPECT_EQ(back.sim.gain_scale, 0.75);
   EXPECT_EQ(back.max_episode_steps, 500);
   EXPECT_EQ(EnvOptionsFromJson(nlohmann::json()).action_scale, EnvOptions().action_scale);  // no "env" key
   EXPECT_THROW(EnvOptionsFromJson({{"action_scale", "big"}}), core::FormatError);
   EXPECT_THROW(EnvOptionsFromJson({{"action_scale", -1}}), core::FormatError);
+  EXPECT_THROW(EnvOptionsFromJson({{"matched_start_probability", 2}}), core::FormatError);
 }
 
 }  // namespace

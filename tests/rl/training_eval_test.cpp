@@ -4,9 +4,13 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "test_util.h"
 
 namespace csi::rl {
 namespace {
@@ -29,6 +33,21 @@ TEST(CheckpointScore, CountsSkillsThatAreMatchedAndMoveAsTheirReferences) {
   EXPECT_FALSE(s.falls_ok);
   EXPECT_DOUBLE_EQ(s.accuracy, 0.97);
   EXPECT_DOUBLE_EQ(s.fall_rate, 0.06);
+}
+
+// The checkpoint a run keeps is judged by the thresholds the check then applies to it.
+TEST(CheckpointScore, UsesTheThresholdsOfTheLocomotionCheckScript) {
+  std::ifstream in(csi::testing::SourcePath("scripts/check-locomotion.py"));
+  ASSERT_TRUE(in) << "scripts/check-locomotion.py";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string script = text.str();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(script, m, std::regex(R"(ACCURACY, ROW, FALLS = ([0-9.]+), ([0-9.]+), ([0-9.]+))")))
+      << "the script's thresholds line";
+  EXPECT_DOUBLE_EQ(std::stod(m[1]), kCheckAccuracy);
+  EXPECT_DOUBLE_EQ(std::stod(m[2]), kCheckRow);
+  EXPECT_DOUBLE_EQ(std::stod(m[3]), kCheckFalls);
 }
 
 TEST(CheckpointScore, PassingSkillsOutrankAccuracyAndFallsOutrankAccuracy) {
