@@ -42,6 +42,9 @@
 # Half the skill-velocity kernel's width (--skill_velocity_width 0.5, seed 18) kept the speeds
 # (backward -0.46..-0.53 m/s in training) but every gait became a shuffle (Walk Forward 0.2-0.52 of
 # its clip's swing) with 5-13 % falls; the default width stays.
+# Half the reference starts in the commanded skill's own clip (--matched_start_probability 0.5,
+# seed 19, stopped at 12.8M steps) left the backward walk a shuffle (0.27 of its clip's swing),
+# made Walk Forward one (0.25) and kept 10-43 % falls (less practice at switching); it stays 0.
 num_envs: 256
 horizon: 32
 iterations: 3000
