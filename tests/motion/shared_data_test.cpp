@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "mocap/mocap_io.h"
@@ -60,9 +61,29 @@ Result Retarget(const Case& c) {
 
 // The robot point of the first keypoint on `link` without an offset (an ankle, a toe link).
 Eigen::Vector3d LinkPoint(const Result& r, int frame, const std::string& link) {
+  const int index = r.robot.model.FindLink(link);
+  if (index < 0) {
+    ADD_FAILURE() << "no link '" << link << "' on " << r.robot.config.name;
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
   robot::RobotData data(r.robot.model);
   robot::ForwardKinematics(r.robot.model, data, r.motion.world_from_root[frame], r.motion.q[frame]);
-  return data.world_from_link[r.robot.model.FindLink(link)].translation();
+  return data.world_from_link[index].translation();
+}
+
+// The same link on the robot's other side: an "_l" / "_r" suffix (BRUCE's ankle_pitch_link_l,
+// whose "_link" is no side) or a "left" / "right" in the name (H1's left_ankle_link).
+std::string OtherSide(std::string name) {
+  const size_t n = name.size();
+  if (n > 2 && name[n - 2] == '_' && (name[n - 1] == 'l' || name[n - 1] == 'r')) {
+    name[n - 1] = name[n - 1] == 'l' ? 'r' : 'l';
+    return name;
+  }
+  for (auto [a, b] : {std::pair<std::string, std::string>{"left", "right"}, {"right", "left"}}) {
+    const size_t at = name.find(a);
+    if (at != std::string::npos) return name.replace(at, a.size(), b);
+  }
+  return name;
 }
 
 void Check(const Case& c) {
@@ -88,14 +109,8 @@ void Check(const Case& c) {
       for (size_t k = 0; k < r.map.keypoints.size(); ++k) {
         const auto& kp = r.map.keypoints[k];
         if (kp.offset_in_link.norm() > 0 || kp.link.find("ankle") == std::string::npos) continue;
-        std::string other = kp.link;
-        for (auto [a, b] : {std::pair<std::string, std::string>{"left", "right"}, {"right", "left"}, {"_l", "_r"}, {"_r", "_l"}}) {
-          size_t at = other.find(a);
-          if (at != std::string::npos) {
-            other.replace(at, a.size(), b);
-            break;
-          }
-        }
+        const std::string other = OtherSide(kp.link);
+        ASSERT_NE(other, kp.link) << "a side in the link's name";
         same += (LinkPoint(r, t, kp.link) - r.targets.keypoints[t][k]).norm();
         crossed += (LinkPoint(r, t, other) - r.targets.keypoints[t][k]).norm();
       }

@@ -328,7 +328,8 @@ void WriteAsfAmc(const std::string& asf_path, const std::string& amc_path, const
   amc.precision(9);
   amc << ":FULLY-SPECIFIED\n:DEGREES\n";
   const Eigen::Quaterniond turn_q(turn);
-  auto euler_xyz = [&](int f, int j) {  // Rz * Ry * Rx, written rx ry rz
+  // Returns a vector, not the expression: that would refer to `zyx` after it is gone.
+  auto euler_xyz = [&](int f, int j) -> Eigen::Vector3d {  // Rz * Ry * Rx, written rx ry rz
     Eigen::Vector3d zyx = (turn_q * clip.rotation(f, j) * turn_q.conjugate()).toRotationMatrix().eulerAngles(2, 1, 0);
     return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]) * 180.0 / M_PI;
   };
