@@ -17,6 +17,10 @@ fi
 # Root in containers, loopback only, more ranks than cores allowed.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo
 mpi=(mpirun --oversubscribe --bind-to none)
+# Under make test-sanitize: Open MPI's components stay loaded at exit and LeakSanitizer unwinds
+# through uninstrumented code, so that its leaks name their library (tests/sanitize/lsan.supp).
+export OMPI_MCA_mca_base_component_disable_dlclose=1 PMIX_MCA_mca_base_component_disable_dlclose=1
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0"
 
 "${mpi[@]}" -np 1 "$eq" "$tmp/one.txt" || fail "1-rank update"
 "${mpi[@]}" -np 2 "$eq" "$tmp/two.txt" || fail "2-rank update"
