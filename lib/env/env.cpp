@@ -101,21 +101,21 @@ void Env::Reset() {
   if (from_reference && options_.matched_start_probability > 0 && unit(rng_) < options_.matched_start_probability) {
     label = DrawLabel();
   }
-  if (from_reference && robot_.config.floating_base) {
-    const features::KinematicState& ref = DrawReferenceFrame(label);
-    start.world_from_root = ref.world_from_root;
+  // Drawn before either start is built: the same random stream for floating and fixed bases.
+  const features::KinematicState* ref = from_reference ? &DrawReferenceFrame(label) : nullptr;
+  if (ref && robot_.config.floating_base) {
+    start.world_from_root = ref->world_from_root;
     // Episodes start over the origin whatever the clip's position: only its height matters.
     start.world_from_root.translation().head<2>().setZero();
-    start.root_lin_vel = ref.root_lin_vel;
-    start.root_ang_vel = ref.root_ang_vel;
-    start.q = ref.q;
-    start.qd = ref.qd;
-  } else if (from_reference) {
+    start.root_lin_vel = ref->root_lin_vel;
+    start.root_ang_vel = ref->root_ang_vel;
+    start.q = ref->q;
+    start.qd = ref->qd;
+  } else if (ref) {
     // A fixed base stays where it is mounted; only the joints start from the reference.
-    const features::KinematicState& ref = DrawReferenceFrame(label);
     start.world_from_root.translation().z() = features::MountHeight(robot_);
-    start.q = ref.q;
-    start.qd = ref.qd;
+    start.q = ref->q;
+    start.qd = ref->qd;
   } else {
     // Floating bases drop 5 mm onto their feet; fixed ones are mounted there.
     start.world_from_root.translation().z() = features::MountHeight(robot_);
