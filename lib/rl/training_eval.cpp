@@ -59,6 +59,14 @@ bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b) {
          std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy >= kCheckAccuracy, b.margin, b.accuracy, -b.fall_rate);
 }
 
+std::string CheckpointRule() {
+  std::ostringstream rule;
+  rule << "most skills passing (row >= " << kCheckRow << " and motion as the references), then falls < "
+       << kCheckFalls * 100 << " %, then accuracy >= " << kCheckAccuracy
+       << ", then the motion's margin to its tolerances, then accuracy, then fewer falls; ties to the later checkpoint";
+  return rule.str();
+}
+
 namespace {
 
 constexpr const char* kBestCheckpoint = "/checkpoint_best.pt";
@@ -128,9 +136,7 @@ void TrainingEvaluator::KeepIfBest(const std::string& checkpoint, int iteration,
                            {"accuracy", score.accuracy},
                            {"fall_rate", score.fall_rate},
                            {"margin", std::isfinite(score.margin) ? nlohmann::json(score.margin) : nlohmann::json()},
-                           {"rule", "most skills passing (row >= 0.85 and motion as the references), then falls < 5 %, "
-                                    "then accuracy >= 0.95, then the motion's margin to its tolerances, then accuracy, "
-                                    "then fewer falls; ties to the later checkpoint"}};
+                           {"rule", CheckpointRule()}};
   core::WriteFileAtomically(run_dir_ + kBestRecord, record.dump(2) + "\n");
   best_ = score;
 }

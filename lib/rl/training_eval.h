@@ -50,6 +50,8 @@ struct CheckpointScore {
 CheckpointScore ScoreOf(const nlohmann::json& metrics);
 // a ranks at least as high as b (so that on a tie the later checkpoint, trained longer, wins).
 bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b);
+// AtLeastAsGood as a sentence with the thresholds above, for best.json's readers.
+std::string CheckpointRule();
 
 struct TrainingEvalOptions {
   int trajectories = 0;  // 0: no evaluation

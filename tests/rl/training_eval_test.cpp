@@ -50,6 +50,14 @@ TEST(CheckpointScore, UsesTheThresholdsOfTheLocomotionCheckScript) {
   EXPECT_DOUBLE_EQ(std::stod(m[3]), kCheckFalls);
 }
 
+// best.json's rule states the thresholds the ranking applies, not a copy of them.
+TEST(CheckpointScore, RuleStatesTheThresholds) {
+  const std::string rule = CheckpointRule();
+  EXPECT_NE(rule.find("row >= 0.85 "), std::string::npos) << rule;
+  EXPECT_NE(rule.find("falls < 5 %"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("accuracy >= 0.95,"), std::string::npos) << rule;
+}
+
 TEST(CheckpointScore, PassingSkillsOutrankAccuracyAndFallsOutrankAccuracy) {
   // Every skill passing with 4 % falls beats a perfect confusion where one skill is too slow.
   EXPECT_TRUE(AtLeastAsGood(ScoreOf(Metrics(0.9, 0.9, true, true, 0.9, 0.04)),
