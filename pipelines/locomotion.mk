@@ -80,10 +80,15 @@ $(eval $(call locomotion_extras,loco_humanoid))
 demo-locomotion: learning-check-aliengo
 	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/csi/rollout.mp4"
 
-# make learning-check-NAME: the pipeline, the curves, the videos and the enforced summary.
+# make learning-check-NAME: the build, then learning-check-NAME-artifacts: the pipeline, the
+# curves, the videos and the enforced summary on the binaries as built. The tests call the
+# artifacts target: a `build` inside a running `make test` would reconfigure, take in a new
+# commit and relink every binary under the other tests.
 define locomotion_check
-.PHONY: learning-check-$(2)
+.PHONY: learning-check-$(2) learning-check-$(2)-artifacts
 learning-check-$(2): build
+	$$(MAKE) --no-print-directory learning-check-$(2)-artifacts
+learning-check-$(2)-artifacts:
 	$$(MAKE) --no-print-directory $$($(1)_DIR)/report.md $$($(1)_DIR)/curves.png \
 	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/summary.json
 	@echo "learning-check-$(2): $$($(1)_DIR)/summary.json, curves $$($(1)_DIR)/curves.png,"

@@ -18,8 +18,8 @@ if [ ! -d "$shared/$needs" ]; then
   echo "skipped: $shared/$needs is absent"
   exit 0
 fi
-make --no-print-directory BUILD="$build" OUT="$tmp/out" SHARED_DATA="$shared" "learning-check-$name" > "$tmp/make.log" 2>&1 ||
-  { tail -30 "$tmp/make.log"; fail "make learning-check-$name (check-locomotion.py --enforce: a criterion failed)"; }
+make --no-print-directory BUILD="$build" OUT="$tmp/out" SHARED_DATA="$shared" "learning-check-$name-artifacts" > "$tmp/make.log" 2>&1 ||
+  { tail -30 "$tmp/make.log"; fail "make learning-check-$name-artifacts (check-locomotion.py --enforce: a criterion failed)"; }
 summary=$tmp/out/check_$name/summary.json
 if [ -s "$summary" ]; then
   /usr/bin/python3 - "$summary" <<'PY' || fail "learning-check-$name: the summary does not pass"

@@ -13,8 +13,8 @@ if [ ! -d ../shared/data/reference/amp_for_hardware_aliengo ] || [ ! -d ../share
   exit 0
 fi
 for name in aliengo humanoid; do
-  make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name" > "$tmp/$name.log" 2>&1 ||
-    { tail -20 "$tmp/$name.log"; fail "make learning-check-$name SCALE=smoke"; continue; }
+  make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name-artifacts" > "$tmp/$name.log" 2>&1 ||
+    { tail -20 "$tmp/$name.log"; fail "make learning-check-$name-artifacts SCALE=smoke"; continue; }
   dir=$tmp/out/check_$name
   for f in curves.png skills.mp4 csi/rollout.mp4 report.md summary.json; do
     [ -s "$dir/$f" ] || fail "$name: no $f"
