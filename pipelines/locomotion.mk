@@ -11,6 +11,8 @@
 # against the references), written to summary.json. SCALE=smoke runs the same at seconds of
 # training (the summary is printed, not enforced).
 SHARED_DATA ?= $(abspath ../shared/data)
+# SEED=N trains on seed N instead of the config's (a fresh seed for a check of the recipe).
+SEED ?=
 
 # One locomotion check: its task variables for pipelines/task.mk's task_rules. $(1) the task
 # (loco_aliengo), $(2) the name under OUT and data/{skills,train} (check_aliengo), $(3) the title.
@@ -31,7 +33,7 @@ $(1)_APD := $$(SMOKE_APD)
 $(1)_ENFORCE :=
 else
 $(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *//p' data/train/$(2).yaml)
-$(1)_TRAIN := --config data/train/$(2).yaml
+$(1)_TRAIN := --config data/train/$(2).yaml $$(if $$(SEED),--seed $$(SEED))
 $(1)_TRAJ := 60
 $(1)_STEPS := 200
 $(1)_APD := --samplings 10 --sample_size 30

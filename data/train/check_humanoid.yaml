@@ -16,7 +16,7 @@
 #   - an entropy bonus 0.01 (rsl_rl's entropy_coef): without it the action noise fell from 0.3 to
 #     0.02-0.04 by 10M steps on seeds 4 and 6, and with it Walk Forward was recognised for the
 #     first time on seed 6 (0.67 at iteration 800, action std 0.11 against 0.05);
-#   - a discriminator over windows of 10 states (0.18 s) instead of one transition, with ASE's
+#   - a discriminator over windows of states instead of one transition (10 = 0.18 s, 25 since seed 20), with ASE's
 #     replay of 200000 windows: on a fresh seed (8) Walk Forward's swing reached 0.86-0.90 of the
 #     clips' at 1.2-1.3 cycles/s (ref 0.9) by 22-25M steps, falls 0-5 %, where seed 7 with
 #     K = 2 shuffled (swing 0.31-0.34 of the clips' at 2.8-3.4 cycles/s; docs/learning.md).
@@ -45,6 +45,11 @@
 # Half the reference starts in the commanded skill's own clip (--matched_start_probability 0.5,
 # seed 19, stopped at 12.8M steps) left the backward walk a shuffle (0.27 of its clip's swing),
 # made Walk Forward one (0.25) and kept 10-43 % falls (less practice at switching); it stays 0.
+# A discriminator over windows of 25 states (0.5 s, about half a stride) instead of 10 (seed 20,
+# fresh): the backward walk strides (0.5-0.6 of its clip's swing from 1600 on, seed 17 0.30-0.44)
+# at -0.46..-0.54 m/s on the check's rollouts, and checkpoints 2300, 2400 and 2600 pass every
+# criterion of the check; the best by training's evaluation (2800) fails by one Stand Still rollout
+# taken for Walk Forward (row 0.83; docs/learning.md). discriminator_states 25 since.
 num_envs: 256
 horizon: 32
 iterations: 3000
@@ -55,7 +60,7 @@ desired_kl_start: 1200
 entropy_coefficient: 0.01
 gamma: 0.99
 discriminator_updates: 1
-discriminator_states: 10
+discriminator_states: 25
 replay_size: 200000
 w_style: 1.0
 w_joint_velocity: -1.0e-4
