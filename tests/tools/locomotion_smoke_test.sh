@@ -12,6 +12,11 @@ if [ ! -d ../shared/data/reference/amp_for_hardware_aliengo ] || [ ! -d ../share
   echo "skipped: ../shared/data (AMP_for_hardware's AlienGo motions, CMU mocap) is absent"
   exit 0
 fi
+# SEED=N reaches csi-train (a check of the recipe on another seed), the config's seed otherwise.
+make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" SEED=21 learning-check-humanoid-artifacts 2>/dev/null |
+  grep -q 'csi-train .*--config data/train/check_humanoid.yaml --seed 21' || fail "SEED=21 does not reach csi-train"
+make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" learning-check-humanoid-artifacts 2>/dev/null |
+  grep 'csi-train ' | grep -q -- '--seed' && fail "without SEED csi-train gets a --seed (the config's is meant)"
 for name in aliengo humanoid; do
   make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name-artifacts" > "$tmp/$name.log" 2>&1 ||
     { tail -20 "$tmp/$name.log"; fail "make learning-check-$name-artifacts SCALE=smoke"; continue; }
