@@ -49,7 +49,9 @@
 # fresh): the backward walk strides (0.5-0.6 of its clip's swing from 1600 on, seed 17 0.30-0.44)
 # at -0.46..-0.54 m/s on the check's rollouts, and checkpoints 2300, 2400 and 2600 pass every
 # criterion of the check; the best by training's evaluation (2800) fails by one Stand Still rollout
-# taken for Walk Forward (row 0.83; docs/learning.md). discriminator_states 25 since.
+# taken for Walk Forward (row 0.83; docs/learning.md). discriminator_states 25 since. The fresh
+# seed 21 on it: the backward walk at speed too, but no checkpoint passes (4-5 of six skills from
+# 18M steps on; Run's and the backward walk's yaw, Stand Still's drift, 5-8 % falls).
 num_envs: 256
 horizon: 32
 iterations: 3000
