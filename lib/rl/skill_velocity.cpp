@@ -45,7 +45,8 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 }
 
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
-                                  const torch::Tensor& rates, VelocityKernel kernel, double width) {
+                                  const torch::Tensor& rates, VelocityKernel kernel, double width,
+                                  double yaw_width) {
   const int64_t ds = features::DiscriminatorStateSize(robot);
   const std::array<int, 3> columns = RootRateColumns(robot);
   torch::Tensor next = transitions.slice(1, ds, 2 * ds);
@@ -58,11 +59,11 @@ torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor
   // The kernel widens with the target: with legged_gym's fixed 0.25 a 3 m/s canter earns
   // exp(-36) standing still and nothing guides the policy towards it.
   const double scale = 0.25 * width * width;
-  torch::Tensor velocity_width = scale * (1 + target_v.pow(2).sum(-1)), yaw_width = scale * (1 + target_w.pow(2));
+  torch::Tensor velocity_width = scale * (1 + target_v.pow(2).sum(-1)), yaw_scale = scale * yaw_width * yaw_width * (1 + target_w.pow(2));
   if (kernel == VelocityKernel::kLaplace) {
-    return 0.5 * (torch::exp(-(velocity_error / velocity_width).sqrt()) + torch::exp(-(yaw_error / yaw_width).sqrt()));
+    return 0.5 * (torch::exp(-(velocity_error / velocity_width).sqrt()) + torch::exp(-(yaw_error / yaw_scale).sqrt()));
   }
-  return 0.5 * (torch::exp(-velocity_error / velocity_width) + torch::exp(-yaw_error / yaw_width));
+  return 0.5 * (torch::exp(-velocity_error / velocity_width) + torch::exp(-yaw_error / yaw_scale));
 }
 
 }  // namespace csi::rl

@@ -26,14 +26,18 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 // reward falls to 1/e and doubles the laplace kernel's slope. Measured on the humanoid check at
 // 0.5 (seed 18, docs/learning.md): the walks kept their speed through the penalty ramp, but as
 // shuffles (a fifth to a half of the clips' joint swing) and with more falls; 1 stays the default.
+// yaw_width (--skill_velocity_yaw_width) scales the yaw half's sqrt(s_w) once more, for a policy
+// that wanders in yaw at its clip's speed: the linear half, whose narrowing made the shuffles, keeps
+// its width.
 enum class VelocityKernel { kGaussian, kLaplace };
 // "gaussian" or "laplace"; anything else is a UsageError naming it.
 VelocityKernel ParseVelocityKernel(const std::string& name);
 
 // (k(|v_xy - v_c|, s_v) + k(|w_z - w_c|, s_w)) / 2 of each transition row [s_t, s_t+1] (v_r, w_r of
-// s_t+1) under its label c, k the kernel above with both widths times width^2; in [0, 1].
+// s_t+1) under its label c, k the kernel above with both widths times width^2 and s_w times
+// yaw_width^2 as well; in [0, 1].
 torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor& transitions, const torch::Tensor& labels,
                                   const torch::Tensor& rates, VelocityKernel kernel = VelocityKernel::kGaussian,
-                                  double width = 1.0);
+                                  double width = 1.0, double yaw_width = 1.0);
 
 }  // namespace csi::rl

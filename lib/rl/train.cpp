@@ -62,6 +62,8 @@ void TrainOptions::Register(CLI::App& app) {
                  "gaussian exp(-e^2/s) (flat near the target) or laplace exp(-e/sqrt(s)) (a slope up to it)");
   app.add_option("--skill_velocity_width", skill_velocity_width,
                  "scale of both kernel widths' sqrt(s) (1: s_v = 0.25 (1 + |v_c|^2); 0.5 halves the tolerance)");
+  app.add_option("--skill_velocity_yaw_width", skill_velocity_yaw_width,
+                 "scale of the yaw half's sqrt(s_w) on top of --skill_velocity_width (0.5 halves its tolerance)");
   app.add_option("--skill_velocity_fade_start", skill_velocity_fade_start,
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
@@ -154,6 +156,8 @@ void TrainOptions::Check() const {
   Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");
   ParseVelocityKernel(skill_velocity_kernel);
   Require(skill_velocity_width > 0, "skill_velocity_width", skill_velocity_width, "must be > 0 (1: the default widths)");
+  Require(skill_velocity_yaw_width > 0, "skill_velocity_yaw_width", skill_velocity_yaw_width,
+          "must be > 0 (1: the yaw half as wide as the linear one)");
   Require(skill_velocity_fade_start >= 0, "skill_velocity_fade_start", skill_velocity_fade_start, "must be >= 0");
   Require(skill_velocity_fade_iterations >= 0, "skill_velocity_fade_iterations", skill_velocity_fade_iterations,
           "must be >= 0");

@@ -55,15 +55,15 @@ struct TrainOptions {
   // Ours, not the paper's, and off by default: the skill-velocity reward, a warm start.
   // w_skill_velocity * (k(|v_xy - v_c|, s_v) + k(|w_z - w_c|, s_w)) / 2 with v_r, w_r of s_t+1
   // in the heading frame, v_c, w_c the means over the commanded skill's reference clips, widths
-  // s_v = 0.25 (1 + |v_c|^2), s_w = 0.25 (1 + w_c^2) (both times skill_velocity_width^2) and the
-  // kernel k skill_velocity_kernel,
+  // s_v = 0.25 (1 + |v_c|^2), s_w = 0.25 (1 + w_c^2) (both times skill_velocity_width^2, s_w
+  // times skill_velocity_yaw_width^2 as well) and the kernel k skill_velocity_kernel,
   // "gaussian" exp(-e^2 / s) or "laplace" exp(-e / sqrt(s)) (rl/skill_velocity.h): it tells the
   // policy how fast each skill goes, which the discriminator teaches only slowly. Full until
   // skill_velocity_fade_start, then down linearly to 0 over skill_velocity_fade_iterations (0
   // there: it never fades).
   double w_skill_velocity = 0.0;
   std::string skill_velocity_kernel = "gaussian";
-  double skill_velocity_width = 1.0;
+  double skill_velocity_width = 1.0, skill_velocity_yaw_width = 1.0;
   int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
   // The paper's "Adjust Ratio" as we read it (rl/skill_sampling.h): episodes draw their skill
   // with probability (1 - r) / L + r x the skill's share of the discriminator's shortfall on

@@ -621,7 +621,8 @@ torch::Tensor Trainer::Rewards(const RolloutStorage& storage, Iteration& iterati
   r.w_skill_velocity = SkillVelocityWeight(options_, it);
   torch::Tensor velocity_reward = SkillVelocityReward(robot_, LastTransition(iteration.transitions, ds_),
                                                       iteration.labels, skill_rates_, velocity_kernel_,
-                                                      options_.skill_velocity_width)
+                                                      options_.skill_velocity_width,
+                                                      options_.skill_velocity_yaw_width)
                                       .view({options_.horizon, n_});
   for (auto [term, values] : {std::pair<const char*, torch::Tensor>{"reward_style", style},
                               {"reward_skill_velocity", velocity_reward}, {"reward_joint_velocity", reg.select(2, 0)},

@@ -138,6 +138,18 @@ TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   EXPECT_NEAR(narrow[0].item<double>(), 1.0, 1e-6);
   const double half = std::exp(-0.1 / std::sqrt(0.25 * (1.0 + speed2)));
   EXPECT_NEAR(narrow[1].item<double>(), 0.5 * (half * half + 1.0), 1e-5);
+  // Half the yaw width only: the same slow walk costs what it did, a yaw error 0.1 rad/s off costs
+  // e^-2x in the yaw half where the full width costs e^-x.
+  torch::Tensor yaw_narrow = SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace, 1.0, 0.5);
+  EXPECT_NEAR(yaw_narrow[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(yaw_narrow[1].item<double>(), 0.5 * (half + 1.0), 1e-5);
+  t[1][ds + 7] = rates[0][0];
+  t[1][ds + 12] = rates[0][2] + 0.1;
+  const double yaw_half = std::exp(-0.1 / std::sqrt(0.25 * (1.0 + std::pow(rates[0][2].item<double>(), 2))));
+  EXPECT_NEAR(SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace)[1].item<double>(),
+              0.5 * (1.0 + yaw_half), 1e-5);
+  EXPECT_NEAR(SkillVelocityReward(robot, t, torch::tensor({0, 0}), rates, laplace, 1.0, 0.5)[1].item<double>(),
+              0.5 * (1.0 + yaw_half * yaw_half), 1e-5);
   EXPECT_THROW(ParseVelocityKernel("cosine"), core::UsageError);
 }
 
