@@ -52,6 +52,9 @@
 # taken for Walk Forward (row 0.83; docs/learning.md). discriminator_states 25 since. The fresh
 # seed 21 on it: the backward walk at speed too, but no checkpoint passes (4-5 of six skills from
 # 18M steps on; Run's and the backward walk's yaw, Stand Still's drift, 5-8 % falls).
+# The yaw half of the skill-velocity kernel at half its width (--skill_velocity_yaw_width 0.5,
+# seeds 22 and 23, fresh): the yaw rates wandered as much (seed 23) or more (seed 22, which failed
+# throughout); seed 23 passed at 2800, its kept 2700 failed by 3 cm of Stand Still drift. It stays 1.
 num_envs: 256
 horizon: 32
 iterations: 3000
