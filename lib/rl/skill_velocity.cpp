@@ -59,7 +59,8 @@ torch::Tensor SkillVelocityReward(const robot::Robot& robot, const torch::Tensor
   // The kernel widens with the target: with legged_gym's fixed 0.25 a 3 m/s canter earns
   // exp(-36) standing still and nothing guides the policy towards it.
   const double scale = 0.25 * width * width;
-  torch::Tensor velocity_width = scale * (1 + target_v.pow(2).sum(-1)), yaw_scale = scale * yaw_width * yaw_width * (1 + target_w.pow(2));
+  torch::Tensor velocity_width = scale * (1 + target_v.pow(2).sum(-1));
+  torch::Tensor yaw_scale = scale * yaw_width * yaw_width * (1 + target_w.pow(2));
   if (kernel == VelocityKernel::kLaplace) {
     return 0.5 * (torch::exp(-(velocity_error / velocity_width).sqrt()) + torch::exp(-(yaw_error / yaw_scale).sqrt()));
   }
