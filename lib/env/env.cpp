@@ -1,5 +1,8 @@
 #include "env/env.h"
 
+#include <cmath>
+#include <limits>
+
 #include "core/error.h"
 #include "core/random_state.h"
 
@@ -70,6 +73,16 @@ features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim
   return state;
 }
 
+double TrackingDistance(const features::KinematicState& state, const features::KinematicState& reference) {
+  return 2.0 * (state.q - reference.q).squaredNorm() + 0.1 * (state.qd - reference.qd).squaredNorm();
+}
+
+double TrackingReward(const features::KinematicState& state, const features::KinematicState& reference) {
+  return (0.65 * std::exp(-2.0 * (state.q - reference.q).squaredNorm()) +
+          0.1 * std::exp(-0.1 * (state.qd - reference.qd).squaredNorm())) /
+         0.75;
+}
+
 int Env::DrawLabel() {
   return label_weights_.empty()
              ? std::uniform_int_distribution<int>(0, num_labels_ - 1)(rng_)
@@ -88,6 +101,59 @@ const features::KinematicState& Env::DrawReferenceFrame(int label) {
       of_label.empty() ? clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng_)]
                        : clips[of_label[std::uniform_int_distribution<size_t>(0, of_label.size() - 1)(rng_)]];
   return references_->frames()[clip.start + std::uniform_int_distribution<int>(0, clip.length - 1)(rng_)];
+}
+
+void Env::Track(int frame) {
+  tracked_clip_ = -1;
+  tracked_time_ = 0;
+  if (!references_) return;
+  const auto& clips = references_->clips();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const features::ReferenceClip& clip = clips[c];
+    if (clip.label != label_) continue;
+    if (frame >= clip.start && frame < clip.start + clip.length) {  // the start's own clip
+      tracked_clip_ = static_cast<int>(c);
+      tracked_time_ = (frame - clip.start) / references_->fps();
+      return;
+    }
+    for (int f = clip.start; f < clip.start + clip.length; ++f) {
+      const double d = TrackingDistance(state_, references_->frames()[f]);
+      if (d < nearest) {
+        nearest = d;
+        tracked_clip_ = static_cast<int>(c);
+        tracked_time_ = (f - clip.start) / references_->fps();
+      }
+    }
+  }
+}
+
+namespace {
+// The frame of a clip at `time` s into it (the margin keeps n / fps on frame n).
+int FrameOffset(double time, double fps) { return static_cast<int>(std::floor(time * fps + 1e-6)); }
+}  // namespace
+
+int Env::tracked_frame() const {
+  if (tracked_clip_ < 0) return -1;
+  const features::ReferenceClip& clip = references_->clips()[tracked_clip_];
+  return clip.start + std::min(FrameOffset(tracked_time_, references_->fps()), clip.length - 1);
+}
+
+void Env::KeepTrackInClip() {
+  if (tracked_clip_ < 0) return;
+  const features::ReferenceClip& clip = references_->clips()[tracked_clip_];
+  if (FrameOffset(tracked_time_, references_->fps()) < clip.length) return;
+  if (clip.loop) {
+    tracked_time_ = std::max(0.0, tracked_time_ - clip.length / references_->fps());
+  } else {
+    Track(-1);
+  }
+}
+
+void Env::set_label(int label) {
+  if (label == label_) return;
+  label_ = label;
+  Track(-1);
 }
 
 void Env::Reset() {
@@ -127,6 +193,7 @@ void Env::Reset() {
   previous_action_.setZero();
   steps_ = 0;
   state_ = ReadKinematicState(robot_, *sim_);
+  Track(ref ? static_cast<int>(ref - references_->frames().data()) : -1);
 }
 
 EnvSnapshot Env::Snapshot() const {
@@ -135,6 +202,8 @@ EnvSnapshot Env::Snapshot() const {
   s.previous_action = previous_action_;
   s.label = label_;
   s.steps = steps_;
+  s.tracked_clip = tracked_clip_;
+  s.tracked_time = tracked_time_;
   s.rng = core::RandomStateText(rng_);
   return s;
 }
@@ -158,6 +227,16 @@ void Env::Restore(const EnvSnapshot& s) {
   label_ = s.label;
   steps_ = s.steps;
   state_ = ReadKinematicState(robot_, *sim_);
+  // A snapshot from before tracking (or of an episode tracking nothing) finds its frame anew.
+  const bool tracks = references_ && s.tracked_clip >= 0 &&
+                      s.tracked_clip < static_cast<int>(references_->clips().size()) &&
+                      references_->clips()[s.tracked_clip].label == label_;
+  if (tracks) {
+    tracked_clip_ = s.tracked_clip;
+    tracked_time_ = s.tracked_time;
+  } else {
+    Track(-1);
+  }
 }
 
 StepResult Env::Step(const Eigen::VectorXd& action) {
@@ -179,6 +258,9 @@ StepResult Env::Step(const Eigen::VectorXd& action) {
     result.terminated = true;
     return result;
   }
+  tracked_time_ += 1.0 / ControlRate(options_);
+  KeepTrackInClip();
+  if (tracked_clip_ >= 0) result.tracking = TrackingReward(state_, references_->frames()[tracked_frame()]);
   if (state_.world_from_root.translation().z() < options_.min_height_fraction * robot_.config.base_height) {
     result.terminated = true;
   }

@@ -40,7 +40,18 @@ struct StepResult {
   // The paper's regularisers of this step: sum (qd_t - qd_t+1)^2, sum |tau qd|,
   // sum (a_t - a_t-1)^2, sum |tau|.
   double joint_velocity_change = 0, energy = 0, action_rate = 0, torque = 0;
+  // TrackingReward of the state reached against the reference frame the episode tracks (0 when
+  // the commanded skill has no clip): csi-train --w_tracking's term.
+  double tracking = 0;
 };
+
+// DeepMimic's pose and joint-velocity rewards (Peng et al. 2018, eq. 7-8, their weights 0.65 and
+// 0.1 rescaled to sum to 1): (0.65 exp(-2 sum (q - q^)^2) + 0.1 exp(-0.1 sum (qd - qd^)^2)) / 0.75,
+// in [0, 1], 1 on the reference frame. Joints only: the root's rates are the skill-velocity
+// reward's, and a heading-free error needs no alignment of the clip to the robot.
+double TrackingReward(const features::KinematicState& state, const features::KinematicState& reference);
+// The exponents' sum 2 sum (q - q^)^2 + 0.1 sum (qd - qd^)^2: what the nearest frame minimises.
+double TrackingDistance(const features::KinematicState& state, const features::KinematicState& reference);
 
 // Everything an environment carries from one step to the next: with it, training continues
 // exactly in another process (csi-train --resume).
@@ -48,6 +59,9 @@ struct EnvSnapshot {
   sim::RobotState robot;
   Eigen::VectorXd previous_action;
   int label = 0, steps = 0;
+  // The reference the episode tracks: a clip (-1: none) and the time into it, s.
+  int tracked_clip = -1;
+  double tracked_time = 0;
   std::string rng;  // the mt19937_64 in its standard text form
 };
 
@@ -64,13 +78,20 @@ class Env {
   StepResult Step(const Eigen::VectorXd& action);
 
   int label() const { return label_; }
-  // Commands another skill from now on (rollout schedules, language commands).
-  void set_label(int label) { label_ = label; }
+  // Commands another skill from now on (rollout schedules, language commands); the tracked
+  // reference moves to that skill's frame nearest the robot's state.
+  void set_label(int label);
   // The probabilities (summing to 1, one per label) with which later episodes draw their
   // skill; empty: uniform (csi-train --adjust_ratio).
   void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
   int steps() const { return steps_; }
   const features::KinematicState& state() const { return state_; }
+  // The reference frame the episode tracks now (into references' frames), -1 when none. An
+  // episode tracks the commanded skill's clip from its start frame when it starts in one, else
+  // from the skill's frame nearest its start (TrackingDistance); the clock advances one control
+  // step per step, looping clips wrap and a clip that ends hands over to the nearest frame again.
+  // Nothing the policy observes: the reward alone (StepResult::tracking) carries it.
+  int tracked_frame() const;
   void Observation(float* out) const { features::PolicyObservation(robot_, state_, previous_action_, out); }
   void DiscState(float* out) const { features::DiscriminatorState(robot_, state_, out); }
   sim::Simulation& simulation() { return *sim_; }
@@ -94,10 +115,17 @@ class Env {
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;
   std::vector<double> label_weights_;
+  int tracked_clip_ = -1;
+  double tracked_time_ = 0;
 
   int DrawLabel();
   // A random frame of a random clip; of a clip of `label` when one exists and label >= 0.
   const features::KinematicState& DrawReferenceFrame(int label);
+  // Tracks `frame` (into references' frames) when it lies in a clip of the current label, else
+  // that label's frame nearest the current state; nothing when the label has no clip.
+  void Track(int frame);
+  // After the clock moved: wraps a looping clip, hands an ended one over to the nearest frame.
+  void KeepTrackInClip();
 };
 
 }  // namespace csi::env

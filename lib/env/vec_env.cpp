@@ -22,6 +22,7 @@ VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* refe
   next_states_.resize(static_cast<size_t>(num_envs) * ds_);
   next_observations_.resize(static_cast<size_t>(num_envs) * no_);
   regularizers_.resize(static_cast<size_t>(num_envs) * 4);
+  tracking_.resize(num_envs);
   labels_.resize(num_envs);
   terminated_.assign(num_envs, 0);
   timed_out_.assign(num_envs, 0);
@@ -90,6 +91,7 @@ void VecEnv::Step(const float* actions) {
       reg[1] = static_cast<float>(r.energy);
       reg[2] = static_cast<float>(r.action_rate);
       reg[3] = static_cast<float>(r.torque);
+      tracking_[i] = static_cast<float>(r.tracking);
       terminated_[i] = r.terminated;
       timed_out_[i] = r.timed_out;
       blown_[i] = r.blew_up;

@@ -41,6 +41,8 @@ class VecEnv {
   const std::vector<float>& next_observations() const { return next_observations_; }
   // Per env: the four regularisers of the last step (StepResult order).
   const std::vector<float>& regularizers() const { return regularizers_; }  // num_envs x 4
+  // Per env: the last step's StepResult::tracking.
+  const std::vector<float>& tracking() const { return tracking_; }
   const std::vector<int>& labels() const { return labels_; }
   const std::vector<uint8_t>& terminated() const { return terminated_; }
   const std::vector<uint8_t>& timed_out() const { return timed_out_; }
@@ -53,7 +55,7 @@ class VecEnv {
   std::vector<std::unique_ptr<Env>> envs_;
   core::ThreadPool pool_;
   int nq_, no_, ds_;
-  std::vector<float> observations_, states_, next_states_, next_observations_, regularizers_;
+  std::vector<float> observations_, states_, next_states_, next_observations_, regularizers_, tracking_;
   std::vector<int> labels_;
   std::vector<uint8_t> terminated_, timed_out_, blown_;
   long blow_ups_ = 0;

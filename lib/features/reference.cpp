@@ -43,8 +43,9 @@ ReferenceMotions::ReferenceMotions(const robot::Robot& robot, const formats::Art
   if (a.format() == "dataset") {
     const auto starts = a.Get("clip_start").Values<int64_t>(), lengths = a.Get("clip_length").Values<int64_t>();
     const auto labels = a.Get("clip_label").Values<int32_t>();
+    const auto loops = a.Get("clip_loop").Values<bool>();
     for (size_t c = 0; c < starts.size(); ++c) {
-      clips_.push_back({static_cast<int>(starts[c]), static_cast<int>(lengths[c]), labels[c]});
+      clips_.push_back({static_cast<int>(starts[c]), static_cast<int>(lengths[c]), labels[c], bool(loops[c])});
     }
     for (const auto& label : a.meta()["labels"]) label_names_.push_back(label.value("name", std::string()));
   } else {

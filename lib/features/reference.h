@@ -13,6 +13,7 @@ namespace csi::features {
 struct ReferenceClip {
   int start = 0, length = 0;  // frames into ReferenceMotions::frames
   int label = 0;
+  bool loop = false;          // the dataset's clip_loop: it may be played cyclically
 };
 
 class ReferenceMotions {

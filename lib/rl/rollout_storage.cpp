@@ -18,6 +18,7 @@ torch::Tensor RolloutStorage::Transitions() const { return Flat(&RolloutStep::tr
 torch::Tensor RolloutStorage::Labels() const { return Flat(&RolloutStep::labels); }
 torch::Tensor RolloutStorage::Conditions() const { return Flat(&RolloutStep::conditions); }
 torch::Tensor RolloutStorage::Regularizers() const { return Stacked(&RolloutStep::regularizers); }
+torch::Tensor RolloutStorage::Tracking() const { return Stacked(&RolloutStep::tracking); }
 
 PpoBatch RolloutStorage::Batch(const torch::Tensor& rewards, const torch::Tensor& last_values, double gamma,
                                double lambda) const {

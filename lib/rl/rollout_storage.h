@@ -22,6 +22,7 @@ struct RolloutStep {
   torch::Tensor transitions;        // [N, window]: the discriminator's window ending at s_t+1
   torch::Tensor labels;             // [N] long
   torch::Tensor regularizers;       // [N, 4]: the paper's four penalty terms
+  torch::Tensor tracking;           // [N]: env::StepResult::tracking
   torch::Tensor dones;              // [N]: 1 where the episode ended (terminated or timed out)
   torch::Tensor bootstrap;          // [N]: gamma V(s_t+1) where it timed out, else 0
 };
@@ -37,6 +38,8 @@ class RolloutStorage {
   torch::Tensor Conditions() const;
   // Stacked [T, N, 4].
   torch::Tensor Regularizers() const;
+  // Stacked [T, N].
+  torch::Tensor Tracking() const;
 
   // PPO's samples: `rewards` [T, N] (without the time-out bootstrap, which is added here) and
   // the value of the state after the last step `last_values` [N] give the advantages and

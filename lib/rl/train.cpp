@@ -68,6 +68,12 @@ void TrainOptions::Register(CLI::App& app) {
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
                  "iterations over which it fades to 0 (0: it never fades)");
+  app.add_option("--w_tracking", w_tracking,
+                 "weight of the tracking warm-start reward, DeepMimic's pose and joint-velocity terms against the "
+                 "commanded skill's clip (0: off, the paper's objective)");
+  app.add_option("--tracking_fade_start", tracking_fade_start, "iteration from which the tracking reward fades");
+  app.add_option("--tracking_fade_iterations", tracking_fade_iterations,
+                 "iterations over which it fades to 0 (0: it never fades)");
   app.add_option("--adjust_ratio", adjust_ratio,
                  "the paper's Adjust Ratio as we read it: share of episode skill draws weighted to the skills the "
                  "discriminator scores lowest (0: uniform)");
@@ -161,6 +167,9 @@ void TrainOptions::Check() const {
   Require(skill_velocity_fade_start >= 0, "skill_velocity_fade_start", skill_velocity_fade_start, "must be >= 0");
   Require(skill_velocity_fade_iterations >= 0, "skill_velocity_fade_iterations", skill_velocity_fade_iterations,
           "must be >= 0");
+  Require(w_tracking >= 0, "w_tracking", w_tracking, "must be >= 0");
+  Require(tracking_fade_start >= 0, "tracking_fade_start", tracking_fade_start, "must be >= 0");
+  Require(tracking_fade_iterations >= 0, "tracking_fade_iterations", tracking_fade_iterations, "must be >= 0");
   Require(penalty_ramp_start >= 0, "penalty_ramp_start", penalty_ramp_start, "must be >= 0");
   Require(penalty_ramp_iterations >= 0, "penalty_ramp_iterations", penalty_ramp_iterations, "must be >= 0");
   Require(action_scale > 0, "action_scale", action_scale, "must be > 0");
@@ -182,12 +191,21 @@ double DesiredKl(const TrainOptions& options, int iteration) {
   return iteration < options.desired_kl_start ? 0.0 : options.desired_kl;
 }
 
+namespace {
+// `weight` until `start`, then down linearly to 0 over `iterations` (0: never).
+double Faded(double weight, int start, int iterations, int iteration) {
+  if (iterations == 0 || iteration < start) return weight;
+  return weight * std::max(0.0, 1.0 - double(iteration - start + 1) / iterations);
+}
+}  // namespace
+
 double SkillVelocityWeight(const TrainOptions& options, int iteration) {
-  if (options.skill_velocity_fade_iterations == 0 || iteration < options.skill_velocity_fade_start) {
-    return options.w_skill_velocity;
-  }
-  const double left = 1.0 - double(iteration - options.skill_velocity_fade_start + 1) / options.skill_velocity_fade_iterations;
-  return options.w_skill_velocity * std::max(0.0, left);
+  return Faded(options.w_skill_velocity, options.skill_velocity_fade_start, options.skill_velocity_fade_iterations,
+               iteration);
+}
+
+double TrackingWeight(const TrainOptions& options, int iteration) {
+  return Faded(options.w_tracking, options.tracking_fade_start, options.tracking_fade_iterations, iteration);
 }
 
 void RunTraining(const TrainOptions& options) {

@@ -65,6 +65,14 @@ struct TrainOptions {
   std::string skill_velocity_kernel = "gaussian";
   double skill_velocity_width = 1.0, skill_velocity_yaw_width = 1.0;
   int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
+  // Ours, not the paper's, and off by default: a tracking warm start, w_tracking x DeepMimic's
+  // pose and joint-velocity reward (env::TrackingReward) against the reference frame each
+  // episode tracks (env::Env::tracked_frame: the commanded skill's clip from its start, on a
+  // clock), for gaits the style reward alone does not find in the budget (the humanoid's run).
+  // Full until tracking_fade_start, then down linearly to 0 over tracking_fade_iterations (0:
+  // it never fades), so that the style reward alone has the last word.
+  double w_tracking = 0.0;
+  int tracking_fade_start = 0, tracking_fade_iterations = 0;
   // The paper's "Adjust Ratio" as we read it (rl/skill_sampling.h): episodes draw their skill
   // with probability (1 - r) / L + r x the skill's share of the discriminator's shortfall on
   // the policy. 0: uniform (the default; the paper's table says 0.5). Not for CALM.
@@ -109,6 +117,8 @@ double PenaltyScale(const TrainOptions& options, int iteration);
 double DesiredKl(const TrainOptions& options, int iteration);
 // The weight of the skill-velocity reward in iteration `iteration` (0-based).
 double SkillVelocityWeight(const TrainOptions& options, int iteration);
+// w_tracking at `iteration` (0-based) under its fade.
+double TrackingWeight(const TrainOptions& options, int iteration);
 
 void RunTraining(const TrainOptions& options);
 

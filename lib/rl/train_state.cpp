@@ -121,6 +121,12 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
   std::vector<std::string> rngs;
   for (const EnvSnapshot& e : s.envs) rngs.push_back(e.rng);
   archive.write("env_rngs", c10::IValue(JoinLines(rngs)));
+  torch::Tensor tracking = torch::zeros({static_cast<int64_t>(s.envs.size()), 2}, torch::kDouble);
+  for (size_t i = 0; i < s.envs.size(); ++i) {
+    tracking[i][0] = s.envs[i].tracked_clip;
+    tracking[i][1] = s.envs[i].tracked_time;
+  }
+  archive.write("env_tracking", tracking);  // (clip, time) of each env's tracked reference
   archive.write("blow_ups", torch::tensor(static_cast<int64_t>(s.blow_ups), torch::kLong));
   archive.write("generator", s.generator);
   archive.write("default_generator", s.default_generator);
@@ -170,6 +176,19 @@ TrainState LoadTrainState(const std::string& path) {
       return true;
     };
     s.envs = UnpackEnvs(read("env_rows"), read("env_counters"), SplitLines(ReadString(archive, "env_rngs")));
+    // States from before tracking have none: their environments find their frames anew.
+    if (torch::Tensor tracking; try_read("env_tracking", &tracking)) {
+      tracking = tracking.to(torch::kDouble).contiguous();
+      if (tracking.dim() != 2 || tracking.size(0) != static_cast<int64_t>(s.envs.size()) || tracking.size(1) != 2) {
+        throw core::FormatError(path + ": env_tracking does not hold (clip, time) of " + std::to_string(s.envs.size()) +
+                                    " environments",
+                                "the file is damaged; delete it to resume approximately from the checkpoint alone");
+      }
+      for (size_t i = 0; i < s.envs.size(); ++i) {
+        s.envs[i].tracked_clip = static_cast<int>(tracking[i][0].item<double>());
+        s.envs[i].tracked_time = tracking[i][1].item<double>();
+      }
+    }
     s.blow_ups = static_cast<long>(read("blow_ups").item<int64_t>());
     s.generator = read("generator");
     s.default_generator = read("default_generator");

@@ -582,7 +582,8 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     for (int i = 0; i < n_; ++i) episodes += ended[i];
     if (calm_) latents_->Step(ended, state_norm_);
     storage.Add({obs_n, cond, policy_cond, action, log_prob, value, history_.Step(state, next_state, ended), label,
-                 FromVector(envs_.regularizers(), n_, 4), torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
+                 FromVector(envs_.regularizers(), n_, 4), FromVector(envs_.tracking(), n_, 1).squeeze(1),
+                 torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
   }
   r.episode_length = episodes ? double(options_.horizon * n_) / episodes : double(options_.horizon);
   iteration.transitions = storage.Transitions();
@@ -591,7 +592,7 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
   return storage;
 }
 
-// The conditional style reward plus the skill-velocity reward and the paper's regularisers,
+// The conditional style reward plus the skill-velocity and tracking rewards and the paper's regularisers,
 // [T, N]; with --adjust_ratio the skill draw of the next episodes from the per-skill D.
 torch::Tensor Trainer::Rewards(const RolloutStorage& storage, Iteration& iteration) {
   IterationRecord& r = iteration.record;
@@ -624,19 +625,23 @@ torch::Tensor Trainer::Rewards(const RolloutStorage& storage, Iteration& iterati
                                                       options_.skill_velocity_width,
                                                       options_.skill_velocity_yaw_width)
                                       .view({options_.horizon, n_});
+  r.w_tracking = TrackingWeight(options_, it);
+  torch::Tensor tracking = storage.Tracking();  // [T, N]
   for (auto [term, values] : {std::pair<const char*, torch::Tensor>{"reward_style", style},
-                              {"reward_skill_velocity", velocity_reward}, {"reward_joint_velocity", reg.select(2, 0)},
+                              {"reward_skill_velocity", velocity_reward}, {"reward_tracking", tracking},
+                              {"reward_joint_velocity", reg.select(2, 0)},
                               {"reward_energy", reg.select(2, 1)}, {"reward_action_rate", reg.select(2, 2)},
                               {"reward_torque", reg.select(2, 3)}}) {
     CheckFinite(values, term, iteration.number);
   }
   r.reward_style = style.mean().item<double>();
   r.reward_skill_velocity = velocity_reward.mean().item<double>();
+  r.reward_tracking = tracking.mean().item<double>();
   r.reward_joint_velocity = reg.select(2, 0).mean().item<double>();
   r.reward_energy = reg.select(2, 1).mean().item<double>();
   r.reward_action_rate = reg.select(2, 2).mean().item<double>();
   r.reward_torque = reg.select(2, 3).mean().item<double>();
-  return options_.w_style * style + r.w_skill_velocity * velocity_reward +
+  return options_.w_style * style + r.w_skill_velocity * velocity_reward + r.w_tracking * tracking +
          r.penalty_scale * (options_.w_joint_velocity * reg.select(2, 0) + options_.w_energy * reg.select(2, 1) +
                             options_.w_action_rate * reg.select(2, 2) + options_.w_torque * reg.select(2, 3));
 }

@@ -45,6 +45,8 @@ constexpr Column kHead[] = {
 // After them (appended later, hence after).
 constexpr Column kTail[] = {
     {"action_std", 6, &IterationRecord::action_std},
+    {"reward_tracking", 6, &IterationRecord::reward_tracking},
+    {"w_tracking", 6, &IterationRecord::w_tracking},
 };
 
 }  // namespace

@@ -25,6 +25,7 @@ struct IterationRecord {
   double penalty_scale = 0, reward_skill_velocity = 0, w_skill_velocity = 0, approx_kl = 0, learning_rate = 0;
   std::vector<double> d_policy_skill;  // mean D on the policy's windows, per commanded skill
   double action_std = 0;               // the policy's mean exploration standard deviation
+  double reward_tracking = 0, w_tracking = 0;
 };
 
 class TrainingLog {

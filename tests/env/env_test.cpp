@@ -193,6 +193,129 @@ TEST(Env, MatchedStartsBeginInTheCommandedSkillsOwnClip) {
   }
 }
 
+TEST(Tracking, RewardIsOneOnTheReferenceAndDeepMimicsKernelsOffIt) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  const features::KinematicState& reference = refs.frames()[10];
+  EXPECT_DOUBLE_EQ(TrackingReward(reference, reference), 1.0);
+  EXPECT_DOUBLE_EQ(TrackingDistance(reference, reference), 0.0);
+  features::KinematicState off = reference;
+  off.q[3] += 0.1;   // a knee 0.1 rad off: the pose term exp(-2 x 0.01)
+  off.qd[0] -= 2.0;  // a hip 2 rad/s off: the velocity term exp(-0.1 x 4)
+  EXPECT_NEAR(TrackingReward(off, reference), (0.65 * std::exp(-0.02) + 0.1 * std::exp(-0.4)) / 0.75, 1e-12);
+  EXPECT_NEAR(TrackingDistance(off, reference), 0.02 + 0.4, 1e-12);
+  off.q[3] += 1.0;  // further off, less reward
+  EXPECT_LT(TrackingReward(off, reference), 0.2);
+}
+
+// The frame of `label`'s clips with the least TrackingDistance to `state`.
+int NearestFrame(const features::ReferenceMotions& refs, int label, const features::KinematicState& state) {
+  int nearest = -1;
+  double best = 1e300;
+  for (const features::ReferenceClip& clip : refs.clips()) {
+    if (clip.label != label) continue;
+    for (int f = clip.start; f < clip.start + clip.length; ++f) {
+      const double d = TrackingDistance(state, refs.frames()[f]);
+      if (d < best) best = d, nearest = f;
+    }
+  }
+  return nearest;
+}
+
+TEST(Tracking, AnEpisodeTracksItsOwnClipOnAClockAndLoops) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  EnvOptions options;
+  options.reference_start_probability = 1.0;
+  options.matched_start_probability = 1.0;
+  ASSERT_DOUBLE_EQ(ControlRate(options), refs.fps());  // one frame per step
+  Env env(robot, &refs, static_cast<int>(refs.label_names().size()), options, 5);
+  int wrapped = 0;
+  for (int episode = 0; episode < 20; ++episode) {
+    env.Reset();
+    const int start = env.tracked_frame();
+    ASSERT_GE(start, 0);
+    EXPECT_LT((refs.frames()[start].q - env.state().q).cwiseAbs().maxCoeff(), 1e-4) << "the start frame itself is tracked";
+    int clip = -1;
+    for (size_t c = 0; c < refs.clips().size(); ++c) {
+      if (start >= refs.clips()[c].start && start < refs.clips()[c].start + refs.clips()[c].length) clip = int(c);
+    }
+    ASSERT_GE(clip, 0);
+    const features::ReferenceClip& own = refs.clips()[clip];
+    EXPECT_EQ(own.label, env.label());
+    if (!own.loop) continue;  // the turn: the next test hands it over
+    for (int k = 1; k <= 60; ++k) {
+      const StepResult r = env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+      if (r.terminated || r.timed_out) break;
+      const int expected = own.start + (start - own.start + k) % own.length;
+      ASSERT_EQ(env.tracked_frame(), expected) << "episode " << episode << " step " << k;
+      wrapped += expected < start;
+      EXPECT_DOUBLE_EQ(r.tracking, TrackingReward(env.state(), refs.frames()[expected]));
+    }
+  }
+  EXPECT_GT(wrapped, 0) << "no episode reached its clip's end";
+}
+
+TEST(Tracking, ADefaultStartOrANewLabelTracksTheSkillsNearestFrame) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  const int labels = static_cast<int>(refs.label_names().size());
+  EnvOptions options;
+  options.reference_start_probability = 0.0;
+  Env env(robot, &refs, labels, options, 9);
+  for (int episode = 0; episode < 6; ++episode) {
+    env.Reset();
+    EXPECT_EQ(env.tracked_frame(), NearestFrame(refs, env.label(), env.state()));
+    for (int k = 0; k < 5; ++k) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+    const int other = (env.label() + 1) % labels;
+    env.set_label(other);
+    EXPECT_EQ(env.tracked_frame(), NearestFrame(refs, other, env.state())) << "after the switch";
+  }
+  // A clip that does not loop hands over to the nearest frame when it ends.
+  formats::Artifact once = DemoDataset("bruce");
+  const int64_t clips = static_cast<int64_t>(refs.clips().size());
+  once.Set("clip_loop", formats::Array::From<bool>({clips}, std::vector<bool>(clips, false)));
+  features::ReferenceMotions no_loops(robot, once);
+  options.reference_start_probability = 1.0;
+  options.matched_start_probability = 1.0;
+  Env ends(robot, &no_loops, labels, options, 3);
+  int handovers = 0;
+  for (int episode = 0; episode < 20 && handovers == 0; ++episode) {
+    ends.Reset();
+    int previous = ends.tracked_frame();
+    for (int k = 0; k < 200; ++k) {
+      const StepResult r = ends.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+      if (r.terminated || r.timed_out) break;
+      if (ends.tracked_frame() != previous + 1) {
+        EXPECT_EQ(ends.tracked_frame(), NearestFrame(no_loops, ends.label(), ends.state()));
+        ++handovers;
+        break;
+      }
+      previous = ends.tracked_frame();
+    }
+  }
+  EXPECT_GT(handovers, 0);
+}
+
+TEST(Tracking, ASnapshotKeepsTheTrackedFrame) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  EnvOptions options;
+  options.reference_start_probability = 1.0;
+  options.matched_start_probability = 1.0;
+  Env env(robot, &refs, static_cast<int>(refs.label_names().size()), options, 21);
+  for (int k = 0; k < 7; ++k) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+  const EnvSnapshot snapshot = env.Snapshot();
+  Env copy(robot, &refs, static_cast<int>(refs.label_names().size()), options, 99);
+  copy.Restore(snapshot);
+  env.Restore(snapshot);  // both in fresh Bullet worlds (env.h: Restore)
+  EXPECT_EQ(copy.tracked_frame(), env.tracked_frame());
+  const StepResult a = env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+  const StepResult b = copy.Step(Eigen::VectorXd::Zero(robot.model.nq()));
+  EXPECT_EQ(copy.tracked_frame(), env.tracked_frame());
+  EXPECT_DOUBLE_EQ(a.tracking, b.tracking);
+}
+
 TEST(Env, AFixedBaseStaysMountedWhateverTheStart) {
   robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/h1/h1_fixed.yaml"), {}, false);
   ASSERT_FALSE(robot.config.floating_base);

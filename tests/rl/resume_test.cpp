@@ -35,13 +35,15 @@ class Resume : public ::testing::TestWithParam<std::string> {
     o.dataset = (*dir_) / "demo.npz";
     o.robot = csi::testing::SourcePath("data/robots/bruce/bruce.yaml");
     o.run_dir = (*dir_) / (GetParam() + "_" + run);
-    // "csi+window": CSI with a discriminator over windows of 4 states and weighted skill draws
-    // (the state history and the skill weights resume too).
+    // "csi+window": CSI with a discriminator over windows of 4 states, weighted skill draws and
+    // the tracking reward (the state history, the skill weights and each episode's tracked
+    // reference resume too).
     const bool window = GetParam() == "csi+window";
     o.method = window ? "csi" : GetParam();
     if (window) {
       o.discriminator_states = 4;
-      o.adjust_ratio = 0.5;  // and weighted skill draws (their weights resume too)
+      o.adjust_ratio = 0.5;
+      o.w_tracking = 0.5;
     }
     o.iterations = iterations;
     o.num_envs = 8;

@@ -91,6 +91,23 @@ TEST(SkillVelocity, WeightHoldsThenFadesToZero) {
   EXPECT_EQ(SkillVelocityWeight(o, 500), 0.0);
 }
 
+TEST(Tracking, WeightHoldsThenFadesToZeroOnItsOwnSchedule) {
+  TrainOptions o;
+  EXPECT_EQ(TrackingWeight(o, 5), 0.0);  // off by default
+  o.w_tracking = 1.0;
+  o.w_skill_velocity = 0.5;
+  o.skill_velocity_fade_start = 0;
+  o.skill_velocity_fade_iterations = 5;  // the other warm start's fade is not this one's
+  EXPECT_EQ(TrackingWeight(o, 100000), 1.0);
+  o.tracking_fade_start = 200;
+  o.tracking_fade_iterations = 100;
+  EXPECT_EQ(TrackingWeight(o, 199), 1.0);
+  EXPECT_DOUBLE_EQ(TrackingWeight(o, 200), 0.99);
+  EXPECT_NEAR(TrackingWeight(o, 249), 0.5, 1e-12);
+  EXPECT_EQ(TrackingWeight(o, 299), 0.0);
+  EXPECT_EQ(SkillVelocityWeight(o, 10), 0.0);
+}
+
 TEST(SkillVelocity, TargetsAreTheReferenceMeansAndTheRewardPeaksOnThem) {
   skills::Options label;
   label.manifest = csi::testing::SourcePath("data/skills/demo_bruce.yaml");

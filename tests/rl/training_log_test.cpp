@@ -41,9 +41,11 @@ TEST(TrainingLog, EachValueLandsUnderItsOwnColumn) {
   r.learning_rate = 1e-4;
   r.d_policy_skill = {0.1, 0.2, 0.3};
   r.action_std = 0.75;
+  r.reward_tracking = 0.4;
+  r.w_tracking = 0.25;
   const std::string header = log.Header(), row = log.Row(r);
   EXPECT_EQ(Split(header).size(), Split(row).size());
-  EXPECT_EQ(Split(header).size(), 28u + 3u + 1u);
+  EXPECT_EQ(Split(header).size(), 28u + 3u + 3u);
   EXPECT_EQ(Cell(header, row, "iteration"), "12");
   EXPECT_EQ(Cell(header, row, "env_steps"), "98304");
   EXPECT_EQ(Cell(header, row, "steps_per_s"), "5301.3");
@@ -58,13 +60,15 @@ TEST(TrainingLog, EachValueLandsUnderItsOwnColumn) {
   EXPECT_EQ(Cell(header, row, "d_policy_skill_0"), "0.100000");
   EXPECT_EQ(Cell(header, row, "d_policy_skill_2"), "0.300000");
   EXPECT_EQ(Cell(header, row, "action_std"), "0.750000");
+  EXPECT_EQ(Cell(header, row, "reward_tracking"), "0.400000");
+  EXPECT_EQ(Cell(header, row, "w_tracking"), "0.250000");
 }
 
 TEST(TrainingLog, KeepsTheColumnOrderThatResumedRunsRelyOn) {
   // Columns are only ever appended (rl/training_eval.h TruncateRunCsv): the first ones and the
   // last stay where older runs have them.
   const std::vector<std::string> names = Split(TrainingLog(2).Header());
-  ASSERT_EQ(names.size(), 31u);
+  ASSERT_EQ(names.size(), 33u);
   EXPECT_EQ(names[0], "iteration");
   EXPECT_EQ(names[3], "reward_style");
   EXPECT_EQ(names[17], "value_loss");
@@ -72,6 +76,8 @@ TEST(TrainingLog, KeepsTheColumnOrderThatResumedRunsRelyOn) {
   EXPECT_EQ(names[28], "d_policy_skill_0");
   EXPECT_EQ(names[29], "d_policy_skill_1");
   EXPECT_EQ(names[30], "action_std");
+  EXPECT_EQ(names[31], "reward_tracking");
+  EXPECT_EQ(names[32], "w_tracking");
 }
 
 TEST(TrainingLog, RefusesARecordWithAnotherSkillCount) {

@@ -44,6 +44,14 @@ run 0 "smoke training: --discriminator_states 4" - -- "$tool" --dataset "$tmp/de
 grep -q '"discriminator_states": 4' "$tmp/run_window/checkpoint_2.pt.json" || fail "window: the sidecar lacks discriminator_states"
 run 0 "rollout of a window run" - -- "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/run_window/checkpoint_2.pt" \
   --dataset "$tmp/demo.npz" -o "$tmp/window.npz" --num_trajectories 2 --steps 5
+# The tracking warm start: its reward and weight are logged, and the weight fades as asked.
+run 0 "smoke training: --w_tracking 0.5" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_track" --iterations 2 --w_tracking 0.5 --tracking_fade_start 1 --tracking_fade_iterations 4 "${small[@]}"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         { r = $col["reward_tracking"]; w = $col["w_tracking"]
+           if (!(r > 0 && r <= 1)) bad = "reward_tracking " r
+           if (NR == 2 && w != 0.5 || NR == 3 && w != 0.375) bad = "w_tracking " w " in row " NR - 1 }
+         END { if (bad) { print bad; exit 1 } }' "$tmp/run_track/log.csv" > "$tmp/stdout" ||
+  fail "tracking: log.csv $(cat "$tmp/stdout")"
 run 2 "windows longer than a skill's clips" "$tmp/run_long" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_long" --iterations 1 --discriminator_states 600 "${small[@]}"
 grep -q "lower --discriminator_states" "$tmp/stderr" || fail "long windows: no hint: $(cat "$tmp/stderr")"
 run 2 "weighted skill draws for CALM" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --method calm --adjust_ratio 0.5
@@ -66,7 +74,7 @@ run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --m
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
