@@ -213,11 +213,14 @@ void RunCurves(const CurvesOptions& options) {
       for (size_t r = 0; r < rows; ++r) out[r] = weights.at(std::string("w_") + term) * scale[r] * raw[r];
       contributions.push_back({std::string("weighted_") + term, term});
     }
-    if (log.values.count("reward_skill_velocity") && log.values.count("w_skill_velocity")) {
-      std::vector<double>& out = log.values["weighted_skill_velocity"];
+    // The warm starts log their own (faded) weights.
+    for (auto [term, name] : {std::pair<std::string, const char*>{"skill_velocity", "skill velocity"},
+                              {"tracking", "tracking"}}) {
+      if (!log.values.count("reward_" + term) || !log.values.count("w_" + term)) continue;
+      std::vector<double>& out = log.values["weighted_" + term];
       out.resize(rows);
-      for (size_t r = 0; r < rows; ++r) out[r] = log.values["reward_skill_velocity"][r] * log.values["w_skill_velocity"][r];
-      contributions.push_back({"weighted_skill_velocity", "skill velocity"});
+      for (size_t r = 0; r < rows; ++r) out[r] = log.values["reward_" + term][r] * log.values["w_" + term][r];
+      contributions.push_back({"weighted_" + term, name});
     }
   }
   std::vector<cv::Mat> panels;
@@ -243,8 +246,9 @@ void RunCurves(const CurvesOptions& options) {
     }
   }
   panels.push_back(Panel("reward per step, by term (weighted, ramp applied)", Pick(log, contributions)));
-  panels.push_back(Panel("penalty ramp and skill-velocity weight",
-                         Pick(log, {{"penalty_scale", "penalty scale"}, {"w_skill_velocity", "skill-velocity weight"}})));
+  panels.push_back(Panel("penalty ramp and warm-start weights",
+                         Pick(log, {{"penalty_scale", "penalty scale"}, {"w_skill_velocity", "skill-velocity weight"},
+                                    {"w_tracking", "tracking weight"}})));
   std::vector<std::pair<std::string, std::string>> d = {{"d_real", "D real"}, {"d_fake", "D fake"},
                                                         {"d_mismatched", "D mismatched"}};
   for (const auto& c : log.columns) {
