@@ -222,12 +222,18 @@ int NearestFrame(const features::ReferenceMotions& refs, int label, const featur
   return nearest;
 }
 
-TEST(Tracking, AnEpisodeTracksItsOwnClipOnAClockAndLoops) {
-  robot::Robot robot = Load("bruce");
-  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+// Every episode starts in a clip of its own skill.
+EnvOptions OwnClipStarts() {
   EnvOptions options;
   options.reference_start_probability = 1.0;
   options.matched_start_probability = 1.0;
+  return options;
+}
+
+TEST(Tracking, AnEpisodeTracksItsOwnClipOnAClockAndLoops) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  const EnvOptions options = OwnClipStarts();
   ASSERT_DOUBLE_EQ(ControlRate(options), refs.fps());  // one frame per step
   Env env(robot, &refs, static_cast<int>(refs.label_names().size()), options, 5);
   int wrapped = 0;
@@ -276,9 +282,7 @@ TEST(Tracking, ADefaultStartOrANewLabelTracksTheSkillsNearestFrame) {
   const int64_t clips = static_cast<int64_t>(refs.clips().size());
   once.Set("clip_loop", formats::Array::From<bool>({clips}, std::vector<bool>(clips, false)));
   features::ReferenceMotions no_loops(robot, once);
-  options.reference_start_probability = 1.0;
-  options.matched_start_probability = 1.0;
-  Env ends(robot, &no_loops, labels, options, 3);
+  Env ends(robot, &no_loops, labels, OwnClipStarts(), 3);
   int handovers = 0;
   for (int episode = 0; episode < 20 && handovers == 0; ++episode) {
     ends.Reset();
@@ -300,9 +304,7 @@ TEST(Tracking, ADefaultStartOrANewLabelTracksTheSkillsNearestFrame) {
 TEST(Tracking, ASnapshotKeepsTheTrackedFrame) {
   robot::Robot robot = Load("bruce");
   features::ReferenceMotions refs(robot, DemoDataset("bruce"));
-  EnvOptions options;
-  options.reference_start_probability = 1.0;
-  options.matched_start_probability = 1.0;
+  const EnvOptions options = OwnClipStarts();
   Env env(robot, &refs, static_cast<int>(refs.label_names().size()), options, 21);
   for (int k = 0; k < 7; ++k) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
   const EnvSnapshot snapshot = env.Snapshot();
