@@ -55,6 +55,11 @@
 # The yaw half of the skill-velocity kernel at half its width (--skill_velocity_yaw_width 0.5,
 # seeds 22 and 23, fresh): the yaw rates wandered as much (seed 23) or more (seed 22, which failed
 # throughout); seed 23 passed at 2800, its kept 2700 failed by 3 cm of Stand Still drift. It stays 1.
+# The skill-velocity reward faded out over 1200-2400 (fresh seed 24): Run strode for the first time
+# (knee swing 0.8-1.0 of its clips' at their 1.3 cycles/s, every earlier seed a shuffle at 4-7), but
+# at 0.8-0.9 of 1.45 m/s, and every moving skill turned by 0.3-0.5 rad/s without the yaw half; so the
+# weight stays 0.5 throughout. A DeepMimic tracking warm start (--w_tracking 0.5, fresh seed 26) did
+# not change the run's shuffle and lost the forward walk (docs/learning.md); it is not used.
 num_envs: 256
 horizon: 32
 iterations: 3000
