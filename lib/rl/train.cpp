@@ -68,6 +68,10 @@ void TrainOptions::Register(CLI::App& app) {
                  "iteration from which the skill-velocity reward fades");
   app.add_option("--skill_velocity_fade_iterations", skill_velocity_fade_iterations,
                  "iterations over which it fades to 0 (0: it never fades)");
+  app.add_option("--skill_velocity_floor", skill_velocity_floor,
+                 "the skill-velocity weight never falls below this from --skill_velocity_floor_start on (0: no floor)");
+  app.add_option("--skill_velocity_floor_start", skill_velocity_floor_start,
+                 "iteration from which --skill_velocity_floor holds");
   app.add_option("--w_tracking", w_tracking,
                  "weight of the tracking warm-start reward, DeepMimic's pose and joint-velocity terms against the "
                  "commanded skill's clip (0: off, the paper's objective)");
@@ -167,6 +171,9 @@ void TrainOptions::Check() const {
   Require(skill_velocity_fade_start >= 0, "skill_velocity_fade_start", skill_velocity_fade_start, "must be >= 0");
   Require(skill_velocity_fade_iterations >= 0, "skill_velocity_fade_iterations", skill_velocity_fade_iterations,
           "must be >= 0");
+  Require(skill_velocity_floor >= 0 && skill_velocity_floor <= w_skill_velocity, "skill_velocity_floor",
+          skill_velocity_floor, "must be in [0, --w_skill_velocity] (0: no floor)");
+  Require(skill_velocity_floor_start >= 0, "skill_velocity_floor_start", skill_velocity_floor_start, "must be >= 0");
   Require(w_tracking >= 0, "w_tracking", w_tracking, "must be >= 0");
   Require(tracking_fade_start >= 0, "tracking_fade_start", tracking_fade_start, "must be >= 0");
   Require(tracking_fade_iterations >= 0, "tracking_fade_iterations", tracking_fade_iterations, "must be >= 0");
@@ -200,8 +207,10 @@ double Faded(double weight, int start, int iterations, int iteration) {
 }  // namespace
 
 double SkillVelocityWeight(const TrainOptions& options, int iteration) {
-  return Faded(options.w_skill_velocity, options.skill_velocity_fade_start, options.skill_velocity_fade_iterations,
-               iteration);
+  const double faded = Faded(options.w_skill_velocity, options.skill_velocity_fade_start,
+                             options.skill_velocity_fade_iterations, iteration);
+  if (iteration < options.skill_velocity_floor_start) return faded;
+  return std::max(faded, options.skill_velocity_floor);
 }
 
 double TrackingWeight(const TrainOptions& options, int iteration) {

@@ -60,11 +60,15 @@ struct TrainOptions {
   // "gaussian" exp(-e^2 / s) or "laplace" exp(-e / sqrt(s)) (rl/skill_velocity.h): it tells the
   // policy how fast each skill goes, which the discriminator teaches only slowly. Full until
   // skill_velocity_fade_start, then down linearly to 0 over skill_velocity_fade_iterations (0
-  // there: it never fades).
+  // there: it never fades). From skill_velocity_floor_start on, never below skill_velocity_floor
+  // (0: no floor): the humanoid's run strides only once the weight is near 0, then needs some of
+  // it back for its speed and heading (docs/learning.md, "A floor under the fade").
   double w_skill_velocity = 0.0;
   std::string skill_velocity_kernel = "gaussian";
   double skill_velocity_width = 1.0, skill_velocity_yaw_width = 1.0;
   int skill_velocity_fade_start = 0, skill_velocity_fade_iterations = 0;
+  double skill_velocity_floor = 0.0;
+  int skill_velocity_floor_start = 0;
   // Ours, not the paper's, and off by default: a tracking warm start, w_tracking x DeepMimic's
   // pose and joint-velocity reward (env::TrackingReward) against the reference frame each
   // episode tracks (env::Env::tracked_frame: the commanded skill's clip from its start, on a

@@ -91,6 +91,41 @@ TEST(SkillVelocity, WeightHoldsThenFadesToZero) {
   EXPECT_EQ(SkillVelocityWeight(o, 500), 0.0);
 }
 
+TEST(SkillVelocity, FloorHoldsUnderTheFadeFromItsStart) {
+  TrainOptions o;
+  o.w_skill_velocity = 0.5;
+  o.skill_velocity_fade_start = 100;
+  o.skill_velocity_fade_iterations = 100;
+  o.skill_velocity_floor = 0.25;
+  o.skill_velocity_floor_start = 200;  // the fade reaches 0 first, then the floor comes back
+  EXPECT_EQ(SkillVelocityWeight(o, 99), 0.5);
+  EXPECT_NEAR(SkillVelocityWeight(o, 174), 0.125, 1e-12);  // below the floor before its start
+  EXPECT_EQ(SkillVelocityWeight(o, 199), 0.0);
+  EXPECT_EQ(SkillVelocityWeight(o, 200), 0.25);
+  EXPECT_EQ(SkillVelocityWeight(o, 100000), 0.25);
+  o.skill_velocity_floor_start = 0;  // from the start: the fade stops at the floor
+  EXPECT_EQ(SkillVelocityWeight(o, 50), 0.5);
+  EXPECT_NEAR(SkillVelocityWeight(o, 139), 0.3, 1e-12);
+  EXPECT_EQ(SkillVelocityWeight(o, 160), 0.25);
+  o.skill_velocity_floor = 0.0;  // no floor: the plain fade
+  EXPECT_NEAR(SkillVelocityWeight(o, 160), 0.195, 1e-12);
+  EXPECT_EQ(SkillVelocityWeight(o, 199), 0.0);
+}
+
+TEST(SkillVelocity, FloorAboveTheWeightIsAUsageError) {
+  TrainOptions o;
+  o.w_skill_velocity = 0.5;
+  o.skill_velocity_floor = 0.25;
+  EXPECT_NO_THROW(o.Check());
+  o.skill_velocity_floor = 0.75;
+  EXPECT_THROW(o.Check(), core::UsageError);
+  o.skill_velocity_floor = -0.1;
+  EXPECT_THROW(o.Check(), core::UsageError);
+  o.skill_velocity_floor = 0.0;
+  o.skill_velocity_floor_start = -1;
+  EXPECT_THROW(o.Check(), core::UsageError);
+}
+
 TEST(Tracking, WeightHoldsThenFadesToZeroOnItsOwnSchedule) {
   TrainOptions o;
   EXPECT_EQ(TrackingWeight(o, 5), 0.0);  // off by default
