@@ -196,6 +196,10 @@ void Env::Reset() {
   Track(ref ? static_cast<int>(ref - references_->frames().data()) : -1);
 }
 
+void Env::RandomizeElapsedSteps() {
+  steps_ = std::uniform_int_distribution<int>(0, std::max(0, options_.max_episode_steps - 1))(rng_);
+}
+
 EnvSnapshot Env::Snapshot() const {
   EnvSnapshot s;
   s.robot = sim_->GetState();

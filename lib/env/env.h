@@ -85,6 +85,10 @@ class Env {
   // skill; empty: uniform (csi-train --adjust_ratio).
   void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
   int steps() const { return steps_; }
+  // Moves the episode a uniformly random number of steps, in [0, max_episode_steps), into its
+  // time limit (from this env's stream), as legged_gym's init_at_random_ep_len: environments
+  // that restart together would otherwise time out together for as long as none falls.
+  void RandomizeElapsedSteps();
   const features::KinematicState& state() const { return state_; }
   // The reference frame the episode tracks now (into references' frames), -1 when none. An
   // episode tracks the commanded skill's clip from its start frame when it starts in one, else

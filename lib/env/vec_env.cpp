@@ -26,6 +26,7 @@ VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* refe
   labels_.resize(num_envs);
   terminated_.assign(num_envs, 0);
   timed_out_.assign(num_envs, 0);
+  ended_episode_steps_.assign(num_envs, 0);
   blown_.assign(num_envs, 0);
   for (int i = 0; i < num_envs; ++i) Write(i);
 }
@@ -43,6 +44,10 @@ void VecEnv::ResetAll() {
       Write(i);
     }
   });
+}
+
+void VecEnv::StaggerTimeLimits() {
+  for (auto& env : envs_) env->RandomizeElapsedSteps();
 }
 
 std::vector<EnvSnapshot> VecEnv::Snapshot() const {
@@ -95,7 +100,9 @@ void VecEnv::Step(const float* actions) {
       terminated_[i] = r.terminated;
       timed_out_[i] = r.timed_out;
       blown_[i] = r.blew_up;
-      if (r.terminated || r.timed_out) envs_[i]->Reset();
+      const bool ended = r.terminated || r.timed_out;
+      ended_episode_steps_[i] = ended ? envs_[i]->steps() : 0;
+      if (ended) envs_[i]->Reset();
       Write(i);
     }
   });

@@ -25,6 +25,8 @@ class VecEnv {
   // labels describe the envs after auto-reset (what the next action is chosen from).
   void Step(const float* actions);
   void ResetAll();
+  // Env::RandomizeElapsedSteps in every environment (a run resumed without its environments).
+  void StaggerTimeLimits();
   // Commands skill labels[i] in env i (observations follow at the next Step).
   void SetLabels(const std::vector<int>& labels);
   // The skill probabilities of every later episode start (empty: uniform).
@@ -46,6 +48,8 @@ class VecEnv {
   const std::vector<int>& labels() const { return labels_; }
   const std::vector<uint8_t>& terminated() const { return terminated_; }
   const std::vector<uint8_t>& timed_out() const { return timed_out_; }
+  // Per env: the steps of the episode that ended at the last step (0: it goes on).
+  const std::vector<int>& ended_episode_steps() const { return ended_episode_steps_; }
   long blow_ups() const { return blow_ups_; }
   void set_blow_ups(long count) { blow_ups_ = count; }
   Env& env(int i) { return *envs_[i]; }
@@ -56,7 +60,7 @@ class VecEnv {
   core::ThreadPool pool_;
   int nq_, no_, ds_;
   std::vector<float> observations_, states_, next_states_, next_observations_, regularizers_, tracking_;
-  std::vector<int> labels_;
+  std::vector<int> labels_, ended_episode_steps_;
   std::vector<uint8_t> terminated_, timed_out_, blown_;
   long blow_ups_ = 0;
 };

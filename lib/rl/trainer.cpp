@@ -270,6 +270,7 @@ class Trainer {
   StateHistory history_;
   std::vector<double> label_weights_;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
   long env_steps_ = 0;
+  RecentEpisodes recent_episodes_;  // log.csv's episode length (not kept by checkpoints)
   const TrainingLog log_table_;
   std::ofstream log_;  // rank 0's log.csv
   TrainingEvaluator evaluator_;
@@ -451,8 +452,9 @@ void Trainer::ContinueExactly() {
     RestoreState(st);
     core::LogInfo("continuing exactly from ", state_path);
   } else {
-    core::LogWarning("resuming approximately (", why, "): environments restart, the replay buffer starts empty "
-                     "and the random streams are fresh");
+    core::LogWarning("resuming approximately (", why, "): environments restart (at random points of their time "
+                     "limit), the replay buffer starts empty and the random streams are fresh");
+    envs_.StaggerTimeLimits();
   }
 }
 
@@ -542,7 +544,6 @@ double Trainer::DMean(const torch::Tensor& logit) const {
 RolloutStorage Trainer::Collect(Iteration& iteration) {
   IterationRecord& r = iteration.record;
   RolloutStorage storage;
-  long episodes = 0;  // ended in this iteration: the mean episode length is steps / episodes
   for (int step = 0; step < options_.horizon; ++step) {
     torch::Tensor obs = FromVector(envs_.observations(), n_, no_);
     CheckFinite(obs, "observation", iteration.number);
@@ -579,13 +580,22 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     }
     std::vector<uint8_t> ended(n_);
     for (int i = 0; i < n_; ++i) ended[i] = envs_.terminated()[i] || envs_.timed_out()[i];
-    for (int i = 0; i < n_; ++i) episodes += ended[i];
+    for (int i = 0; i < n_; ++i) {
+      if (ended[i]) recent_episodes_.Add(envs_.ended_episode_steps()[i]);
+    }
     if (calm_) latents_->Step(ended, state_norm_);
     storage.Add({obs_n, cond, policy_cond, action, log_prob, value, history_.Step(state, next_state, ended), label,
                  FromVector(envs_.regularizers(), n_, 4), FromVector(envs_.tracking(), n_, 1).squeeze(1),
                  torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
   }
-  r.episode_length = episodes ? double(options_.horizon * n_) / episodes : double(options_.horizon);
+  // Before any episode has ended: the running episodes' mean age, a lower bound.
+  if (recent_episodes_.empty()) {
+    double age = 0;
+    for (int i = 0; i < n_; ++i) age += envs_.env(i).steps();
+    r.episode_length = age / n_;
+  } else {
+    r.episode_length = recent_episodes_.Mean();
+  }
   iteration.transitions = storage.Transitions();
   iteration.labels = storage.Labels();
   iteration.conditions = storage.Conditions();

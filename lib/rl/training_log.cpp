@@ -3,6 +3,17 @@
 #include <stdexcept>
 
 namespace csi::rl {
+
+void RecentEpisodes::Add(int steps) {
+  lengths_.push_back(steps);
+  sum_ += steps;
+  if (lengths_.size() > capacity_) {
+    sum_ -= lengths_.front();
+    lengths_.pop_front();
+  }
+}
+
+double RecentEpisodes::Mean() const { return lengths_.empty() ? 0.0 : double(sum_) / lengths_.size(); }
 namespace {
 
 struct Column {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,23 @@ struct IterationRecord {
   std::vector<double> d_policy_skill;  // mean D on the policy's windows, per commanded skill
   double action_std = 0;               // the policy's mean exploration standard deviation
   double reward_tracking = 0, w_tracking = 0;
+};
+
+// log.csv's episode length: the mean true length of the last `capacity` episodes that ended
+// (rsl_rl's window of 100). An iteration's steps / episodes read as the horizon in iterations
+// where none ended and swung between the horizon and n x horizon when the environments timed
+// out together (a run resumed approximately, before StaggerTimeLimits).
+class RecentEpisodes {
+ public:
+  explicit RecentEpisodes(size_t capacity = 100) : capacity_(capacity) {}
+  void Add(int steps);
+  bool empty() const { return lengths_.empty(); }
+  double Mean() const;  // 0 when empty
+
+ private:
+  size_t capacity_;
+  std::deque<int> lengths_;
+  long sum_ = 0;
 };
 
 class TrainingLog {

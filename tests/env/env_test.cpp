@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -401,6 +402,44 @@ TEST(VecEnv, ABlownUpEnvIsResetAndCountedNotACrash) {
   EXPECT_FALSE(vec.terminated()[0]);
   EXPECT_EQ(vec.env(1).steps(), 0) << "the blown-up env was reset";
   for (float x : vec.observations()) ASSERT_TRUE(std::isfinite(x));
+}
+
+TEST(VecEnv, EndedEpisodesReportTheirLengthAndStaggeredEnvsTimeOutApart) {
+  robot::Robot robot = Load("bruce");
+  EnvOptions options;
+  options.max_episode_steps = 20;
+  const int n = 16;
+  std::vector<float> actions(n * robot.model.nq(), 0.0f);
+  VecEnv together(robot, nullptr, 1, n, 1, options, 3);  // default-pose starts: nobody falls
+  for (int k = 0; k < 19; ++k) {
+    together.Step(actions.data());
+    for (int i = 0; i < n; ++i) ASSERT_EQ(together.ended_episode_steps()[i], 0) << "step " << k;
+  }
+  together.Step(actions.data());
+  for (int i = 0; i < n; ++i) {
+    EXPECT_TRUE(together.timed_out()[i]);
+    EXPECT_EQ(together.ended_episode_steps()[i], 20);
+  }
+  VecEnv staggered(robot, nullptr, 1, n, 1, options, 3);
+  staggered.StaggerTimeLimits();
+  std::vector<int> ages;
+  for (int i = 0; i < n; ++i) {
+    ages.push_back(staggered.env(i).steps());
+    EXPECT_GE(ages.back(), 0);
+    EXPECT_LT(ages.back(), 20);
+  }
+  std::sort(ages.begin(), ages.end());
+  EXPECT_GE(std::unique(ages.begin(), ages.end()) - ages.begin(), 6) << "16 draws from 20 values";
+  std::vector<int> ended_at(n, -1);
+  for (int k = 0; k < 20; ++k) {
+    staggered.Step(actions.data());
+    for (int i = 0; i < n; ++i) {
+      if (staggered.timed_out()[i] && ended_at[i] < 0) ended_at[i] = k;
+    }
+  }
+  std::sort(ended_at.begin(), ended_at.end());
+  EXPECT_GE(ended_at.front(), 0) << "every env timed out within one time limit";
+  EXPECT_GE(std::unique(ended_at.begin(), ended_at.end()) - ended_at.begin(), 6) << "not all at once";
 }
 
 TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {

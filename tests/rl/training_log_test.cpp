@@ -87,5 +87,19 @@ TEST(TrainingLog, RefusesARecordWithAnotherSkillCount) {
   EXPECT_NO_THROW(TrainingLog(1).Row(r));
 }
 
+TEST(RecentEpisodes, MeanOfTheLastEpisodesThatEnded) {
+  RecentEpisodes recent(3);
+  EXPECT_TRUE(recent.empty());
+  EXPECT_EQ(recent.Mean(), 0.0);
+  recent.Add(300);
+  EXPECT_FALSE(recent.empty());
+  EXPECT_EQ(recent.Mean(), 300.0);
+  recent.Add(30);
+  recent.Add(60);
+  EXPECT_EQ(recent.Mean(), 130.0);
+  recent.Add(90);  // the oldest (300) leaves the window
+  EXPECT_EQ(recent.Mean(), 60.0);
+}
+
 }  // namespace
 }  // namespace csi::rl
