@@ -14,6 +14,7 @@ void RecentEpisodes::Add(int steps) {
 }
 
 double RecentEpisodes::Mean() const { return lengths_.empty() ? 0.0 : double(sum_) / lengths_.size(); }
+
 namespace {
 
 struct Column {
