@@ -3,6 +3,9 @@
 #                                 AMP_for_hardware's reference motions in SHARED_DATA
 #   make learning-check-humanoid  six BRUCE skills (data/skills/check_humanoid.yaml) from the
 #                                 CMU motion capture in SHARED_DATA
+#   make learning-check-aliengo-control, learning-check-humanoid-control
+#                                 the control of each: the same run with the policy's skill
+#                                 input zeroed, passing at no more than chance accuracy
 # Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report) on the
 # checkpoint the run's own evaluation measured best (T_SELECT = best, csi-train's
 # checkpoint_best.pt: adversarial training oscillates, docs/learning.md), then
@@ -58,6 +61,32 @@ $(eval $(call locomotion_task,loco_humanoid,check_humanoid,Locomotion check: six
 $(eval $(call task_rules,loco_humanoid))
 $(eval $(call locomotion_dataset,loco_humanoid,check_humanoid,mocap/cmu))
 
+# The control of a check (make learning-check-NAME-control): the same run with the policy's and
+# the value function's skill input zeroed (csi-train --blind_policy; the discriminator keeps the
+# label), on the check's dataset, under OUT/check_NAME_control, judged by check-locomotion.py
+# --control: at most chance accuracy. $(1) the check's task, $(2) its title.
+define locomotion_control
+$(1)_control_DIR := $$($(1)_DIR)_control
+$(1)_control_DATASET := $$($(1)_DATASET)
+$(1)_control_METHODS := csi
+$(1)_control_ROBOT := $$($(1)_ROBOT)
+$(1)_control_TITLE := $(2)
+$(1)_control_PAPER :=
+$(1)_control_SELECT := $$($(1)_SELECT)
+$(1)_control_ITERATIONS := $$($(1)_ITERATIONS)
+$(1)_control_TRAIN := $$($(1)_TRAIN) --blind_policy
+$(1)_control_TRAJ := $$($(1)_TRAJ)
+$(1)_control_STEPS := $$($(1)_STEPS)
+$(1)_control_APD := $$($(1)_APD)
+$(1)_control_ENFORCE := $$($(1)_ENFORCE)
+$(1)_control_CHECK := --control
+$(1)_control_SKILLS := $$($(1)_SKILLS)
+endef
+$(eval $(call locomotion_control,loco_aliengo,Control: AlienGo gaits with the label input zeroed (CSI)))
+$(eval $(call task_rules,loco_aliengo_control))
+$(eval $(call locomotion_control,loco_humanoid,Control: BRUCE skills with the label input zeroed (CSI)))
+$(eval $(call task_rules,loco_humanoid_control))
+
 # Learning curves, one trajectory per skill in turn (video), and the check itself.
 define locomotion_extras
 $$($(1)_DIR)/curves.png: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-curves
@@ -71,10 +100,12 @@ $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning
 
 $$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json scripts/check-locomotion.py
-	$(PYTHON) scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE)
+	$(PYTHON) scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK)
 endef
 $(eval $(call locomotion_extras,loco_aliengo))
 $(eval $(call locomotion_extras,loco_humanoid))
+$(eval $(call locomotion_extras,loco_aliengo_control))
+$(eval $(call locomotion_extras,loco_humanoid_control))
 
 # The demo of locomotion: the AlienGo check's pipeline (about 55 minutes on 2 cores: training
 # 50, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
@@ -98,3 +129,5 @@ learning-check-$(2)-artifacts:
 endef
 $(eval $(call locomotion_check,loco_aliengo,aliengo))
 $(eval $(call locomotion_check,loco_humanoid,humanoid))
+$(eval $(call locomotion_check,loco_aliengo_control,aliengo-control))
+$(eval $(call locomotion_check,loco_humanoid_control,humanoid-control))

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The locomotion learning check's verdict from csi-match's JSON of a random-label rollout.
 
-  check-locomotion.py coverage.json -o summary.json [--enforce]
+  check-locomotion.py coverage.json -o summary.json [--enforce] [--control]
 
 Criteria (the issue "Locomotion learns"): commanded-skill accuracy >= 0.95; every skill >= 0.85
 on its own row of the confusion; fewer than 5 % of trajectories fall; every skill's forward and
@@ -9,15 +9,35 @@ lateral root velocity and yaw rate within csi-match's tolerance of its reference
 stationary skill's drift within its radius. Each skill's line also shows its gait (joint swing
 against the references' and cycles per second; reported, not judged). Prints one line per criterion and per skill;
 writes the summary; with --enforce exits 1 when a criterion fails (0 otherwise), 2 on bad input.
+
+--control: the verdict of the control run instead (csi-train --blind_policy: the policy's skill
+input zeroed, the issue's "at most chance accuracy"). A policy that cannot see the label does the
+same whatever it is told, so with uniform labels each trajectory is matched to its own label with
+probability 1/K (K skills) and the accuracy of N trajectories is Binomial(N, 1/K) / N. The control
+passes when its accuracy is at most that distribution's 99th percentile: above it, the policy
+learned the skills from something other than the label input (or the check is broken).
 """
 import argparse
 import json
+import math
 import os
 import sys
 
 # csi-train keeps its best checkpoint by the same thresholds (rl/training_eval.h kCheck*;
 # tests/rl/training_eval_test fails when they differ).
 ACCURACY, ROW, FALLS = 0.95, 0.85, 0.05
+# The control's bound: the accuracy a label-blind policy exceeds in at most 1 % of rollouts.
+CONTROL_QUANTILE = 0.99
+
+
+def chance_bound(trajectories, skills, quantile=CONTROL_QUANTILE):
+    """The smallest accuracy c/N with P(Binomial(N, 1/K) <= c) >= quantile."""
+    p, total = 1.0 / skills, 0.0
+    for c in range(trajectories + 1):
+        total += math.comb(trajectories, c) * p**c * (1 - p) ** (trajectories - c)
+        if total >= quantile:
+            return c / trajectories
+    return 1.0
 
 
 def margin_text(margin, before=",", after=""):
@@ -30,12 +50,17 @@ def main():
     parser.add_argument("coverage")
     parser.add_argument("-o", "--output", required=True)
     parser.add_argument("--enforce", action="store_true")
+    parser.add_argument("--control", action="store_true",
+                        help="judge a label-blind control run: passes at no more than chance accuracy")
     args = parser.parse_args()
     try:
         with open(args.coverage) as f:
             m = json.load(f)
         names, confusion, motion = m["label_names"], m["confusion"], m["motion"]
-    except (OSError, ValueError, KeyError) as e:
+        trajectories = int(m["trajectories"])
+        if trajectories < 1 or not names:
+            raise ValueError(f"{trajectories} trajectories of {len(names)} skills")
+    except (OSError, ValueError, KeyError, TypeError) as e:
         print(f"check-locomotion: error: cannot read csi-match metrics from '{args.coverage}': {e}", file=sys.stderr)
         print("hint: give the coverage.json that csi-match wrote for a random-label rollout", file=sys.stderr)
         return 2
@@ -57,6 +82,12 @@ def main():
     passed = all(c["passed"] for c in criteria.values())
     summary = {"coverage": os.path.abspath(args.coverage), "distance": m.get("distance", "?"), "passed": passed,
                "criteria": criteria, "skills": skills, "tolerance": motion["tolerance"]}
+    if args.control:
+        bound = chance_bound(trajectories, len(names))
+        summary["control"] = {"accuracy": m["accuracy"], "chance": 1.0 / len(names), "bound": bound,
+                              "quantile": CONTROL_QUANTILE, "trajectories": trajectories,
+                              "passed": m["accuracy"] <= bound}
+        summary["passed"] = passed = summary["control"]["passed"]
     tmp = args.output + ".tmp"
     with open(tmp, "w") as f:
         json.dump(summary, f, indent=2)
@@ -75,7 +106,13 @@ def main():
               f"lateral {p['lateral']:+.2f} ({r['lateral']:+.2f})  yaw {p['yaw_rate']:+.2f} ({r['yaw_rate']:+.2f})"
               f"{drift}{margin_text(s['margin'])}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")
     margin = motion.get("margin")
-    print("learning check " + ("passed" if passed else "FAILED") + margin_text(margin, " (motion", ")"))
+    if args.control:
+        c = summary["control"]
+        print(f"control (label input zeroed): accuracy {c['accuracy']:.3f}, chance {c['chance']:.3f}, at most "
+              f"{c['bound']:.3f} for {trajectories} trajectories (p {c['quantile']}): "
+              + ("passed" if passed else "FAILED: the policy tells the skills apart without their label"))
+    else:
+        print("learning check " + ("passed" if passed else "FAILED") + margin_text(margin, " (motion", ")"))
     return 1 if args.enforce and not passed else 0
 
 

@@ -1,6 +1,6 @@
 # The humanoid locomotion check's training settings (make learning-check-humanoid), for
-# data/skills/check_humanoid.yaml on BRUCE: 256 environments x 32 steps x 3000 iterations =
-# 24.6M env steps (the issue's budget is 50M; csi-train --resume --iterations N extends it).
+# data/skills/check_humanoid.yaml on BRUCE: 256 environments x 32 steps x 4000 iterations =
+# 32.8M env steps (the issue's budget is 50M; csi-train --resume --iterations N extends it).
 # The AlienGo check's recipe (data/train/check_aliengo.yaml: 4x learning rate, minibatches of
 # 1024, one discriminator step, the skill-velocity reward at 0.5 throughout) with:
 #   - discount 0.99 instead of the paper's 0.95: with 0.95 a fall costs only the next ~20 steps
@@ -58,11 +58,18 @@
 # The skill-velocity reward faded out over 1200-2400 (fresh seed 24): Run strode for the first time
 # (knee swing 0.8-1.0 of its clips' at their 1.3 cycles/s, every earlier seed a shuffle at 4-7), but
 # at 0.8-0.9 of 1.45 m/s, and every moving skill turned by 0.3-0.5 rad/s without the yaw half; so the
-# weight stays 0.5 throughout. A DeepMimic tracking warm start (--w_tracking 0.5, fresh seed 26) did
+# weight stayed 0.5 throughout. A DeepMimic tracking warm start (--w_tracking 0.5, fresh seed 26) did
 # not change the run's shuffle and lost the forward walk (docs/learning.md); it is not used.
+#   - the skill-velocity reward faded out over 1200-2400 and held at 0.4 from 2400 on (a floor
+#     under the fade): the fade lets the run find its stride, the floor brings back its speed and
+#     the yaw. Seed 24 (tuning): five of six skills at 4200-4400, Run +1.10..1.13 m/s striding;
+#     fresh seeds 27 and 28 stride at 2400 (Run knee swing 0.65 / 0.89 of the clips' at 1.2 / 1.4
+#     cycles/s, a shuffle at 1800), five of six skills at most checkpoints from 2900 on, and seed
+#     27's checkpoint 3700 passed every criterion (docs/learning.md, "The fade and the 0.4 floor").
+#     4000 iterations = 32.8M env steps, about two hours of this machine beside a second run.
 num_envs: 256
 horizon: 32
-iterations: 3000
+iterations: 4000
 minibatch_size: 1024
 learning_rate: 2.0e-4
 desired_kl: 0.01
@@ -81,6 +88,10 @@ penalty_ramp_start: 600
 penalty_ramp_iterations: 600
 w_skill_velocity: 0.5
 skill_velocity_kernel: laplace
+skill_velocity_fade_start: 1200
+skill_velocity_fade_iterations: 1200
+skill_velocity_floor: 0.4
+skill_velocity_floor_start: 2400
 checkpoint_every: 100
 eval_trajectories: 60
 eval_steps: 200

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The locomotion checks' pipelines at smoke scale (seconds of training, summary printed, not
 # enforced): make learning-check-aliengo and learning-check-humanoid SCALE=smoke must label the
-# third-party data, train, roll out, match, render and summarise every skill. Skips when
+# third-party data, train, roll out, match, render and summarise every skill, and the AlienGo
+# control (--blind_policy, judged by check-locomotion.py --control) likewise. Skips when
 # ../shared/data is absent.
 set -u
 src=$1
@@ -34,4 +35,17 @@ sys.exit(0 if m['checkpoint'].endswith('/checkpoint_best.pt') else 1)" "$dir/csi
   [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
   echo "ok: $name smoke pipeline ($got skills)"
 done
+# The control: the same pipeline with the policy's skill input zeroed, judged by --control.
+make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke learning-check-aliengo-control-artifacts > "$tmp/control.log" 2>&1 ||
+  { tail -20 "$tmp/control.log"; fail "make learning-check-aliengo-control-artifacts SCALE=smoke"; }
+dir=$tmp/out/check_aliengo_control
+for f in curves.png skills.mp4 report.md summary.json; do
+  [ -s "$dir/$f" ] || fail "aliengo-control: no $f"
+done
+/usr/bin/python3 -c "import json,sys
+s = json.load(open(sys.argv[1]))
+sys.exit(0 if 'control' in s and s['control']['chance'] == 1 / 6 else 1)" "$dir/summary.json" ||
+  fail "aliengo-control: the summary is not the control's verdict"
+grep -q -- '--blind_policy' "$tmp/control.log" || fail "aliengo-control: csi-train did not get --blind_policy"
+echo "ok: aliengo control smoke pipeline"
 finish

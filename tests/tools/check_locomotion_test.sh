@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# scripts/check-locomotion.py on hand-built csi-match metrics: the check's verdict, the
+# control's (--control: at most chance accuracy, Binomial(N, 1/K)'s 99th percentile), bad input.
+set -u
+src=$1
+source "$(dirname "$0")/common.sh" check-locomotion
+check=$src/scripts/check-locomotion.py
+
+# metrics ACCURACY TRAJECTORIES ROW: two skills that move as their references, ROW on the diagonal
+metrics() {
+  /usr/bin/env python3 - "$1" "$2" "$3" <<'PY'
+import json, sys
+accuracy, n, row = float(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3])
+rates = {"forward": 0.5, "lateral": 0.0, "yaw_rate": 0.0}
+skill = {"policy": rates, "reference": rates, "ok": {"forward": True}, "passed": True, "drift_m": None,
+         "fall_rate": 0.0, "margin": 0.1}
+print(json.dumps({"label_names": ["Walk", "Run"], "trajectories": n, "accuracy": accuracy,
+                  "confusion": [[row, 1 - row], [1 - row, row]], "distance": "grouped",
+                  "motion": {"skills": [skill, skill], "fall_rate": 0.0, "passed": True, "margin": 0.1,
+                             "tolerance": {"relative": 0.25}}}))
+PY
+}
+
+# verdict CODE DESCRIPTION -- command: a failed criterion is exit 1 and a verdict, not an error line
+verdict() {
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then fail "$what: exit $got, expected $want"; cat "$tmp/stderr"; else echo "ok: $what (exit $got)"; fi
+}
+
+metrics 1.0 60 1.0 > "$tmp/learned.json"
+metrics 0.5 60 0.5 > "$tmp/blind.json"
+metrics 0.7 60 0.7 > "$tmp/above_chance.json"
+
+run 0 "a learned policy passes the check" "$tmp/s1.json" -- /usr/bin/env python3 "$check" "$tmp/learned.json" -o "$tmp/s1.json" --enforce
+verdict 1 "a blind policy fails the check" -- /usr/bin/env python3 "$check" "$tmp/blind.json" -o "$tmp/s2.json" --enforce
+run 0 "a blind policy at chance passes the control" "$tmp/s3.json" -- /usr/bin/env python3 "$check" "$tmp/blind.json" -o "$tmp/s3.json" --enforce --control
+# Two skills, 60 trajectories: the 99th percentile of Binomial(60, 1/2) is 39, 0.65.
+/usr/bin/env python3 -c "import json,sys; c=json.load(open(sys.argv[1]))['control']
+sys.exit(0 if abs(c['bound'] - 39 / 60) < 1e-9 and c['chance'] == 0.5 and c['passed'] else 1)" "$tmp/s3.json" ||
+  fail "the control's bound is not Binomial(60, 1/2)'s 99th percentile (39 of 60)"
+verdict 1 "a policy above chance fails the control" -- /usr/bin/env python3 "$check" "$tmp/above_chance.json" -o "$tmp/s4.json" --enforce --control
+grep -q "FAILED: the policy tells the skills apart without their label" "$tmp/stdout" || fail "the control's failure says why"
+run 0 "a learned policy fails the control without --enforce, exit 0" "$tmp/s5.json" -- /usr/bin/env python3 "$check" "$tmp/learned.json" -o "$tmp/s5.json" --control
+/usr/bin/env python3 -c "import json,sys; sys.exit(1 if json.load(open(sys.argv[1]))['passed'] else 0)" "$tmp/s5.json" ||
+  fail "a learned policy's control summary says passed"
+echo '{"label_names": ["a"]}' > "$tmp/not_metrics.json"
+run 2 "metrics without the confusion" "$tmp/s6.json" -- /usr/bin/env python3 "$check" "$tmp/not_metrics.json" -o "$tmp/s6.json"
+metrics 0.0 0 1.0 > "$tmp/empty.json"
+run 2 "metrics of no trajectory" "$tmp/s8.json" -- /usr/bin/env python3 "$check" "$tmp/empty.json" -o "$tmp/s8.json" --control
+run 2 "a missing file" "$tmp/s7.json" -- /usr/bin/env python3 "$check" "$tmp/missing.json" -o "$tmp/s7.json" --control
+finish
