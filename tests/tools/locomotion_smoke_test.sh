@@ -46,6 +46,7 @@ done
 s = json.load(open(sys.argv[1]))
 sys.exit(0 if 'control' in s and s['control']['chance'] == 1 / 6 else 1)" "$dir/summary.json" ||
   fail "aliengo-control: the summary is not the control's verdict"
-grep -q -- '--blind_policy' "$tmp/control.log" || fail "aliengo-control: csi-train did not get --blind_policy"
+/usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['blind_policy'] else 1)" \
+  "$dir/csi/run/checkpoint_best.pt.json" || fail "aliengo-control: the checkpoint is not of a blind policy"
 echo "ok: aliengo control smoke pipeline"
 finish
