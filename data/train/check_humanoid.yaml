@@ -67,6 +67,11 @@
 #     cycles/s, a shuffle at 1800), five of six skills at most checkpoints from 2900 on, and seed
 #     27's checkpoint 3700 passed every criterion (docs/learning.md, "The fade and the 0.4 floor").
 #     4000 iterations = 32.8M env steps, about two hours of this machine beside a second run.
+#     On this config fresh seeds 29 and 30 stride too (Run knee swing 0.8-1.1 at 1.3-1.5 cycles/s)
+#     but do not pass: seed 29 has all six skills at 4000 with one fall too many (3 of 60) and
+#     keeps 3900 (4 of 6), seed 30 keeps 2800 (4 of 6); Run at 0.90-1.10 of its 1.09 m/s
+#     criterion, the backward walk's yaw and Stand Still's drift fail by turns. It stays for the
+#     stride; the check does not yet pass on it (docs/learning.md, "The schedule in the config").
 num_envs: 256
 horizon: 32
 iterations: 4000

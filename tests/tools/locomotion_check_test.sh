@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A locomotion learning check at full scale (labels locomotion and shared-data; make
 # test-locomotion runs the AlienGo one, about 55 minutes on 2 cores; the humanoid one takes
-# about 1.5 hours): make learning-check-NAME trains data/train/check_NAME.yaml, rolls out the
+# about 1 h 40 min): make learning-check-NAME trains data/train/check_NAME.yaml, rolls out the
 # checkpoint the run measured best (60 x 200, uniform labels), matches the rollouts and enforces
 # scripts/check-locomotion.py's criteria (commanded-skill accuracy, every skill's own row, falls,
 # root rates against the references; docs/learning.md). Skips when the check's data is absent.
