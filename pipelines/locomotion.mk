@@ -66,21 +66,12 @@ $(eval $(call locomotion_dataset,loco_humanoid,check_humanoid,mocap/cmu))
 # label), on the check's dataset, under OUT/check_NAME_control, judged by check-locomotion.py
 # --control: at most chance accuracy. $(1) the check's task, $(2) its title.
 define locomotion_control
+$$(foreach v,DATASET METHODS ROBOT PAPER SELECT ITERATIONS TRAJ STEPS APD ENFORCE SKILLS,\
+  $$(eval $(1)_control_$$(v) := $$($(1)_$$(v))))
 $(1)_control_DIR := $$($(1)_DIR)_control
-$(1)_control_DATASET := $$($(1)_DATASET)
-$(1)_control_METHODS := csi
-$(1)_control_ROBOT := $$($(1)_ROBOT)
 $(1)_control_TITLE := $(2)
-$(1)_control_PAPER :=
-$(1)_control_SELECT := $$($(1)_SELECT)
-$(1)_control_ITERATIONS := $$($(1)_ITERATIONS)
 $(1)_control_TRAIN := $$($(1)_TRAIN) --blind_policy
-$(1)_control_TRAJ := $$($(1)_TRAJ)
-$(1)_control_STEPS := $$($(1)_STEPS)
-$(1)_control_APD := $$($(1)_APD)
-$(1)_control_ENFORCE := $$($(1)_ENFORCE)
 $(1)_control_CHECK := --control
-$(1)_control_SKILLS := $$($(1)_SKILLS)
 endef
 $(eval $(call locomotion_control,loco_aliengo,Control: AlienGo gaits with the label input zeroed (CSI)))
 $(eval $(call task_rules,loco_aliengo_control))
