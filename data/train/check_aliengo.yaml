@@ -19,6 +19,8 @@
 # its rollout seed 7 against the check's 1): at 30 x 150 it missed seed 6's mid-turn falls, and
 # seed 6 failed by one fall (3 of 60) once the observation gained the yaw rate. The check runs
 # seed 7, which no tuning saw (it passes: accuracy 1.00, no falls in 60, every gait at its rates).
+# Three PPO epochs instead of rsl_rl's five (--epochs 3) passed on fresh seed 8 as well (1 of 60
+# falling) with an iteration 23 % shorter; one seed, so five stay (docs/learning.md, Throughput).
 num_envs: 256
 horizon: 32
 iterations: 1600

@@ -72,6 +72,9 @@
 #     keeps 3900 (4 of 6), seed 30 keeps 2800 (4 of 6); Run at 0.90-1.10 of its 1.09 m/s
 #     criterion, the backward walk's yaw and Stand Still's drift fail by turns. It stays for the
 #     stride; the check does not yet pass on it (docs/learning.md, "The schedule in the config").
+#     The full weight as the floor (0.5, fresh seed 31) brought the shuffle back within 300
+#     iterations; the same seed on 0.4 from 2400 (resumed) fell in none of 60 from 3600 on with
+#     every rate within tolerance, its Run a fast walk taken for Walk Forward (5 of 6). 0.4 stays.
 num_envs: 256
 horizon: 32
 iterations: 4000
