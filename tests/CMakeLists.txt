@@ -23,7 +23,7 @@ function(csi_test module name)
 endfunction()
 
 csi_test(core core SOURCES core/error_test.cpp core/options_test.cpp core/atomic_file_test.cpp core/csv_table_test.cpp core/text_limits_test.cpp
-  core/progress_test.cpp core/thread_pool_test.cpp LIBS csi_core)
+  core/progress_test.cpp core/thread_pool_test.cpp core/cpu_load_test.cpp LIBS csi_core)
 csi_test(formats formats SOURCES formats/npy_test.cpp formats/zip_test.cpp formats/artifact_test.cpp formats/checkpoint_header_test.cpp formats/contents_test.cpp
   LIBS csi_formats)
 csi_test(formats numpy SOURCES formats/numpy_interop_test.cpp LIBS csi_formats)

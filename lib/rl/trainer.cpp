@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/atomic_file.h"
+#include "core/cpu_load.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
@@ -185,6 +186,7 @@ RunStart PrepareRun(const TrainOptions& given_options, const Distributed& ranks)
     throw core::UsageError("--device cuda but this libtorch has no CUDA device", "use --device cpu");
   }
   torch::set_num_threads(options.threads);
+  if (ranks.is_root()) core::WarnIfOversubscribed(options.threads);
   // Every rank has its own streams. A resumed run restores them from the checkpoint's training
   // state; without one it draws fresh streams (hence the offset).
   start.seed = options.seed + static_cast<uint64_t>(start.resume_from.second) + 1000003ull * ranks.rank();
