@@ -26,8 +26,8 @@
 #   - the skill-velocity reward's laplace kernel (a slope right up to the target): on seed 12 Run
 #     reached 1.30-1.37 m/s (gaussian, seed 11: 1.05-1.15) and the accuracy 0.98-1.00; twice its
 #     weight (seed 13) bought the last speed with shuffles (docs/learning.md), so 0.5 stays;
-#   - the in-training evaluation at the check's own 60 x 200 (as the AlienGo check): checkpoint_best
-#     is chosen on the trajectories the check rolls out, for ~3 % of the steps.
+#   - the in-training evaluation at the check's 200 steps on 120 trajectories (twice the check's,
+#     since seed 31; 60 before): checkpoint_best is chosen on a steadier estimate, for ~6 % of the steps.
 # The turn in place failed on every seed (0.2-0.57 of 1.15 rad/s): its clip turns 68 % of the way on
 # planted, sliding feet, so the check has Sidestep Right in its place since seed 14. Seed 14's best
 # checkpoint (23.8M steps) recognises all six skills (accuracy 1.00) but falls in 8.3 % of its
@@ -75,6 +75,9 @@
 #     The full weight as the floor (0.5, fresh seed 31) brought the shuffle back within 300
 #     iterations; the same seed on 0.4 from 2400 (resumed) fell in none of 60 from 3600 on with
 #     every rate within tolerance, its Run a fast walk taken for Walk Forward (5 of 6). 0.4 stays.
+#     Fresh seed 32 on this config, unbroken: the kept checkpoint (4000) passes every criterion of
+#     the check (accuracy 1.00, 1 of 60 falls, Run +1.17 m/s at its clips' knee swing; 2:22 at
+#     --threads 1 beside the control). One fresh seed of six (27-32) passes at its kept checkpoint.
 num_envs: 256
 horizon: 32
 iterations: 4000
@@ -101,7 +104,7 @@ skill_velocity_fade_iterations: 1200
 skill_velocity_floor: 0.4
 skill_velocity_floor_start: 2400
 checkpoint_every: 100
-eval_trajectories: 60
+eval_trajectories: 120
 eval_steps: 200
 threads: 2
 seed: 7
