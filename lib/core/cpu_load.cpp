@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "core/log.h"
 
 namespace csi::core {
@@ -28,14 +28,11 @@ std::optional<int> ProcsRunning(const std::string& proc_stat) {
 std::optional<int> OtherRunnableThreads() {
   // procs_running is an instant: a shell or compiler passing through would read as load, so
   // the least of a few samples 20 ms apart counts only what keeps running.
+  if (!FileExists("/proc/stat")) return std::nullopt;
   std::optional<int> least;
   for (int sample = 0; sample < 5; ++sample) {
     if (sample > 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::ifstream file("/proc/stat");
-    if (!file) return std::nullopt;
-    std::ostringstream text;
-    text << file.rdbuf();
-    const std::optional<int> running = ProcsRunning(text.str());
+    const std::optional<int> running = ProcsRunning(ReadFile("/proc/stat"));
     if (!running) return std::nullopt;
     least = least ? std::min(*least, *running) : *running;
   }

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 namespace csi::core {
 namespace {
 
@@ -19,10 +23,22 @@ TEST(CpuLoad, ReadsProcsRunningFromProcStat) {
   EXPECT_EQ(ProcsRunning("procs_running_total 9\nprocs_running 1\n"), 1);
 }
 
-TEST(CpuLoad, ThisMachineReportsAtLeastNoOtherThreads) {
+TEST(CpuLoad, CountsThreadsThatKeepRunning) {
+  // Two threads spinning for the whole measurement are runnable in every sample (procs_running
+  // counts threads, queued or on a core), so at least two besides the reader, however loaded.
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> spinners;
+  for (int i = 0; i < 2; ++i) {
+    spinners.emplace_back([&stop] {
+      while (!stop.load(std::memory_order_relaxed)) {
+      }
+    });
+  }
   const std::optional<int> others = OtherRunnableThreads();
+  stop = true;
+  for (std::thread& spinner : spinners) spinner.join();
   ASSERT_TRUE(others.has_value()) << "/proc/stat unreadable on a Linux machine";
-  EXPECT_GE(*others, 0);
+  EXPECT_GE(*others, 2);
 }
 
 TEST(CpuLoad, WarnsOnlyWhenThreadsAndOthersOutnumberTheCores) {
