@@ -23,6 +23,17 @@ nlohmann::json TypedValue(const std::string& text) {
   return text;
 }
 
+// A list option's captured default as CLI11 writes it ("[0,3]", "0" for one value, "" or "[]").
+nlohmann::json ListDefault(std::string text) {
+  nlohmann::json list = nlohmann::json::array();
+  if (!text.empty() && text.front() == '[' && text.back() == ']') text = text.substr(1, text.size() - 2);
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    if (!item.empty()) list.push_back(TypedValue(item));
+  }
+  return list;
+}
+
 std::string ScalarText(const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) {
     throw UsageError("config key '" + key + "' must be a scalar or a list of scalars",
@@ -100,7 +111,7 @@ nlohmann::json ResolvedOptions(const CLI::App& app) {
     } else if (option->get_expected_max() == 0) {
       resolved[name] = false;
     } else if (option->get_expected_max() > 1) {
-      resolved[name] = nlohmann::json::array();  // a list option left empty
+      resolved[name] = ListDefault(option->get_default_str());  // a list option not given: its default
     } else {
       resolved[name] = TypedValue(option->get_default_str());
     }

@@ -14,6 +14,7 @@ struct Parsed {
   int iterations = 10;
   double rate = 0.5;
   std::vector<std::string> names;
+  std::vector<int> picks = {0, 3};
   nlohmann::json resolved;
 };
 
@@ -27,6 +28,7 @@ Parsed Parse(std::vector<std::string> args) {
         app.add_option("--iterations", p.iterations);
         app.add_option("--rate", p.rate);
         app.add_option("--names", p.names);
+        app.add_option("--picks", p.picks);
       },
       [&] { p.resolved = Invocation()["options"]; });
   return p;
@@ -69,6 +71,9 @@ TEST(ResolvedOptions, AreTypedJson) {
   EXPECT_EQ(p.resolved["iterations"], 10);
   EXPECT_EQ(p.resolved["rate"], 2.5);
   EXPECT_EQ(p.resolved["names"], nlohmann::json::array({"a", "b"}));
+  // A list option not given is recorded with its default, not as an empty list.
+  EXPECT_EQ(p.resolved["picks"], nlohmann::json::array({0, 3}));
+  EXPECT_EQ(Parse({"t", "--picks", "5"}).resolved["picks"], nlohmann::json::array({5}));
   EXPECT_FALSE(p.resolved.contains("help"));
 }
 
