@@ -9,7 +9,8 @@
 # Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report) on the
 # checkpoint the run's own evaluation measured best (T_SELECT = best, csi-train's
 # checkpoint_best.pt: adversarial training oscillates, docs/learning.md), then
-# its learning curves (csi-curves), a video of every skill in turn, and the pass/fail summary
+# its learning curves (csi-curves), videos of every skill in turn and of every skill switching
+# to the next, and the pass/fail summary
 # of scripts/check-locomotion.py (commanded-skill accuracy, per-skill rows, falls, root rates
 # against the references), written to summary.json. SCALE=smoke runs the same at seconds of
 # training (the summary is printed, not enforced).
@@ -78,7 +79,13 @@ $(eval $(call task_rules,loco_aliengo_control))
 $(eval $(call locomotion_control,loco_humanoid,Control: BRUCE skills with the label input zeroed (CSI)))
 $(eval $(call task_rules,loco_humanoid_control))
 
-# Learning curves, one trajectory per skill in turn (video), and the check itself.
+# Learning curves, the videos and the check itself. skills.mp4 plays one trajectory per skill in
+# turn (csi-rollout --schedule each), 5 s each; switches.mp4 every skill switching to the next,
+# 4 s before the switch and 4 s after, from the switch rollouts the check measured
+# (csi/switches.npz: trajectory k switches between ordered pair k mod K(K-1), enumerated
+# first-skill-major, so pair (a, a+1) is trajectory a*K and pair (K-1, 0) is (K-1)^2; at smoke
+# scale only those of its TRAJ trajectories). Their contact sheets hold four frames of each
+# trajectory, a row each.
 define locomotion_extras
 $$($(1)_DIR)/curves.png: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-curves
 	$$(BIN)/csi-curves $$(dir $$<) -o $$@ --log_level warning
@@ -87,8 +94,16 @@ $$($(1)_DIR)/skills.npz: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-rollout
 	$$(BIN)/csi-rollout --checkpoint $$($(1)_csi_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule each \
 	  --num_trajectories $$($(1)_SKILLS) --steps 250 --log_level warning
 
+$(1)_EACH_SKILL := $$(shell awk -v k=$$($(1)_SKILLS) 'BEGIN { for (a = 0; a < k; a++) printf "%d ", a }')
+$(1)_EACH_SWITCH := $$(shell awk -v k=$$($(1)_SKILLS) -v n=$$($(1)_TRAJ) \
+  'BEGIN { for (a = 0; a < k; a++) { i = a + 1 < k ? a * k : (k - 1) * (k - 1); if (i < n) printf "%d ", i } }')
 $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render
-	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning
+	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
+	  --sheet_frames $$(shell expr 4 '*' $$(words $$($(1)_EACH_SKILL))) --trajectory $$($(1)_EACH_SKILL)
+
+$$($(1)_DIR)/switches.mp4: $$($(1)_DIR)/csi/switches.npz $$(BIN)/csi-render
+	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
+	  --sheet_frames $$(shell expr 4 '*' $$(words $$($(1)_EACH_SWITCH))) --trajectory $$($(1)_EACH_SWITCH)
 
 $$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json scripts/check-locomotion.py
 	$(PYTHON) scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK)
@@ -102,7 +117,7 @@ $(eval $(call locomotion_extras,loco_humanoid_control))
 # 50, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
 .PHONY: demo-locomotion
 demo-locomotion: learning-check-aliengo
-	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/csi/rollout.mp4"
+	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/switches.mp4"
 
 # make learning-check-NAME: the build, then learning-check-NAME-artifacts: the pipeline, the
 # curves, the videos and the enforced summary on the binaries as built. The tests call the
@@ -114,9 +129,9 @@ learning-check-$(2): build
 	$$(MAKE) --no-print-directory learning-check-$(2)-artifacts
 learning-check-$(2)-artifacts:
 	$$(MAKE) --no-print-directory $$($(1)_DIR)/report.md $$($(1)_DIR)/curves.png \
-	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/summary.json
+	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/switches.mp4 $$($(1)_DIR)/summary.json
 	@echo "learning-check-$(2): $$($(1)_DIR)/summary.json, curves $$($(1)_DIR)/curves.png,"
-	@echo "  videos $$($(1)_DIR)/skills.mp4 (each skill) and $$($(1)_DIR)/csi/rollout.mp4 (switches)"
+	@echo "  videos $$($(1)_DIR)/skills.mp4 (each skill in turn) and $$($(1)_DIR)/switches.mp4 (each skill to the next)"
 endef
 $(eval $(call locomotion_check,loco_aliengo,aliengo))
 $(eval $(call locomotion_check,loco_humanoid,humanoid))

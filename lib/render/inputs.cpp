@@ -34,58 +34,83 @@ std::shared_ptr<const robot::Robot> RobotFor(const formats::Artifact& artifact, 
   return robot;
 }
 
-Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) {
-  auto robot = RobotFor(a, options);
-  const auto& shape = a.Get("states").shape;
-  const int64_t n = shape[0], steps = shape[1], ds = shape[2];
-  if (options.trajectory < 0 || options.trajectory >= n) {
-    throw core::UsageError("--trajectory " + std::to_string(options.trajectory) + " is outside the file's " +
-                           std::to_string(n) + " trajectories");
-  }
-  std::map<std::string, std::pair<int, int>> layout;
-  for (const auto& segment : a.meta()["state_layout"]) {
-    layout[segment.value("name", std::string())] = {segment.value("offset", 0), segment.value("size", 0)};
-  }
-  for (const char* needed : {"h", "R_r", "v_r", "q"}) {
-    if (!layout.count(needed)) throw core::FormatError(a.source() + ": state_layout lacks '" + needed + "'");
-  }
-  if (layout["q"].second != robot->model.nq()) {
-    throw core::FormatError(a.source() + ": states hold " + std::to_string(layout["q"].second) + " joints, robot '" +
-                            robot->config.name + "' has " + std::to_string(robot->model.nq()));
-  }
-  const auto states = a.Get("states").Values<float>();
-  const auto labels = a.Get("labels").Values<int32_t>();
-  const auto names = a.meta()["label_names"];
-  const double fps = a.meta()["fps"].get<double>();
-  Track track(fs::path(a.source()).filename().string(), fps, robot);
-  // csi-command's trajectories carry the commanded texts: each shows from its step on.
-  const nlohmann::json commands = a.meta().value("commands", nlohmann::json::array());
+// A trajectories artifact's arrays, read once for every trajectory drawn from it.
+struct Trajectories {
+  std::vector<float> states;
+  std::vector<int32_t> labels;
+  int64_t count = 0, steps = 0, state_size = 0;
+  std::map<std::string, int> offset;  // state_layout segment -> its first index
+  nlohmann::json names, commands;
+};
+
+// Appends trajectory k's frames to the track, its root path integrated from the origin.
+void AppendTrajectory(const Trajectories& file, int64_t k, int nq, Track* track) {
+  const float* states = file.states.data() + static_cast<size_t>(k * file.steps * file.state_size);
+  const int32_t* labels = file.labels.data() + static_cast<size_t>(k * file.steps);
+  const int h = file.offset.at("h"), R_r = file.offset.at("R_r"), v_r = file.offset.at("v_r"), w_r = file.offset.at("w_r"),
+            q = file.offset.at("q");
   size_t command = 0;
   std::string caption;
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   double yaw = 0;
-  for (int64_t t = 0; t < steps; ++t) {
-    const float* s = &states[(static_cast<size_t>(options.trajectory) * steps + t) * ds];
+  for (int64_t t = 0; t < file.steps; ++t) {
+    const float* s = states + t * file.state_size;
     TrackFrame frame;
     // States carry neither the horizontal position nor the heading: integrate the yaw rate and
     // the velocity, both in the heading frame.
-    if (t > 0) yaw += s[layout["w_r"].first + 2] / fps;
-    frame.root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                          math::DecodeTangentNormal(s + layout["R_r"].first);
-    Eigen::Vector2d v(s[layout["v_r"].first], s[layout["v_r"].first + 1]);
-    if (t > 0) xy += Eigen::Rotation2Dd(yaw) * v / fps;
-    frame.root.translation() = Eigen::Vector3d(xy.x(), xy.y(), s[layout["h"].first]);
-    frame.q = Eigen::Map<const Eigen::VectorXf>(s + layout["q"].first, robot->model.nq()).cast<double>();
-    int label = labels[static_cast<size_t>(options.trajectory) * steps + t];
-    if (label >= 0 && label < static_cast<int>(names.size())) frame.label = names[label].get<std::string>();
-    frame.clip = "trajectory " + std::to_string(options.trajectory);
-    while (command < commands.size() && commands[command].value("step", int64_t{0}) <= t) {
-      caption = commands[command].value("text", std::string());  // the scene quotes every caption
+    if (t > 0) yaw += s[w_r + 2] / track->fps();
+    frame.root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * math::DecodeTangentNormal(s + R_r);
+    if (t > 0) xy += Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(s[v_r], s[v_r + 1]) / track->fps();
+    frame.root.translation() = Eigen::Vector3d(xy.x(), xy.y(), s[h]);
+    frame.q = Eigen::Map<const Eigen::VectorXf>(s + q, nq).cast<double>();
+    if (labels[t] >= 0 && labels[t] < static_cast<int>(file.names.size())) frame.label = file.names[labels[t]].get<std::string>();
+    frame.clip = "trajectory " + std::to_string(k);
+    // csi-command's trajectories carry the commanded texts: each shows from its step on.
+    while (command < file.commands.size() && file.commands[command].value("step", int64_t{0}) <= t) {
+      caption = file.commands[command].value("text", std::string());  // the scene quotes every caption
       ++command;
     }
     frame.caption = caption;
-    track.frames().push_back(frame);
+    track->frames().push_back(frame);
   }
+}
+
+Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) {
+  auto robot = RobotFor(a, options);
+  Trajectories file;
+  const auto& shape = a.Get("states").shape;
+  file.count = shape[0], file.steps = shape[1], file.state_size = shape[2];
+  if (options.trajectories.empty()) throw core::UsageError("--trajectory needs at least one index");
+  for (int k : options.trajectories) {
+    if (k < 0 || k >= file.count) {
+      throw core::UsageError("--trajectory " + std::to_string(k) + " is outside the file's " + std::to_string(file.count) +
+                             " trajectories", "indices run from 0 to " + std::to_string(file.count - 1));
+    }
+  }
+  std::map<std::string, int> sizes;
+  for (const auto& segment : a.meta()["state_layout"]) {
+    const std::string name = segment.value("name", std::string());
+    file.offset[name] = segment.value("offset", 0);
+    sizes[name] = segment.value("size", 0);
+  }
+  for (const char* needed : {"h", "R_r", "v_r", "w_r", "q"}) {
+    if (!file.offset.count(needed)) throw core::FormatError(a.source() + ": state_layout lacks '" + needed + "'");
+  }
+  if (sizes["q"] != robot->model.nq()) {
+    throw core::FormatError(a.source() + ": states hold " + std::to_string(sizes["q"]) + " joints, robot '" +
+                            robot->config.name + "' has " + std::to_string(robot->model.nq()));
+  }
+  file.states = a.Get("states").Values<float>();
+  file.labels = a.Get("labels").Values<int32_t>();
+  if (static_cast<int64_t>(file.labels.size()) != file.count * file.steps) {
+    throw core::FormatError(a.source() + ": labels hold " + std::to_string(file.labels.size()) + " values, states " +
+                            std::to_string(file.count) + " x " + std::to_string(file.steps) + " steps");
+  }
+  file.names = a.meta()["label_names"];
+  file.commands = a.meta().value("commands", nlohmann::json::array());
+  Track track(fs::path(a.source()).filename().string(), a.meta()["fps"].get<double>(), robot);
+  // Several trajectories play one after another (csi-rollout --schedule each: every skill in turn).
+  for (int k : options.trajectories) AppendTrajectory(file, k, robot->model.nq(), &track);
   return track;
 }
 

@@ -13,7 +13,7 @@ struct InputOptions {
   std::string robot;                       // robot yaml; default data/robots/NAME/NAME.yaml from meta
   std::vector<std::string> package_paths;
   int clip = -1;                           // dataset: one clip (-1: all, in sequence)
-  int trajectory = 0;                      // trajectories: which one
+  std::vector<int> trajectories = {0};     // trajectories: which, shown one after another
   std::string map;                         // mocap: a skeleton map gives units and axes
   double units_m = 0.0;                    // mocap without a map
   std::string up_axis = "+y", forward_axis = "+z";

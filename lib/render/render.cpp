@@ -69,7 +69,8 @@ void Options::Register(CLI::App& app) {
   app.add_option("--robot", inputs.robot, "robot yaml (default: data/robots/NAME/NAME.yaml from the artifact)");
   core::AddPackagePathOption(app, &inputs.package_paths);
   app.add_option("--clip", inputs.clip, "dataset: render one clip (default: all in sequence)");
-  app.add_option("--trajectory", inputs.trajectory, "trajectories: which one");
+  app.add_option("--trajectory", inputs.trajectories,
+                 "trajectories: which (default 0); several play one after another, each from the origin");
   app.add_option("--map", inputs.map, "mocap: skeleton map giving the file's units and axes");
   app.add_option("--units_m", inputs.units_m, "mocap without a map: metres per file unit");
   app.add_option("--up_axis", inputs.up_axis, "mocap without a map: the file's up axis");

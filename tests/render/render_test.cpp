@@ -181,13 +181,15 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   a.meta()["label_names"] = {"Walk Forward", "Stand Still"};
   a.meta()["state_layout"] = features::StateLayout(*robot);
   a.Set("states", formats::Array::From<float>({2, steps, ds}, states));
-  a.Set("labels", formats::Array::From<int32_t>({2, steps}, std::vector<int32_t>(2 * steps, 0)));
+  std::vector<int32_t> labels(2 * steps, 0);
+  std::fill(labels.begin() + steps, labels.end(), 1);  // trajectory 1 is told to stand still
+  a.Set("labels", formats::Array::From<int32_t>({2, steps}, labels));
   a.Set("terminated", formats::Array::From<bool>({2, steps}, std::vector<bool>(2 * steps, false)));
   a.Set("seeds", formats::Array::From<uint64_t>({2}, {1, 2}));
   formats::WriteArtifact(dir / "t.npz", a);
   InputOptions inputs;
   inputs.robot = csi::testing::SourcePath("data/robots/h1/h1.yaml");
-  inputs.trajectory = 1;
+  inputs.trajectories = {0};
   Track track = LoadTrack(dir / "t.npz", inputs);
   ASSERT_EQ(track.num_frames(), steps);
   for (int t : {0, 10, steps - 1}) {
@@ -201,8 +203,21 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   EXPECT_NEAR(track.frame(steps - 1).root.translation().y(), 2.0 * (1 - std::cos(arc)), 0.03);
   EXPECT_NEAR(track.frame(10).root.translation().z(), robot->config.base_height, 1e-6);
   EXPECT_EQ(track.frame(0).label, "Walk Forward");
-  inputs.trajectory = 2;
+  inputs.trajectories = {2};
   EXPECT_THROW(LoadTrack(dir / "t.npz", inputs), core::UsageError);
+
+  // Several trajectories play one after another, each with its own label and from the origin
+  // (csi-rollout --schedule each rendered as every skill in turn).
+  inputs.trajectories = {1, 0};
+  Track both = LoadTrack(dir / "t.npz", inputs);
+  ASSERT_EQ(both.num_frames(), 2 * steps);
+  EXPECT_EQ(both.frame(0).label, "Stand Still");
+  EXPECT_EQ(both.frame(steps - 1).label, "Stand Still");
+  EXPECT_EQ(both.frame(steps).label, "Walk Forward");
+  EXPECT_EQ(both.frame(steps).clip, "trajectory 0");
+  EXPECT_TRUE(both.frame(steps).root.translation().head<2>().isZero(1e-9)) << both.frame(steps).root.translation();
+  EXPECT_TRUE(both.frame(steps).root.linear().isApprox(truth[0], 1e-5));
+  EXPECT_NEAR(both.frame(2 * steps - 1).root.translation().x(), track.frame(steps - 1).root.translation().x(), 1e-9);
 }
 
 }  // namespace

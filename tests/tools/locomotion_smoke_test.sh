@@ -22,7 +22,7 @@ for name in aliengo humanoid; do
   make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name-artifacts" > "$tmp/$name.log" 2>&1 ||
     { tail -20 "$tmp/$name.log"; fail "make learning-check-$name-artifacts SCALE=smoke"; continue; }
   dir=$tmp/out/check_$name
-  for f in curves.png skills.mp4 csi/rollout.mp4 report.md summary.json; do
+  for f in curves.png skills.mp4 switches.mp4 csi/rollout.mp4 report.md summary.json; do
     [ -s "$dir/$f" ] || fail "$name: no $f"
   done
   # The checks roll out the checkpoint the run's evaluation measured best.
@@ -33,6 +33,16 @@ sys.exit(0 if m['checkpoint'].endswith('/checkpoint_best.pt') else 1)" "$dir/csi
   skills=$(grep -o 'label: [^,}]*' "data/skills/check_$name.yaml" | sort -u | wc -l)
   got=$(/usr/bin/env python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['skills']))" "$dir/summary.json")
   [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
+  # The videos play every skill in turn, and every switch to the next that the switch rollouts
+  # hold (pair (a, a+1) is trajectory a*K, (K-1, 0) is (K-1)^2; at smoke scale only the first),
+  # not the first trajectory only: their contact sheets hold a row of four 240x180 frames each.
+  rows() { /usr/bin/python3 -c "import struct,sys; print(struct.unpack('>II', open(sys.argv[1], 'rb').read()[16:24])[1] // 180)" "$1"; }
+  switches=$(/usr/bin/python3 -c "import re,sys,zipfile
+n = int(re.search(rb\"'shape': \\((\\d+),\", zipfile.ZipFile(sys.argv[1]).open('labels.npy').read(128)).group(1))
+k = int(sys.argv[2])
+print(sum(1 for i in [a * k for a in range(k - 1)] + [(k - 1) ** 2] if i < n))" "$dir/csi/switches.npz" "$skills")
+  [ "$(rows "$dir/skills.png")" -eq "$skills" ] || fail "$name: skills.png has $(rows "$dir/skills.png") rows of frames, the manifest $skills skills"
+  [ "$(rows "$dir/switches.png")" -eq "$switches" ] || fail "$name: switches.png has $(rows "$dir/switches.png") rows, expected $switches"
   echo "ok: $name smoke pipeline ($got skills)"
 done
 # The control: the same pipeline with the policy's skill input zeroed, judged by --control.
