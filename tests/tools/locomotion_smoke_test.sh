@@ -19,6 +19,7 @@ make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" SEED=21 learning-che
 make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" learning-check-humanoid-artifacts 2>/dev/null |
   grep 'csi-train ' | grep -q -- '--seed' && fail "without SEED csi-train gets a --seed (the config's is meant)"
 for name in aliengo humanoid; do
+  before=$failures
   make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke "learning-check-$name-artifacts" > "$tmp/$name.log" 2>&1 ||
     { tail -20 "$tmp/$name.log"; fail "make learning-check-$name-artifacts SCALE=smoke"; continue; }
   dir=$tmp/out/check_$name
@@ -43,9 +44,10 @@ k = int(sys.argv[2])
 print(sum(1 for i in [a * k for a in range(k - 1)] + [(k - 1) ** 2] if i < n))" "$dir/csi/switches.npz" "$skills")
   [ "$(rows "$dir/skills.png")" -eq "$skills" ] || fail "$name: skills.png has $(rows "$dir/skills.png") rows of frames, the manifest $skills skills"
   [ "$(rows "$dir/switches.png")" -eq "$switches" ] || fail "$name: switches.png has $(rows "$dir/switches.png") rows, expected $switches"
-  echo "ok: $name smoke pipeline ($got skills)"
+  [ "$failures" -eq "$before" ] && echo "ok: $name smoke pipeline ($got skills)"
 done
 # The control: the same pipeline with the policy's skill input zeroed, judged by --control.
+before=$failures
 make --no-print-directory BUILD="$build" OUT="$tmp/out" SCALE=smoke learning-check-aliengo-control-artifacts > "$tmp/control.log" 2>&1 ||
   { tail -20 "$tmp/control.log"; fail "make learning-check-aliengo-control-artifacts SCALE=smoke"; }
 dir=$tmp/out/check_aliengo_control
@@ -58,5 +60,5 @@ sys.exit(0 if 'control' in s and s['control']['chance'] == 1 / 6 else 1)" "$dir/
   fail "aliengo-control: the summary is not the control's verdict"
 /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['blind_policy'] else 1)" \
   "$dir/csi/run/checkpoint_best.pt.json" || fail "aliengo-control: the checkpoint is not of a blind policy"
-echo "ok: aliengo control smoke pipeline"
+[ "$failures" -eq "$before" ] && echo "ok: aliengo control smoke pipeline"
 finish
