@@ -15,8 +15,14 @@
 # against the references), written to summary.json. SCALE=smoke runs the same at seconds of
 # training (the summary is printed, not enforced).
 SHARED_DATA ?= $(abspath ../shared/data)
-# SEED=N trains on seed N instead of the config's (a fresh seed for a check of the recipe).
+# SEED=N trains on seed N instead of the config's (a fresh seed for a check of the recipe);
+# THREADS=N overrides the config's csi-train --threads (1 for runs side by side).
 SEED ?=
+THREADS ?=
+# SEEDS="a b c": make learning-check-aliengo / -humanoid judges the recipe over these seeds
+# (learning-check-NAME-seeds, below); empty: one run on SEED or the config's seed.
+SEEDS ?=
+SEED_JOBS ?= 2
 
 # One locomotion check: its task variables for pipelines/task.mk's task_rules. $(1) the task
 # (loco_aliengo), $(2) the name under OUT and data/{skills,train} (check_aliengo), $(3) the title.
@@ -37,7 +43,7 @@ $(1)_APD := $$(SMOKE_APD)
 $(1)_ENFORCE :=
 else
 $(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *//p' data/train/$(2).yaml)
-$(1)_TRAIN := --config data/train/$(2).yaml $$(if $$(SEED),--seed $$(SEED))
+$(1)_TRAIN := --config data/train/$(2).yaml $$(if $$(SEED),--seed $$(SEED)) $$(if $$(THREADS),--threads $$(THREADS))
 $(1)_TRAJ := 60
 $(1)_STEPS := 200
 $(1)_APD := --samplings 10 --sample_size 30
@@ -126,14 +132,43 @@ demo-locomotion: learning-check-aliengo
 define locomotion_check
 .PHONY: learning-check-$(2) learning-check-$(2)-artifacts
 learning-check-$(2): build
-	$$(MAKE) --no-print-directory learning-check-$(2)-artifacts
+	$$(MAKE) --no-print-directory learning-check-$(2)$$(if $$(and $$(SEEDS),$(3)),-seeds)-artifacts
 learning-check-$(2)-artifacts:
 	$$(MAKE) --no-print-directory $$($(1)_DIR)/report.md $$($(1)_DIR)/curves.png \
 	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/switches.mp4 $$($(1)_DIR)/summary.json
 	@echo "learning-check-$(2): $$($(1)_DIR)/summary.json, curves $$($(1)_DIR)/curves.png,"
 	@echo "  videos $$($(1)_DIR)/skills.mp4 (each skill in turn) and $$($(1)_DIR)/switches.mp4 (each skill to the next)"
 endef
-$(eval $(call locomotion_check,loco_aliengo,aliengo))
-$(eval $(call locomotion_check,loco_humanoid,humanoid))
+$(eval $(call locomotion_check,loco_aliengo,aliengo,seeds))
+$(eval $(call locomotion_check,loco_humanoid,humanoid,seeds))
 $(eval $(call locomotion_check,loco_aliengo_control,aliengo-control))
 $(eval $(call locomotion_check,loco_humanoid_control,humanoid-control))
+
+# The recipe judged over seeds: make learning-check-NAME SEEDS="a b c", or
+# learning-check-NAME-seeds with data/train/check_seeds.yaml's fresh seeds. Each seed is the
+# check of its own (learning-check-NAME-artifacts with SEED=S THREADS=1) under
+# OUT/check_NAME_seeds/seed_S, SEED_JOBS of them side by side (two runs at one thread each beat
+# one at two on 2 cores, docs/learning.md); a seed whose check fails does not stop the others.
+# Then seeds.json (scripts/check-seeds.py: each seed's verdict and criteria, k of n, per-skill
+# margins; enforced: the recipe passes on two thirds of its seeds) and curves.png, every seed's
+# run on one figure (csi-curves). $(2) the check's name (aliengo), $(1) its task.
+define locomotion_seeds
+$(1)_SEED_LIST := $$(or $$(SEEDS),$$(shell sed -n 's/^check_$(2): *\[\(.*\)\]/\1/p' data/train/check_seeds.yaml | tr ',' ' '))
+$(1)_SEEDS_DIR := $$(OUT)/check_$(2)_seeds
+$(1)_SEED_TARGETS := $$(addprefix learning-check-$(2)-seed-,$$($(1)_SEED_LIST))
+$(1)_SEED_RUN = $$($(1)_SEEDS_DIR)/seed_$$(s)/check_$(2)
+.PHONY: learning-check-$(2)-seeds learning-check-$(2)-seeds-artifacts $$($(1)_SEED_TARGETS)
+learning-check-$(2)-seeds: build
+	$$(MAKE) --no-print-directory learning-check-$(2)-seeds-artifacts
+$$($(1)_SEED_TARGETS): learning-check-$(2)-seed-%:
+	-$$(MAKE) --no-print-directory learning-check-$(2)-artifacts OUT=$$($(1)_SEEDS_DIR)/seed_$$* SEED=$$* THREADS=1
+learning-check-$(2)-seeds-artifacts:
+	@test -n "$$($(1)_SEED_LIST)" || { echo "learning-check-$(2)-seeds: no seeds (SEEDS=\"a b c\" or data/train/check_seeds.yaml)"; exit 2; }
+	$$(MAKE) --no-print-directory -j$$(SEED_JOBS) $$($(1)_SEED_TARGETS)
+	$$(BIN)/csi-curves $$(foreach s,$$($(1)_SEED_LIST),$$($(1)_SEED_RUN)/csi/run) -o $$($(1)_SEEDS_DIR)/curves.png --log_level warning
+	$(PYTHON) scripts/check-seeds.py $$(foreach s,$$($(1)_SEED_LIST),$$(s)=$$($(1)_SEED_RUN)/summary.json) \
+	  -o $$($(1)_SEEDS_DIR)/seeds.json $$($(1)_ENFORCE)
+	@echo "learning-check-$(2)-seeds: $$($(1)_SEEDS_DIR)/seeds.json, curves $$($(1)_SEEDS_DIR)/curves.png"
+endef
+$(eval $(call locomotion_seeds,loco_aliengo,aliengo))
+$(eval $(call locomotion_seeds,loco_humanoid,humanoid))

@@ -6,8 +6,9 @@
 Criteria (the issue "Locomotion learns"): commanded-skill accuracy >= 0.95; every skill >= 0.85
 on its own row of the confusion; fewer than 5 % of trajectories fall; every skill's forward and
 lateral root velocity and yaw rate within csi-match's tolerance of its references, and a
-stationary skill's drift within its radius. Each skill's line also shows its gait (joint swing
-against the references' and cycles per second; reported, not judged). Prints one line per criterion and per skill;
+stationary skill's drift within its radius; every moving skill's gait as csi-match judges it
+(joint swing at least 0.6 of its clips', cadence at most 1.5 times theirs: a shuffle fails).
+Prints one line per criterion and per skill;
 writes the summary; with --enforce exits 1 when a criterion fails (0 otherwise), 2 on bad input.
 
 --control: the verdict of the control run instead (csi-train --blind_policy: the policy's skill
@@ -38,6 +39,18 @@ def chance_bound(trajectories, skills, quantile=CONTROL_QUANTILE):
         if total >= quantile:
             return c / trajectories
     return 1.0
+
+
+def gait_passed(skill):
+    """csi-match's gait tests of a skill (none for a stationary skill or with the tests off)."""
+    return all(ok for k, ok in skill["motion_ok"].items() if k.startswith("gait"))
+
+
+def rates_passed(skill):
+    """Whether a skill moves at its references' rates (and drift), whatever its gait."""
+    if gait_passed(skill):
+        return skill["motion_passed"]
+    return all(ok for k, ok in skill["motion_ok"].items() if not k.startswith("gait"))
 
 
 def margin_text(margin, before=",", after=""):
@@ -77,7 +90,11 @@ def main():
                       "passed": all(s["row_passed"] for s in skills)},
         "fall_rate": {"value": motion["fall_rate"], "threshold": FALLS, "passed": motion["fall_rate"] < FALLS},
         # margin: how far inside its tolerances the closest skill moves (csi-match's; 0 the edge)
-        "motion": {"passed": motion["passed"], "margin": motion.get("margin")},
+        "motion": {"passed": all(rates_passed(s) for s in skills), "margin": motion.get("margin")},
+        # csi-match's gait test of every moving skill (its --gait_amplitude, --gait_cadence)
+        "gait": {"passed": all(gait_passed(s) for s in skills),
+                 "amplitude": motion["tolerance"].get("gait_amplitude"),
+                 "cadence": motion["tolerance"].get("gait_cadence")},
     }
     passed = all(c["passed"] for c in criteria.values())
     summary = {"coverage": os.path.abspath(args.coverage), "distance": m.get("distance", "?"), "passed": passed,
@@ -99,9 +116,12 @@ def main():
         p, r = s["policy"], s["reference"]
         drift = "" if s["drift_m"] is None else f", drift {s['drift_m']:.2f} m"
         g = s["gait"]
-        if g and g["amplitude"]["ratio"] is not None:  # reported, not judged (csi-match's gait)
+        if g and g["amplitude"]["ratio"] is not None:
             drift += (f", swing x{g['amplitude']['ratio']:.2f} at {g['cycles_per_s']['policy']:.1f}"
                       f" ({g['cycles_per_s']['reference']:.1f}) /s")
+        failed = [k for k, ok in s["motion_ok"].items() if not ok]
+        if failed:
+            drift += " [" + ", ".join(failed) + "]"
         print(f"  {s['name']:<16} matched {s['matched']:.2f}  forward {p['forward']:+.2f} ({r['forward']:+.2f})  "
               f"lateral {p['lateral']:+.2f} ({r['lateral']:+.2f})  yaw {p['yaw_rate']:+.2f} ({r['yaw_rate']:+.2f})"
               f"{drift}{margin_text(s['margin'])}  {'ok' if s['row_passed'] and s['motion_passed'] else 'FAIL'}")

@@ -193,7 +193,8 @@ void Env::Reset() {
   previous_action_.setZero();
   steps_ = 0;
   state_ = ReadKinematicState(robot_, *sim_);
-  Track(ref ? static_cast<int>(ref - references_->frames().data()) : -1);
+  start_frame_ = ref ? static_cast<int>(ref - references_->frames().data()) : -1;
+  Track(start_frame_);
 }
 
 void Env::RandomizeElapsedSteps() {

@@ -85,6 +85,9 @@ class Env {
   // skill; empty: uniform (csi-train --adjust_ratio).
   void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
   int steps() const { return steps_; }
+  // The reference frame this episode started from (into references' frames), -1 for a start in
+  // the default pose.
+  int start_frame() const { return start_frame_; }
   // Moves the episode a uniformly random number of steps, in [0, max_episode_steps), into its
   // time limit (from this env's stream), as legged_gym's init_at_random_ep_len: environments
   // that restart together would otherwise time out together for as long as none falls.
@@ -121,6 +124,7 @@ class Env {
   std::vector<double> label_weights_;
   int tracked_clip_ = -1;
   double tracked_time_ = 0;
+  int start_frame_ = -1;
 
   int DrawLabel();
   // A random frame of a random clip; of a clip of `label` when one exists and label >= 0.

@@ -83,6 +83,14 @@ void VecEnv::SetLabelWeights(const std::vector<double>& weights) {
   for (auto& env : envs_) env->set_label_weights(weights);
 }
 
+void VecEnv::Terminate(int i) {
+  if (terminated_[i] || timed_out_[i]) return;  // it ended already
+  terminated_[i] = 1;
+  ended_episode_steps_[i] = envs_[i]->steps();
+  envs_[i]->Reset();
+  Write(i);
+}
+
 void VecEnv::Step(const float* actions) {
   pool_.ParallelFor(num_envs(), [&](int begin, int end) {
     Eigen::VectorXd action(nq_);

@@ -25,6 +25,9 @@ class VecEnv {
   // labels describe the envs after auto-reset (what the next action is chosen from).
   void Step(const float* actions);
   void ResetAll();
+  // Ends env i's episode as a fall after the last Step (terminated, its length recorded) and
+  // starts the next: an early termination the trainer decides (a low style reward).
+  void Terminate(int i);
   // Env::RandomizeElapsedSteps in every environment (a run resumed without its environments).
   void StaggerTimeLimits();
   // Commands skill labels[i] in env i (observations follow at the next Step).

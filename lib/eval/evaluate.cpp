@@ -37,6 +37,10 @@ void MatchOptions::Register(CLI::App& app) {
   app.add_option("--speed_tolerance", motion.relative, "relative tolerance of each skill's root rates");
   app.add_option("--settle_s", motion.settle_s, "seconds after a start, reset or switch left out of the root rates");
   app.add_option("--stand_radius", motion.stand_radius, "largest mean drift of a stationary skill, m");
+  app.add_option("--gait_amplitude", motion.gait_amplitude,
+                 "least joint swing of a moving skill as a share of its clips' (0: not judged)");
+  app.add_option("--gait_cadence", motion.gait_cadence,
+                 "largest cadence of a moving skill as a multiple of its clips' (0: not judged)");
 }
 
 Distance ParseDistance(const std::string& name) {
@@ -54,6 +58,11 @@ void MatchOptions::Check() const {
   ParseDistance(distance);
   if (!(motion.relative >= 0) || !(motion.settle_s >= 0) || !(motion.stand_radius > 0)) {
     throw core::UsageError("--speed_tolerance and --settle_s must be >= 0 and --stand_radius > 0");
+  }
+  if (!(motion.gait_amplitude >= 0 && motion.gait_amplitude <= 1e3) || !(motion.gait_cadence >= 0 && motion.gait_cadence <= 1e3)) {
+    throw core::UsageError("--gait_amplitude " + std::to_string(motion.gait_amplitude) + " and --gait_cadence " +
+                               std::to_string(motion.gait_cadence) + " must be in [0, 1000]",
+                           "0 switches the gait test off; the check uses 0.6 and 1.5");
   }
   if (output.size() < 5 || output.substr(output.size() - 5) != ".json") throw core::UsageError("output must end in .json");
 }

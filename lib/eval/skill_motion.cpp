@@ -190,16 +190,18 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
       policy_gait.amplitude += g.amplitude, policy_gait.cycles_per_s += g.cycles_per_s, ++policy_trajectories;
     }
     if (reference_clips) reference_gait.amplitude /= reference_clips, reference_gait.cycles_per_s /= reference_clips;
-    nlohmann::json gait_policy_amplitude, gait_ratio, gait_policy_rate;  // null without a trajectory
+    nlohmann::json gait_policy_amplitude, gait_ratio, gait_policy_rate, cadence_ratio;  // null without a trajectory
     if (policy_trajectories) {
       gait_policy_amplitude = policy_gait.amplitude / policy_trajectories;
       gait_policy_rate = policy_gait.cycles_per_s / policy_trajectories;
       if (reference_gait.amplitude > 0) gait_ratio = gait_policy_amplitude.get<double>() / reference_gait.amplitude;
+      if (reference_gait.cycles_per_s > 0) cadence_ratio = gait_policy_rate.get<double>() / reference_gait.cycles_per_s;
     }
     const nlohmann::json gait = {
         {"joint", joint_names[swing_joint]},
         {"amplitude", {{"policy", gait_policy_amplitude}, {"reference", reference_gait.amplitude}, {"ratio", gait_ratio}}},
-        {"cycles_per_s", {{"policy", gait_policy_rate}, {"reference", reference_gait.cycles_per_s}}}};
+        {"cycles_per_s",
+         {{"policy", gait_policy_rate}, {"reference", reference_gait.cycles_per_s}, {"ratio", cadence_ratio}}}};
     const bool stationary = std::abs(reference.forward) < tol.speed && std::abs(reference.lateral) < tol.speed &&
                             std::abs(reference.yaw_rate) < tol.yaw_rate;
     nlohmann::json ok = {
@@ -209,6 +211,12 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
     };
     nlohmann::json drift_json = measured ? nlohmann::json(drift / measured) : nlohmann::json();
     if (stationary && measured) ok["drift"] = drift / measured <= tol.stand_radius;
+    if (!stationary && policy.samples > 0) {
+      if (tol.gait_amplitude > 0) ok["gait_amplitude"] = !gait_ratio.is_null() && gait_ratio.get<double>() >= tol.gait_amplitude;
+      if (tol.gait_cadence > 0 && reference_gait.cycles_per_s > 0) {
+        ok["gait_cadence"] = !cadence_ratio.is_null() && cadence_ratio.get<double>() <= tol.gait_cadence;
+      }
+    }
     bool passed = policy.samples > 0;
     for (const auto& [key, value] : ok.items()) passed = passed && value.get<bool>();
     all_passed = all_passed && passed;
@@ -229,7 +237,8 @@ nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const r
   }
   return {{"tolerance",
            {{"relative", tol.relative}, {"speed_m_s", tol.speed}, {"yaw_rate_rad_s", tol.yaw_rate},
-            {"stand_radius_m", tol.stand_radius}, {"settle_s", tol.settle_s}}},
+            {"stand_radius_m", tol.stand_radius}, {"settle_s", tol.settle_s},
+            {"gait_amplitude", tol.gait_amplitude}, {"gait_cadence", tol.gait_cadence}}},
           {"trajectories", n}, {"falls", falls}, {"fall_rate", n ? double(falls) / n : 0.0}, {"skills", skills},
           {"passed", all_passed}, {"margin", labels && every_skill_measured ? nlohmann::json(all_margin) : nlohmann::json()}};
 }

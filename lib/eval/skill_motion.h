@@ -18,6 +18,11 @@ struct MotionTolerance {
   double yaw_rate = 0.1;      // the same floor for the yaw rate, rad/s
   double stand_radius = 0.3;  // stationary skills: mean largest distance from the start, m
   double settle_s = 0.5;      // steps this soon after a start, a reset or a label change are left out
+  // The gait of a moving skill (issue "CSI itself carries the locomotion"): its joint swing at
+  // least this share of its clips' and its cadence at most this multiple of theirs, so that a
+  // shuffle sliding at the reference's speed fails. 0 switches either test off.
+  double gait_amplitude = 0.6;
+  double gait_cadence = 1.5;
 };
 
 // One mean of the three root rates over a set of discriminator states.
@@ -53,12 +58,15 @@ double ToleranceMargin(double policy, double reference, double relative, double 
 
 // {tolerance, fall_rate, falls, trajectories, skills: [{name, policy, reference, stationary,
 // trajectories, fall_rate, drift_m (null without root_pos), ok: {forward, lateral, yaw_rate,
-// drift}, passed, margin (null when no step was commanded the skill), gait: {joint, amplitude:
-// {policy, reference, ratio}, cycles_per_s: {policy, reference}}}], passed, margin (the skills'
-// smallest; null when one is null)}. A trajectory falls when any of its steps terminated. The gait is
-// reported, not judged: its policy side is the mean over the upright trajectories commanded the
-// skill throughout (null when there are none), its reference side the mean over the skill's
-// clips, and its joint the one that swings most in them.
+// drift, gait_amplitude, gait_cadence}, passed, margin (null when no step was commanded the
+// skill), gait: {joint, amplitude: {policy, reference, ratio}, cycles_per_s: {policy,
+// reference, ratio}}}], passed, margin (the skills' smallest; null when one is null)}. A
+// trajectory falls when any of its steps terminated. The gait's policy side is the mean over the
+// upright trajectories commanded the skill throughout (null when there are none), its reference
+// side the mean over the skill's clips, and its joint the one that swings most in them. A moving
+// skill is judged on it (ok.gait_amplitude, ok.gait_cadence; false without an upright
+// trajectory; the cadence only where its clips swing through their mean at all); a stationary
+// one is not (its clips' swing is noise).
 nlohmann::json SkillMotionMetrics(const formats::Artifact& trajectories, const robot::Robot& robot,
                                   const features::ReferenceMotions& references, const MotionTolerance& tolerance);
 

@@ -138,6 +138,21 @@ std::map<std::string, double> RewardWeights(const std::string& run_dir) {
   return w;
 }
 
+// A run's name in a comparison: "seed N" from its config.json, else its directory's name.
+std::string RunName(const std::string& run_dir) {
+  const std::string path = run_dir + "/config.json";
+  try {
+    if (core::FileExists(path)) {
+      const nlohmann::json options = core::ParseJson(core::ReadFile(path), path).at("options");
+      if (options.contains("seed")) return "seed " + options["seed"].dump();
+    }
+  } catch (const std::exception&) {
+  }
+  fs::path dir = fs::path(run_dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  return dir.filename().string();
+}
+
 }  // namespace
 
 CsvTable ReadCsvTable(const std::string& path) {
@@ -176,18 +191,71 @@ CsvTable ReadCsvTable(const std::string& path) {
 
 void CurvesOptions::Register(CLI::App& app) {
   app.add_option("run_dir", run_dir, "csi-train run directory (log.csv, eval.csv)")->required();
+  app.add_option("more_runs", more_runs, "further run directories: one figure comparing all the runs");
   app.add_option("-o,--output", output, "PNG to write")->required();
 }
 
 void CurvesOptions::Check() const {
   if (output.size() < 5 || output.substr(output.size() - 4) != ".png") throw core::UsageError("output must end in .png");
+  for (const std::string& dir : more_runs) {
+    if (!core::FileExists(dir + "/log.csv")) {
+      throw core::InputError("'" + dir + "' holds no log.csv", "give csi-train run directories");
+    }
+  }
   if (!core::FileExists(run_dir + "/log.csv")) {
     throw core::InputError("'" + run_dir + "' holds no log.csv", "give a csi-train run directory");
   }
 }
 
+namespace {
+
+// Several runs side by side: per panel, each run's series of one column.
+void CompareRuns(const CurvesOptions& options) {
+  std::vector<std::string> runs = {options.run_dir};
+  runs.insert(runs.end(), options.more_runs.begin(), options.more_runs.end());
+  std::vector<CsvTable> logs, evals;
+  std::vector<std::string> names;
+  for (const std::string& dir : runs) {
+    logs.push_back(ReadCsvTable(dir + "/log.csv"));
+    evals.push_back(core::FileExists(dir + "/eval.csv") ? ReadCsvTable(dir + "/eval.csv") : CsvTable{});
+    names.push_back(RunName(dir));
+  }
+  auto across = [&](const std::vector<CsvTable>& tables, const std::string& column, double floor) {
+    std::vector<Series> out;
+    for (size_t r = 0; r < tables.size(); ++r) {
+      for (Series& s : Pick(tables[r], {{column, names[r]}})) {
+        for (double& y : s.y) y = std::isfinite(y) ? std::max(y, floor) : y;
+        out.push_back(std::move(s));
+      }
+    }
+    return out;
+  };
+  const double none = -std::numeric_limits<double>::infinity();
+  std::vector<cv::Mat> panels = {
+      Panel("evaluation: commanded-skill accuracy", across(evals, "accuracy", none)),
+      Panel("evaluation: fall rate", across(evals, "fall_rate", none)),
+      Panel("evaluation: worst skill's motion margin (clipped at -1)", across(evals, "motion_margin", -1.0)),
+      Panel("evaluation: every skill moving as its references (1: yes)", across(evals, "motion_passed", none)),
+      Panel("style reward per step (unweighted)", across(logs, "reward_style", none)),
+      Panel("episode length (steps)", across(logs, "episode_length", none))};
+  std::vector<cv::Mat> rows;
+  for (size_t i = 0; i < panels.size(); i += 2) {
+    cv::Mat row;
+    cv::hconcat(panels[i], panels[i + 1], row);
+    rows.push_back(row);
+  }
+  cv::Mat image;
+  cv::vconcat(rows, image);
+  charts::WritePng(options.output, image);
+  core::LogInfo(runs.size(), " runs compared");
+  std::printf("%s\n", options.output.c_str());
+}
+
+}  // namespace
+
 void RunCurves(const CurvesOptions& options) {
   options.Check();
+  if (!options.more_runs.empty()) return CompareRuns(options);
   CsvTable log = ReadCsvTable(options.run_dir + "/log.csv");
   const std::vector<std::string> skills = SkillNames(options.run_dir);
   auto skill = [&](const std::string& index) {

@@ -1,7 +1,8 @@
 // csi-curves: a run directory's learning curves as one PNG, from log.csv (per iteration: the
 // reward terms, D outputs, episode length, penalty scale) and, when the run evaluated itself
 // (csi-train --eval_trajectories), eval.csv (per checkpoint: accuracy, fall rate, per-skill
-// matched share). Curves are drawn against env steps.
+// matched share). Curves are drawn against env steps. Given several run directories, one figure
+// compares them instead, each run a series named by its seed (config.json) or its directory.
 #pragma once
 
 #include <map>
@@ -23,6 +24,9 @@ CsvTable ReadCsvTable(const std::string& path);
 
 struct CurvesOptions {
   std::string run_dir;
+  // Further run directories: with any, one figure comparing the runs (seeds of a check), a
+  // series per run in each panel (accuracy, falls, motion margin, style reward, episode length).
+  std::vector<std::string> more_runs;
   std::string output;  // .png
   void Register(CLI::App& app);
   void Check() const;

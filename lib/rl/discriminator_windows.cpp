@@ -1,6 +1,9 @@
 #include "rl/discriminator_windows.h"
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "features/features.h"
 
 namespace csi::rl {
 
@@ -51,6 +54,31 @@ torch::Tensor StateHistory::Step(const torch::Tensor& state, const torch::Tensor
   torch::Tensor windows = torch::cat({history_, next_state}, -1);
   history_.copy_(windows.slice(1, ds_));
   return windows;
+}
+
+void StateHistory::Seed(int64_t i, const torch::Tensor& states) {
+  torch::NoGradGuard no_grad;
+  history_[i].copy_(states.reshape({-1}));
+  fresh_[i] = 0;
+}
+
+ReferenceHistory::ReferenceHistory(const robot::Robot& robot, const features::ReferenceMotions& refs, int states)
+    : states_(states), clip_start_(refs.frames().size(), 0) {
+  const int ds = features::DiscriminatorStateSize(robot);
+  const auto frames = static_cast<int64_t>(refs.frames().size());
+  frame_states_ = torch::zeros({frames, ds});
+  for (int64_t f = 0; f < frames; ++f) {
+    features::DiscriminatorState(robot, refs.frames()[f], frame_states_[f].data_ptr<float>());
+  }
+  for (const auto& clip : refs.clips()) {
+    for (int f = clip.start; f < clip.start + clip.length; ++f) clip_start_[f] = clip.start;
+  }
+}
+
+torch::Tensor ReferenceHistory::Before(int frame) const {
+  std::vector<int64_t> rows;
+  for (int k = states_ - 2; k >= 0; --k) rows.push_back(std::max(frame - k, clip_start_[frame]));
+  return frame_states_.index_select(0, torch::tensor(rows, torch::kLong));
 }
 
 torch::Tensor StateHistory::fresh() const {

@@ -33,8 +33,22 @@ torch::Tensor LastTransition(const torch::Tensor& windows, int64_t state_size);
 torch::Tensor NormalizeWindows(const torch::Tensor& windows, const policy::RunningNormalizer& states);
 
 // Each environment's last K - 1 states, which turn a step's (s_t, s_t+1) into a window of K. An
-// episode's window starts as its first state repeated (ASE fills it from the reference motion
-// instead; repeated states exist only for the first K - 2 steps of an episode).
+// episode's window starts as its first state repeated, or, Seed, from the reference clip it
+// starts in (ASE's way); either exists only for the first K - 2 steps of an episode.
+
+// The K - 1 reference states ending in frame `frame` of its clip [(K - 1) * ds], the clip's
+// first frame repeated where the window reaches before it: what an episode starting at `frame`
+// would have seen had it been playing the clip (csi-train --discriminator_history reference).
+class ReferenceHistory {
+ public:
+  ReferenceHistory(const robot::Robot& robot, const features::ReferenceMotions& refs, int states);
+  torch::Tensor Before(int frame) const;
+
+ private:
+  int states_;
+  torch::Tensor frame_states_;  // [F, ds]
+  std::vector<int> clip_start_;  // of each frame
+};
 class StateHistory {
  public:
   StateHistory(int64_t envs, int64_t state_size, int states);
@@ -42,6 +56,12 @@ class StateHistory {
   // an environment whose episode `ended` in this step starts its next window afresh.
   torch::Tensor Step(const torch::Tensor& state, const torch::Tensor& next_state, const std::vector<uint8_t>& ended);
   int states() const { return states_; }
+  // Starts environment i's next window from `states` [(K - 1) * ds] instead of its first state
+  // repeated (ASE's reference-filled history at a reference start); the newest of them is
+  // replaced by the environment's own s_t at its next Step, as every window's is.
+  void Seed(int64_t i, const torch::Tensor& states);
+  // Environment i's episode ended after the last Step after all: its next window starts afresh.
+  void Restart(int64_t i) { fresh_[i] = 1; }
   // For an exact resume: the histories [n, (K - 1) * ds] and the fresh flags [n] (uint8).
   torch::Tensor history() const { return history_; }
   torch::Tensor fresh() const;

@@ -7,7 +7,18 @@ namespace csi::rl {
 
 PpoLearner::PpoLearner(policy::ActorCritic model, const PpoOptions& options, const Distributed& ranks)
     : model_(std::move(model)), options_(options),
-      optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {}
+      optimizer_(model_->parameters(), torch::optim::AdamOptions(options.learning_rate)), ranks_(ranks) {
+  ConstrainActionStd(options_, model_->policy->log_std);
+}
+
+void ConstrainActionStd(const PpoOptions& options, torch::Tensor& log_std) {
+  torch::NoGradGuard no_grad;
+  if (options.action_std_fixed > 0) {
+    log_std.fill_(std::log(options.action_std_fixed));
+  } else if (options.action_std_floor > 0) {
+    log_std.clamp_min_(std::log(options.action_std_floor));
+  }
+}
 
 double AdaptLearningRate(double learning_rate, double kl, double desired_kl) {
   if (!(desired_kl > 0)) return learning_rate;
@@ -62,6 +73,7 @@ PpoStats PpoLearner::Update(const PpoBatch& batch, torch::Generator& generator) 
                                 ? std::max(stats.gradient_norm, norm)
                                 : std::numeric_limits<double>::quiet_NaN();
       optimizer_.step();
+      ConstrainActionStd(options_, model_->policy->log_std);
       torch::NoGradGuard no_grad;
       stats.policy_loss += policy_loss.item<double>();
       stats.value_loss += value_loss.item<double>();

@@ -24,7 +24,15 @@ struct PpoOptions {
   // [1e-5, 1e-2] (rsl_rl's adaptive schedule, used by legged_gym and AMP_for_hardware). The rate
   // lives in the optimizer's state, so a resumed run continues with the rate it had.
   double desired_kl = 0.0;
+  // The action noise (ours to expose; the lineage's choice): > 0 holds every action standard
+  // deviation at this value (ASE and CALM fix it, about exp(-2.9)); else, > 0, no standard
+  // deviation falls below action_std_floor. Both 0: learned freely (rsl_rl, AMP_for_hardware).
+  double action_std_fixed = 0.0;
+  double action_std_floor = 0.0;
 };
+
+// The policy's log standard deviations held as PpoOptions says (fixed, floored or untouched).
+void ConstrainActionStd(const PpoOptions& options, torch::Tensor& log_std);
 
 // KL(acting policy || current) of PPO samples by the always-positive estimator (r - 1) - log r
 // (Schulman's k3), from the log-ratios log r: a ratio that underflows to 0 in float still gives

@@ -1,6 +1,7 @@
 #include "rl/train.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -38,12 +39,24 @@ void TrainOptions::Register(CLI::App& app) {
                  "iteration from which the rate adapts (before it: the fixed --learning_rate)");
   app.add_option("--entropy_coefficient", entropy_coefficient,
                  "PPO entropy bonus: the loss gains -c * sum(log std) (0: none, the paper's)");
+  app.add_option("--action_std_fixed", action_std_fixed,
+                 "hold every action standard deviation at this value (ASE/CALM: 0.055; 0: learned)");
+  app.add_option("--action_std_floor", action_std_floor,
+                 "no action standard deviation falls below this (0: no floor)");
   app.add_option("--minibatch_size", minibatch_size, "PPO minibatch size");
   app.add_option("--discriminator_batch", discriminator_batch, "discriminator batch (real and fake each)");
   app.add_option("--discriminator_updates", discriminator_updates, "discriminator steps per iteration");
   app.add_option("--replay_size", replay_size, "policy transitions kept for the discriminator");
   app.add_option("--discriminator_states", discriminator_states,
                  "consecutive states the discriminator sees (2: the paper's transition; ASE and CALM use 10)");
+  app.add_option("--discriminator_history", discriminator_history,
+                 "an episode's first windows: repeat (its first state) or reference (the frames of the clip it "
+                 "starts in before its start, ASE's)");
+  app.add_option("--style_termination_steps", style_termination_steps,
+                 "end an episode as a fall after this many steps in a row of a style reward below "
+                 "--style_termination_reward (0: never; ProtoMotions uses 10)");
+  app.add_option("--style_termination_reward", style_termination_reward,
+                 "the style reward below which a step counts towards --style_termination_steps");
   app.add_option("--w_style", w_style, "style reward weight");
   app.add_option("--w_weight_decay", w_weight_decay,
                  "discriminator weight-decay loss weight (the paper's 1e-4; Baseline-II has none)");
@@ -143,6 +156,17 @@ void TrainOptions::Check() const {
   }
   Require(discriminator_states >= 2 && discriminator_states <= 600, "discriminator_states", discriminator_states,
           "must be in [2, 600] (2: the paper's (s_t, s_t+1))");
+  if (discriminator_history != "repeat" && discriminator_history != "reference") {
+    throw core::UsageError("--discriminator_history '" + discriminator_history + "' is neither repeat nor reference",
+                           "repeat starts an episode's windows with its first state, reference with its clip's frames");
+  }
+  Require(style_termination_steps >= 0 && style_termination_steps <= 100000, "style_termination_steps",
+          style_termination_steps, "must be in [0, 100000] (0: no early termination)");
+  Require(std::isfinite(style_termination_reward), "style_termination_reward", style_termination_reward, "must be finite");
+  if (style_termination_steps > 0 && method == "calm") {
+    throw core::UsageError("--style_termination_steps " + std::to_string(style_termination_steps) + " with --method calm",
+                           "the early termination reads the label-conditioned style reward; CALM has latents");
+  }
   Require(w_weight_decay >= 0, "w_weight_decay", w_weight_decay, "must be >= 0");
   Require(adjust_ratio >= 0 && adjust_ratio <= 1, "adjust_ratio", adjust_ratio, "must be in [0, 1] (0: uniform skills)");
   if (method == "calm" && adjust_ratio > 0) {
@@ -161,6 +185,15 @@ void TrainOptions::Check() const {
   Require(desired_kl_start >= 0, "desired_kl_start", desired_kl_start, "must be >= 0");
   Require(entropy_coefficient >= 0 && entropy_coefficient <= 1, "entropy_coefficient", entropy_coefficient,
           "must be in [0, 1] (0: no entropy bonus)");
+  Require(action_std_fixed >= 0 && action_std_fixed <= 10, "action_std_fixed", action_std_fixed,
+          "must be in [0, 10] (0: learned)");
+  Require(action_std_floor >= 0 && action_std_floor <= 10, "action_std_floor", action_std_floor,
+          "must be in [0, 10] (0: no floor)");
+  if (action_std_fixed > 0 && action_std_floor > 0) {
+    throw core::UsageError("--action_std_fixed " + std::to_string(action_std_fixed) + " with --action_std_floor " +
+                               std::to_string(action_std_floor),
+                           "a fixed standard deviation needs no floor: give one of them");
+  }
   Require(eval_trajectories >= 0, "eval_trajectories", eval_trajectories, "must be >= 0 (0: no evaluation)");
   Require(eval_steps >= 2, "eval_steps", eval_steps, "must be >= 2");
   Require(w_skill_velocity >= 0, "w_skill_velocity", w_skill_velocity, "must be >= 0");

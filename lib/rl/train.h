@@ -34,6 +34,8 @@ struct TrainOptions {
   // -c * sum(log std), which keeps the exploration noise from collapsing once the policy's
   // mean is good enough that a narrower distribution always looks better.
   double entropy_coefficient = 0.0;
+  // The action noise (rl/ppo.h PpoOptions): fixed at a standard deviation, or floored; 0: learned.
+  double action_std_fixed = 0.0, action_std_floor = 0.0;
   int64_t minibatch_size = 32768;
   int64_t discriminator_batch = 512;
   int discriminator_updates = 4;  // discriminator minibatches per iteration
@@ -41,6 +43,14 @@ struct TrainOptions {
   // Ours (the paper's D sees (s_t, s_t+1)): the discriminator's samples are windows of this many
   // consecutive states (rl/discriminator_windows.h); the replay then holds windows.
   int discriminator_states = 2;
+  // How an episode's first windows (K > 2) begin: "repeat" its first state, or "reference": an
+  // episode started from a reference frame sees the K - 2 frames of its clip before it (ASE).
+  std::string discriminator_history = "repeat";
+  // Ours to expose, ProtoMotions' early termination, off at 0: an episode ends as a fall once
+  // its style reward has stayed below style_termination_reward for style_termination_steps
+  // steps in a row, so that the policy does not spend the rest of it far from every clip.
+  int style_termination_steps = 0;
+  double style_termination_reward = 0.0;
   // The weight of the discriminator's L_WD (the paper's table, for every method but Baseline-II,
   // which is CSI without it): `--method camp --w_weight_decay 0` is CAMP as AMP's loss alone.
   double w_weight_decay = 1e-4;

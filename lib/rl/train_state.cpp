@@ -140,6 +140,7 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
     archive.write("latent_rng", c10::IValue(s.calm->rng));
   }
   if (!s.label_weights.empty()) archive.write("label_weights", torch::tensor(s.label_weights, torch::kDouble));
+  if (s.low_style_steps.defined()) archive.write("low_style_steps", s.low_style_steps);
   if (s.history.defined()) {
     archive.write("history", s.history);
     archive.write("history_fresh", s.history_fresh);
@@ -200,6 +201,7 @@ TrainState LoadTrainState(const std::string& path) {
                                      ReadString(archive, "latent_rng")};
     }
     if (try_read("history", &s.history)) s.history_fresh = read("history_fresh");
+    try_read("low_style_steps", &s.low_style_steps);
     torch::Tensor weights;
     if (try_read("label_weights", &weights)) {
       weights = weights.to(torch::kDouble).contiguous();

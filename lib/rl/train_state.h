@@ -34,6 +34,8 @@ struct TrainState {
   torch::Tensor history, history_fresh;
   // --adjust_ratio > 0 only: the skill probabilities the environments draw from.
   std::vector<double> label_weights;
+  // --style_termination_steps > 0 only: each env's run of steps with a low style reward.
+  torch::Tensor low_style_steps;
 };
 
 // The state file of checkpoint `iteration` for `rank` of `ranks`.

@@ -125,6 +125,8 @@ PpoOptions PpoOptionsFrom(const TrainOptions& options) {
   ppo.epochs = options.epochs;
   ppo.desired_kl = options.desired_kl;
   ppo.entropy_coefficient = options.entropy_coefficient;
+  ppo.action_std_fixed = options.action_std_fixed;
+  ppo.action_std_floor = options.action_std_floor;
   ppo.minibatch_size = options.minibatch_size;
   return ppo;
 }
@@ -225,6 +227,13 @@ class Trainer {
   torch::Tensor Conditions(const torch::Tensor& labels) const;
   torch::Tensor PolicyConditions(const torch::Tensor& conditions) const;
   double DMean(const torch::Tensor& logit) const;  // mean D as a probability (CAMP's as it is)
+  // --discriminator_history reference: the windows of episodes that `started` (a reference start)
+  // begin with their clip's frames.
+  void SeedHistories(const std::vector<uint8_t>& started);
+  // --style_termination_steps: ends (as falls) the episodes whose style reward on `windows` has
+  // been low for that many steps in a row; marks them in `ended` and `terminated`.
+  void EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Tensor& conditions, std::vector<uint8_t>& ended,
+                           torch::Tensor& terminated);
 
   // The run directory.
   void Resume();
@@ -270,6 +279,8 @@ class Trainer {
   policy::RunningNormalizer obs_norm_, state_norm_;
   Replay replay_;
   StateHistory history_;
+  std::unique_ptr<ReferenceHistory> reference_history_;  // --discriminator_history reference
+  std::vector<int64_t> low_style_steps_;                  // --style_termination_steps: each env's run
   std::vector<double> label_weights_;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
   long env_steps_ = 0;
   RecentEpisodes recent_episodes_;  // log.csv's episode length (not kept by checkpoints)
@@ -331,6 +342,10 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
       state_norm_(ds_),
       replay_(options_.replay_size, window_width_ + (calm_ ? calm_options_.latent : 0)),  // CALM keeps each window's latent
       history_(n_, ds_, window_states_),
+      reference_history_(options_.discriminator_history == "reference" && window_states_ > 2
+                             ? std::make_unique<ReferenceHistory>(robot_, refs_, window_states_)
+                             : nullptr),
+      low_style_steps_(n_, 0),
       log_table_(labels_),
       evaluator_({options_.eval_trajectories, options_.eval_steps, options_.threads, 7}, options_.run_dir,
                  options_.dataset, robot_path_, refs_.label_names()) {
@@ -341,6 +356,7 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
                   options_.gamma, ", latent ", calm_options_.latent, ", window ", calm_options_.window);
   }
   state_norm_.Update(reference_.windows.slice(1, 0, ds_));
+  SeedHistories(std::vector<uint8_t>(n_, 1));  // the first episodes (an exact resume restores its own)
   if (options_.resume) Resume();
   // Every rank starts from rank 0's parameters (a resumed run's are equal anyway).
   std::vector<torch::Tensor> shared = nets_.model->parameters();
@@ -405,6 +421,7 @@ TrainState Trainer::CaptureState(int done) {
     st.history_fresh = history_.fresh();
   }
   if (calm_) st.calm = latents_->Save();
+  if (options_.style_termination_steps > 0) st.low_style_steps = torch::tensor(low_style_steps_, torch::kLong);
   return st;
 }
 
@@ -421,6 +438,10 @@ std::string Trainer::Mismatch(const TrainState& st) const {
   if (calm_ != st.calm.has_value()) return "the method differs";
   if (window_states_ > 2 && (!st.history.defined() || st.history.sizes() != history_.history().sizes())) {
     return "it holds no state history of this --discriminator_states";
+  }
+  if (options_.style_termination_steps > 0 &&
+      (!st.low_style_steps.defined() || st.low_style_steps.numel() != n_)) {
+    return "it holds no low-style step counts (--style_termination_steps)";
   }
   return "";
 }
@@ -439,6 +460,10 @@ void Trainer::RestoreState(const TrainState& st) {
   label_weights_ = st.label_weights;
   envs_.SetLabelWeights(label_weights_);
   if (calm_) latents_->Restore(*st.calm);
+  if (options_.style_termination_steps > 0) {
+    torch::Tensor counts = st.low_style_steps.to(torch::kLong).contiguous();
+    low_style_steps_.assign(counts.data_ptr<int64_t>(), counts.data_ptr<int64_t>() + counts.numel());
+  }
 }
 
 // A resumed run continues exactly when its checkpoint's training state is there and fits.
@@ -542,6 +567,37 @@ double Trainer::DMean(const torch::Tensor& logit) const {
   return (method_ == Method::kCamp ? logit : torch::sigmoid(logit)).mean().item<double>();
 }
 
+void Trainer::EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Tensor& conditions,
+                                  std::vector<uint8_t>& ended, torch::Tensor& terminated) {
+  if (options_.style_termination_steps <= 0) return;
+  torch::Tensor style;
+  {
+    torch::NoGradGuard no_grad;
+    style = StyleReward(nets_.discriminator->forward(torch::cat({NormalizeWindows(windows, state_norm_), conditions}, -1))
+                            .squeeze(-1),
+                        method_)
+                .contiguous();
+  }
+  const float* reward = style.data_ptr<float>();
+  for (int i = 0; i < n_; ++i) {
+    low_style_steps_[i] = ended[i] ? 0 : reward[i] < options_.style_termination_reward ? low_style_steps_[i] + 1 : 0;
+    if (low_style_steps_[i] < options_.style_termination_steps) continue;
+    envs_.Terminate(i);
+    history_.Restart(i);
+    low_style_steps_[i] = 0;
+    ended[i] = 1;
+    terminated[i] = 1.0f;
+  }
+}
+
+void Trainer::SeedHistories(const std::vector<uint8_t>& started) {
+  if (!reference_history_) return;
+  for (int i = 0; i < n_; ++i) {
+    const int frame = envs_.env(i).start_frame();
+    if (started[i] && frame >= 0) history_.Seed(i, reference_history_->Before(frame));
+  }
+}
+
 // The horizon's steps: act, step the environments, record (rsl_rl's act / process_env_step).
 RolloutStorage Trainer::Collect(Iteration& iteration) {
   IterationRecord& r = iteration.record;
@@ -582,13 +638,16 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     }
     std::vector<uint8_t> ended(n_);
     for (int i = 0; i < n_; ++i) ended[i] = envs_.terminated()[i] || envs_.timed_out()[i];
+    torch::Tensor windows = history_.Step(state, next_state, ended);
+    EndLowStyleEpisodes(windows, cond, ended, terminated);
     for (int i = 0; i < n_; ++i) {
       if (ended[i]) recent_episodes_.Add(envs_.ended_episode_steps()[i]);
     }
     if (calm_) latents_->Step(ended, state_norm_);
-    storage.Add({obs_n, cond, policy_cond, action, log_prob, value, history_.Step(state, next_state, ended), label,
+    storage.Add({obs_n, cond, policy_cond, action, log_prob, value, windows, label,
                  FromVector(envs_.regularizers(), n_, 4), FromVector(envs_.tracking(), n_, 1).squeeze(1),
                  torch::clamp_max(terminated + timed_out, 1.0), bootstrap});
+    SeedHistories(ended);
   }
   // Before any episode has ended: the running episodes' mean age, a lower bound.
   if (recent_episodes_.empty()) {

@@ -291,7 +291,26 @@ TEST(SkillMotion, AShuffleAtTheReferenceSpeedShowsInItsGait) {
   EXPECT_NEAR(shuffled["gait"]["amplitude"]["ratio"].get<double>(), 0.2 * ratio, 0.01) << shuffled["gait"].dump();
   EXPECT_NEAR(walk["gait"]["cycles_per_s"]["policy"].get<double>(), walk["gait"]["cycles_per_s"]["reference"].get<double>(),
               0.5) << walk["gait"].dump();
-  EXPECT_TRUE(shuffled["passed"].get<bool>());  // reported, not judged
+  // Judged: the walk keeps its clips' swing and cadence, the shuffle's swing fails its gait
+  // (0.2 of the clips' against the 0.6 it needs) while its rates still pass.
+  EXPECT_TRUE(walk["ok"]["gait_amplitude"].get<bool>()) << walk.dump();
+  EXPECT_TRUE(walk["ok"]["gait_cadence"].get<bool>()) << walk.dump();
+  EXPECT_TRUE(walk["passed"].get<bool>()) << walk.dump();
+  EXPECT_FALSE(shuffled["ok"]["gait_amplitude"].get<bool>()) << shuffled.dump();
+  EXPECT_TRUE(shuffled["ok"]["forward"].get<bool>()) << shuffled.dump();
+  EXPECT_FALSE(shuffled["passed"].get<bool>());
+  // Switched off (csi-match --gait_amplitude 0 --gait_cadence 0) the shuffle passes on its rates.
+  MatchProtocol lenient;
+  lenient.motion.gait_amplitude = 0;
+  lenient.motion.gait_cadence = 0;
+  const auto ungraded =
+      MatchMetrics(Trajectories(plan, plan, 120, shuffle), Dataset(), kRobot, lenient)["motion"]["skills"][0];
+  EXPECT_FALSE(ungraded["ok"].contains("gait_amplitude")) << ungraded.dump();
+  EXPECT_TRUE(ungraded["passed"].get<bool>()) << ungraded.dump();
+  // A stationary skill is not judged on its gait.
+  std::vector<std::pair<int, int>> stand = {{2, 2}};
+  const auto still = MatchMetrics(Trajectories(stand, stand, 120, shuffle), Dataset(), kRobot)["motion"]["skills"][2];
+  EXPECT_FALSE(still["ok"].contains("gait_amplitude")) << still.dump();
 }
 
 TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "features/features.h"
 #include "rl/discriminator_windows.h"
 #include "skills/label.h"
 #include "test_util.h"
@@ -81,6 +82,40 @@ TEST(StateHistory, WindowsSlideAndRestartAtEpisodeEnds) {
   torch::Tensor b = copy.Step(column(3, 51), column(4, 52), {0, 0});
   EXPECT_TRUE(torch::equal(a, b));
   EXPECT_TRUE(torch::equal(a, torch::tensor({{2.f, 3.f, 4.f}, {50.f, 51.f, 52.f}})));
+}
+
+// ASE's reference-filled history: an episode that starts at a reference frame sees the frames of
+// its clip before it (the clip's first frame repeated before the clip starts), its own s_t last.
+TEST(StateHistory, ASeededEpisodeStartsWithItsClipsFrames) {
+  Demo demo = LoadDemo();
+  const robot::Robot& robot = demo.robot;
+  features::ReferenceMotions refs(robot, demo.dataset);
+  const int ds = features::DiscriminatorStateSize(robot);
+  const features::ReferenceClip& clip = refs.clips()[1];
+  ReferenceHistory before(robot, refs, 4);
+  auto state_of = [&](int frame) {
+    std::vector<float> s(ds);
+    features::DiscriminatorState(robot, refs.frames()[frame], s.data());
+    return torch::from_blob(s.data(), {1, ds}, torch::kFloat).clone();
+  };
+  // Two frames into the clip: frames start, start + 1, start + 2.
+  torch::Tensor h = before.Before(clip.start + 2);
+  ASSERT_EQ(h.sizes(), (std::vector<int64_t>{3, ds}));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(torch::equal(h[k], state_of(clip.start + k)[0])) << "state " << k;
+  // At the clip's first frame the window reaches before it: the first frame repeated.
+  h = before.Before(clip.start);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(torch::equal(h[k], state_of(clip.start)[0])) << "state " << k;
+  // Seeded, the next window is the clip's frames with the environment's own s_t and s_t+1.
+  StateHistory history(1, ds, 4);
+  history.Seed(0, before.Before(clip.start + 2));
+  torch::Tensor own = torch::randn({1, ds}), next = torch::randn({1, ds});
+  torch::Tensor w = history.Step(own, next, {0});
+  EXPECT_TRUE(torch::equal(w.slice(1, 0, 2 * ds), torch::cat({state_of(clip.start), state_of(clip.start + 1)}, -1)));
+  EXPECT_TRUE(torch::equal(w.slice(1, 2 * ds), torch::cat({own, next}, -1)));
+  // Restart: the episode ended after all, its next window repeats its first state.
+  history.Restart(0);
+  w = history.Step(next, own, {0});
+  EXPECT_TRUE(torch::equal(w, torch::cat({next, next, next, own}, -1)));
 }
 
 TEST(StateHistory, TwoStatesAreThePapersTransition) {

@@ -15,7 +15,8 @@ struct TrainResult {
   double reward = 0, rate = 0, action_std = 0;
 };
 
-TrainResult Train(bool learn, double desired_kl = 0.0, double entropy_coefficient = 0.0) {
+TrainResult Train(bool learn, double desired_kl = 0.0, double entropy_coefficient = 0.0, double std_fixed = 0.0,
+                  double std_floor = 0.0) {
   torch::manual_seed(0);
   auto generator = torch::make_generator<torch::CPUGeneratorImpl>(0);
   policy::ActorCritic model(int64_t{2}, int64_t{1}, int64_t{2}, /*one_hot_conditions=*/false, int64_t{4}, std::vector<int64_t>{32, 32},
@@ -26,6 +27,8 @@ TrainResult Train(bool learn, double desired_kl = 0.0, double entropy_coefficien
   options.epochs = 4;
   options.desired_kl = desired_kl;
   options.entropy_coefficient = entropy_coefficient;
+  options.action_std_fixed = std_fixed;
+  options.action_std_floor = std_floor;
   PpoLearner ppo(model, options);
   TrainResult result;
   for (int iteration = 0; iteration < 150; ++iteration) {
@@ -98,6 +101,23 @@ TEST(Ppo, EntropyBonusKeepsTheActionNoiseUp) {
   EXPECT_LT(plain.action_std, 0.5);
   EXPECT_GT(bonus.action_std, 1.5 * plain.action_std);
   EXPECT_GT(bonus.reward, -0.05);
+}
+
+// ASE and CALM hold the action noise fixed; a floor keeps it from collapsing below a value while
+// it stays learned above it. On the bandit the noise shrinks below 0.5 unconstrained (above).
+TEST(Ppo, ActionStdFixedOrFlooredHoldsWhileTheMeanLearns) {
+  const TrainResult fixed = Train(true, 0.0, 0.0, 0.2), floored = Train(true, 0.0, 0.0, 0.0, 0.4);
+  std::printf("  action std after 150 iterations: fixed 0.2 -> %.4f, floor 0.4 -> %.4f\n", fixed.action_std,
+              floored.action_std);
+  EXPECT_NEAR(fixed.action_std, 0.2, 1e-6);
+  EXPECT_GE(floored.action_std, 0.4 - 1e-6);
+  EXPECT_LT(floored.action_std, 0.5);  // it did move down to the floor: still learned above it
+  EXPECT_GT(fixed.reward, -0.02);
+  EXPECT_GT(floored.reward, -0.05);
+  torch::Tensor log_std = torch::full({3}, std::log(0.1));
+  PpoOptions none;
+  ConstrainActionStd(none, log_std);  // both 0: untouched
+  EXPECT_NEAR(log_std.exp().mean().item<double>(), 0.1, 1e-6);
 }
 
 // The one skill input of csi-train, csi-rollout and csi-command: one-hot rows whatever the labels'

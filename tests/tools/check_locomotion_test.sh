@@ -6,14 +6,18 @@ src=$1
 source "$(dirname "$0")/common.sh" check-locomotion
 check=$src/scripts/check-locomotion.py
 
-# metrics ACCURACY TRAJECTORIES ROW: two skills that move as their references, ROW on the diagonal
+# metrics ACCURACY TRAJECTORIES ROW [SWING]: two skills that move as their references, ROW on the
+# diagonal; SWING "shuffle": their rates pass and csi-match's gait test fails them
 metrics() {
-  /usr/bin/env python3 - "$1" "$2" "$3" <<'PY'
+  /usr/bin/env python3 - "$1" "$2" "$3" "${4:-}" <<'PY'
 import json, sys
 accuracy, n, row = float(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3])
+shuffle = sys.argv[4] == "shuffle"
 rates = {"forward": 0.5, "lateral": 0.0, "yaw_rate": 0.0}
-skill = {"policy": rates, "reference": rates, "ok": {"forward": True}, "passed": True, "drift_m": None,
-         "fall_rate": 0.0, "margin": 0.1}
+skill = {"policy": rates, "reference": rates, "ok": {"forward": True, "gait_amplitude": not shuffle},
+         "passed": not shuffle, "drift_m": None, "fall_rate": 0.0, "margin": 0.1,
+         "gait": {"joint": "knee", "amplitude": {"policy": 0.1, "reference": 0.5, "ratio": 0.2 if shuffle else 1.0},
+                  "cycles_per_s": {"policy": 2.0, "reference": 2.0, "ratio": 1.0}}}
 print(json.dumps({"label_names": ["Walk", "Run"], "trajectories": n, "accuracy": accuracy,
                   "confusion": [[row, 1 - row], [1 - row, row]], "distance": "grouped",
                   "motion": {"skills": [skill, skill], "fall_rate": 0.0, "passed": True, "margin": 0.1,
@@ -46,6 +50,26 @@ grep -q "FAILED: the policy tells the skills apart without their label" "$tmp/st
 run 0 "a learned policy fails the control without --enforce, exit 0" "$tmp/s5.json" -- /usr/bin/env python3 "$check" "$tmp/learned.json" -o "$tmp/s5.json" --control
 /usr/bin/env python3 -c "import json,sys; sys.exit(1 if json.load(open(sys.argv[1]))['passed'] else 0)" "$tmp/s5.json" ||
   fail "a learned policy's control summary says passed"
+# A shuffle at the references' rates: the motion criterion passes, the gait's fails the check.
+metrics 1.0 60 1.0 shuffle > "$tmp/shuffle.json"
+verdict 1 "a shuffle at the right rates fails the check by its gait" -- /usr/bin/env python3 "$check" "$tmp/shuffle.json" -o "$tmp/s9.json" --enforce
+/usr/bin/env python3 -c "import json,sys; c=json.load(open(sys.argv[1]))['criteria']
+sys.exit(0 if c['motion']['passed'] and not c['gait']['passed'] else 1)" "$tmp/s9.json" ||
+  fail "the shuffle's summary does not pass the rates and fail the gait"
+grep -q "gait_amplitude" "$tmp/stdout" || fail "the shuffle's line does not name the gait test it failed"
+# Over seeds (scripts/check-seeds.py): two of three passing pass the recipe, one does not; a
+# seed without a summary (its run did not finish) counts as failed.
+seeds=$src/scripts/check-seeds.py
+tool_name=check-seeds
+run 0 "two of three seeds pass the recipe" "$tmp/seeds1.json" -- /usr/bin/env python3 "$seeds" 1="$tmp/s1.json" 2="$tmp/s9.json" 3="$tmp/s1.json" -o "$tmp/seeds1.json" --enforce
+/usr/bin/env python3 -c "import json,sys; s=json.load(open(sys.argv[1]))
+ok = s['passed_count'] == 2 and s['of'] == 3 and s['required'] == 2 and [e['seed'] for e in s['seeds']] == [1, 2, 3]
+ok = ok and s['seeds'][1]['criteria']['gait']['passed'] is False and s['skills'][0]['passed_seeds'] == 2
+sys.exit(0 if ok else 1)" "$tmp/seeds1.json" || fail "seeds.json: $(cat "$tmp/seeds1.json")"
+verdict 1 "one of three seeds fails the recipe" -- /usr/bin/env python3 "$seeds" 1="$tmp/s1.json" 2="$tmp/s9.json" 3="$tmp/no_such.json" -o "$tmp/seeds2.json" --enforce
+grep -q "seed 3: FAILED no summary" "$tmp/stdout" || fail "check-seeds: a missing summary is not named: $(cat "$tmp/stdout")"
+run 2 "a seed without its summary path" "$tmp/seeds3.json" -- /usr/bin/env python3 "$seeds" 1 -o "$tmp/seeds3.json"
+tool_name=check-locomotion
 echo '{"label_names": ["a"]}' > "$tmp/not_metrics.json"
 run 2 "metrics without the confusion" "$tmp/s6.json" -- /usr/bin/env python3 "$check" "$tmp/not_metrics.json" -o "$tmp/s6.json"
 metrics 0.0 0 1.0 > "$tmp/empty.json"

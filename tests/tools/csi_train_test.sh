@@ -52,6 +52,22 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
            if (NR == 2 && w != 0.5 || NR == 3 && w != 0.375) bad = "w_tracking " w " in row " NR - 1 }
          END { if (bad) { print bad; exit 1 } }' "$tmp/run_track/log.csv" > "$tmp/stdout" ||
   fail "tracking: log.csv $(cat "$tmp/stdout")"
+# The lineage's levers: windows from the clip an episode starts in, a floored action noise, and
+# the early end of an episode whose style reward stays low: with a threshold no step reaches,
+# every episode ends after its second step (its length in log.csv), and the run resumes exactly.
+lever=(--discriminator_states 3 --discriminator_history reference --action_std_floor 0.5
+       --style_termination_steps 2 --style_termination_reward 1e9)
+run 0 "smoke training: the discriminator lineage's levers" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_lever" --iterations 2 "${lever[@]}" "${small[@]}"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         { if (!($col["episode_length"] <= 2)) bad = "episode_length " $col["episode_length"]
+           if (!($col["action_std"] >= 0.5)) bad = bad " action_std " $col["action_std"] }
+         END { if (bad) { print bad; exit 1 } }' "$tmp/run_lever/log.csv" > "$tmp/stdout" ||
+  fail "levers: log.csv $(cat "$tmp/stdout")"
+run 0 "resume with the levers" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_lever" --iterations 3 "${lever[@]}" "${small[@]}" --resume
+grep -q "resuming approximately" "$tmp/stderr" && fail "levers: the resume was not exact: $(cat "$tmp/stderr")"
+run 2 "a fixed and a floored action noise" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --action_std_fixed 0.1 --action_std_floor 0.1
+run 2 "an unknown --discriminator_history" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --discriminator_history clip
+grep -q "'clip'" "$tmp/stderr" || fail "--discriminator_history clip: the error does not name the value"
 run 2 "windows longer than a skill's clips" "$tmp/run_long" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_long" --iterations 1 --discriminator_states 600 "${small[@]}"
 grep -q "lower --discriminator_states" "$tmp/stderr" || fail "long windows: no hint: $(cat "$tmp/stderr")"
 run 2 "weighted skill draws for CALM" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --method calm --adjust_ratio 0.5
@@ -74,7 +90,7 @@ run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --m
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
