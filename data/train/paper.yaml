@@ -19,7 +19,7 @@ desired_kl: 0.0             # [table] a fixed rate (a commented-out line of the 
                             #   speaks of an adaptive one at KL 0.015; not the published text)
 entropy_coefficient: 0.0    # [ours] the paper names no entropy bonus
 discriminator_batch: 512    # [table] discriminator batch size
-discriminator_updates: 4    # [ours] discriminator minibatches per iteration (AMP_for_hardware)
+discriminator_updates: 4    # [ours] discriminator minibatches per iteration (AMP_for_hardware takes 20: 5 epochs x 4, each a quarter of its rollout)
 replay_size: 1000000        # [table] discriminator replay buffer size
 w_style: 1.0                # [table] style-reward weight
 w_joint_velocity: -1.0e-4   # [table] DoF velocity penalty weight

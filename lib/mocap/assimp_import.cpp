@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/nesting.h"
+#include "mocap/bvh_check.h"
 #include "mocap/fbx_bounds.h"
 
 namespace csi::mocap {
@@ -112,11 +113,13 @@ Clip ImportWithAssimp(const std::string& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
   if (extension == ".fbx") CheckFbxBounds(core::ReadFile(path), path);  // before assimp believes its sizes
   if (extension == ".bvh") {
-    if (const int depth = core::BracketDepth(core::ReadFile(path), '{', '}'); depth > core::kMaxTextNesting) {
+    const std::string text = core::ReadFile(path);
+    if (const int depth = core::BracketDepth(text, '{', '}'); depth > core::kMaxTextNesting) {
       throw core::FormatError("'" + path + "' nests joints " + std::to_string(depth) + " deep (more than " +
                                   std::to_string(core::kMaxTextNesting) + ")",
                               "a human or animal skeleton nests fewer than 30 joints deep");
     }
+    CheckBvhText(text, path);  // before assimp believes its counts
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);  // fold FBX pivots into the bones

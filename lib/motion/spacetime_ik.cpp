@@ -318,6 +318,10 @@ RobotMotion SolveSpacetimeIk(const robot::Robot& robot, const SkeletonMap& map, 
   if (!robot.model.floating_base()) {
     throw core::FormatError("spacetime retargeting needs a floating-base robot; '" + robot.config.name + "' is fixed");
   }
+  if (robot.config.feet.empty()) {  // the ground and the contacts are found through the feet
+    throw core::FormatError("spacetime retargeting needs the robot's feet; '" + robot.config.name + "' lists none",
+                            "give the robot yaml feet: [the end-effectors it stands on]");
+  }
   std::vector<KeypointRef> keypoints;
   for (const auto& k : map.keypoints) keypoints.push_back({robot.model.FindLink(k.link), k.offset_in_link, k.weight});
   std::vector<SolePoint> soles = FootSolePoints(robot);

@@ -220,6 +220,11 @@ Robot LoadRobot(const std::string& path, const std::vector<std::string>& package
   for (const auto& foot : config.feet) {
     if (!ee_names.count(foot)) throw core::FormatError(where + ": foot '" + foot + "' is not an end-effector");
   }
+  // Contacts, the ground and the standing height are found through the feet.
+  if (have_yaml && config.floating_base && config.feet.empty()) {
+    throw core::FormatError(where + ": feet: [] but a floating-base robot stands on its feet",
+                            "list the end-effectors it stands on, e.g. feet: [left_foot, right_foot]");
+  }
   for (const auto& link : config.termination_contacts) {
     if (model.FindLink(link) < 0) {
       throw core::FormatError(where + ": termination contact link '" + link + "' is not in the URDF");

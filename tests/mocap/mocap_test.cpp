@@ -141,6 +141,72 @@ Frame Time: 0.01
   EXPECT_THROW(LoadMocap(dir / "clip.xyz", ZUp()), core::UsageError);
 }
 
+// Values, not bytes (the issue "Hostile input, round 2"): every lie a BVH can tell about its own
+// sizes and rates is refused before assimp believes it, naming the line and the value.
+TEST(Bvh, LyingCountsRatesAndRowsAreRefusedByValue) {
+  csi::testing::TempDir dir;
+  const std::string good = R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Spine
+  {
+    OFFSET 0 1 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 1 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.01
+0 0 0 0 0 0 0 0 0
+1 0 0 0 0 0 0 0 0
+)";
+  core::WriteFileAtomically(dir / "ok.bvh", good);
+  EXPECT_NO_THROW(LoadMocap(dir / "ok.bvh", ZUp()));
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases = {
+      {"Frame Time: 0.01", "Frame Time: 0", "Frame Time: 0 s is outside"},
+      {"Frame Time: 0.01", "Frame Time: 1e-308", "Frame Time: 1e-308"},
+      {"Frame Time: 0.01", "Frame Time: nan", "Frame Time: nan"},
+      {"Frame Time: 0.01", "Frame Time: inf", "Frame Time: inf"},
+      {"Frame Time: 0.01", "Frame Time: -1", "Frame Time: -1"},
+      {"Frame Time: 0.01", "Frame Time: 1e308", "Frame Time: 1e308"},
+      {"Frames: 2", "Frames: 1000000000", "Frames: 1000000000 is not a count"},
+      {"Frames: 2", "Frames: 0", "Frames: 0 is not a count"},
+      {"Frames: 2", "Frames: 3", "only 2 frame rows where Frames: 3"},
+      {"Frames: 2", "Frames: 1", "more frame rows where Frames: 1"},
+      {"1 0 0 0 0 0 0 0 0", "1 0 0 0 0 0 0 0 0 7", "a frame of 10 values; the hierarchy declares 9"},
+      {"CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation Yrotation",
+       "a frame of 9 values; the hierarchy declares 6"},
+      {"CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 0", "declares CHANNELS 0, not 1-6"},
+      {"CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation", "declares CHANNELS 3 but names 1"},
+      {"JOINT Spine", "JOINT Hips", "joint name 'Hips' is used twice"},
+      {"JOINT Spine", std::string("JOINT Sp\0ine", 12), "no printable name"},
+      {"1 0 0 0 0 0 0 0 0", "1 0 0 nan 0 0 0 0 0", "'nan' is not a finite number"},
+  };
+  for (const Case& c : cases) {
+    std::string text = good;
+    const size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    core::WriteFileAtomically(dir / "bad.bvh", text);
+    try {
+      LoadMocap(dir / "bad.bvh", ZUp());
+      ADD_FAILURE() << "accepted: " << c.to;
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.to << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("line "), std::string::npos) << e.what();
+    }
+  }
+}
+
 constexpr const char* kAsf = R"(:version 1.10
 :name test
 :units

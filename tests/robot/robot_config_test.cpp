@@ -81,6 +81,7 @@ TEST(RobotConfig, BadYamlIsAFormatErrorNamingTheProblem) {
       {"default: 0.3", "default: .inf", "non-finite default"},
       {"mirror_sign: -1", "mirror_sign: 2", "mirror_sign 2"},
       {"feet: [left_foot, right_foot]", "feet: [left_foot, left_paw]", "foot 'left_paw'"},
+      {"feet: [left_foot, right_foot]", "feet: []", "feet: [] but a floating-base robot"},
       {"urdf: h1.urdf", "urdf: [1, 2]", "wrong type"},
   };
   for (const Case& c : cases) {
