@@ -23,6 +23,8 @@ THREADS ?=
 # (learning-check-NAME-seeds, below); empty: one run on SEED or the config's seed.
 SEEDS ?=
 SEED_JOBS ?= 2
+# LOCOMOTION_CONFIG=FILE trains with FILE instead of data/train/check_NAME.yaml (the replays below).
+LOCOMOTION_CONFIG ?=
 
 # One locomotion check: its task variables for pipelines/task.mk's task_rules. $(1) the task
 # (loco_aliengo), $(2) the name under OUT and data/{skills,train} (check_aliengo), $(3) the title.
@@ -42,8 +44,9 @@ $(1)_STEPS := $$(SMOKE_STEPS)
 $(1)_APD := $$(SMOKE_APD)
 $(1)_ENFORCE :=
 else
-$(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *//p' data/train/$(2).yaml)
-$(1)_TRAIN := --config data/train/$(2).yaml $$(if $$(SEED),--seed $$(SEED)) $$(if $$(THREADS),--threads $$(THREADS))
+$(1)_CONFIG := $$(or $$(LOCOMOTION_CONFIG),data/train/$(2).yaml)
+$(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *\([0-9]*\).*/\1/p' $$($(1)_CONFIG))
+$(1)_TRAIN := --config $$($(1)_CONFIG) $$(if $$(SEED),--seed $$(SEED)) $$(if $$(THREADS),--threads $$(THREADS))
 $(1)_TRAJ := 60
 $(1)_STEPS := 200
 $(1)_APD := --samplings 10 --sample_size 30
@@ -132,12 +135,16 @@ demo-locomotion: learning-check-aliengo
 define locomotion_check
 .PHONY: learning-check-$(2) learning-check-$(2)-artifacts
 learning-check-$(2): build
-	$$(MAKE) --no-print-directory learning-check-$(2)$$(if $$(and $$(SEEDS),$(3)),-seeds)-artifacts
+	$$(MAKE) --no-print-directory learning-check-$(2)-artifacts
+ifneq ($$(and $$(SEEDS),$(3)),)
+learning-check-$(2)-artifacts: learning-check-$(2)-seeds-artifacts
+else
 learning-check-$(2)-artifacts:
 	$$(MAKE) --no-print-directory $$($(1)_DIR)/report.md $$($(1)_DIR)/curves.png \
 	  $$($(1)_DIR)/skills.mp4 $$($(1)_DIR)/switches.mp4 $$($(1)_DIR)/summary.json
 	@echo "learning-check-$(2): $$($(1)_DIR)/summary.json, curves $$($(1)_DIR)/curves.png,"
 	@echo "  videos $$($(1)_DIR)/skills.mp4 (each skill in turn) and $$($(1)_DIR)/switches.mp4 (each skill to the next)"
+endif
 endef
 $(eval $(call locomotion_check,loco_aliengo,aliengo,seeds))
 $(eval $(call locomotion_check,loco_humanoid,humanoid,seeds))
@@ -161,7 +168,7 @@ $(1)_SEED_RUN = $$($(1)_SEEDS_DIR)/seed_$$(s)/check_$(2)
 learning-check-$(2)-seeds: build
 	$$(MAKE) --no-print-directory learning-check-$(2)-seeds-artifacts
 $$($(1)_SEED_TARGETS): learning-check-$(2)-seed-%:
-	-$$(MAKE) --no-print-directory learning-check-$(2)-artifacts OUT=$$($(1)_SEEDS_DIR)/seed_$$* SEED=$$* THREADS=1
+	-$$(MAKE) --no-print-directory learning-check-$(2)-artifacts OUT=$$($(1)_SEEDS_DIR)/seed_$$* SEED=$$* THREADS=1 SEEDS=
 learning-check-$(2)-seeds-artifacts:
 	@test -n "$$($(1)_SEED_LIST)" || { echo "learning-check-$(2)-seeds: no seeds (SEEDS=\"a b c\" or data/train/check_seeds.yaml)"; exit 2; }
 	$$(MAKE) --no-print-directory -j$$(SEED_JOBS) $$($(1)_SEED_TARGETS)
@@ -172,3 +179,12 @@ learning-check-$(2)-seeds-artifacts:
 endef
 $(eval $(call locomotion_seeds,loco_aliengo,aliengo))
 $(eval $(call locomotion_seeds,loco_humanoid,humanoid))
+
+# A bit-exact replay of one run, not a test of the recipe: the humanoid check's run that passed on
+# seed 32 (session 26), its settings frozen in data/train/reproduce_humanoid_seed32.yaml, under
+# OUT/reproduce_humanoid_seed32 (log.csv and eval.csv equal that run's in every column but the
+# timings; about 2:11 beside a second run).
+.PHONY: reproduce-humanoid-seed32
+reproduce-humanoid-seed32: build
+	$(MAKE) --no-print-directory learning-check-humanoid-artifacts OUT=$(OUT)/reproduce_humanoid_seed32 \
+	  LOCOMOTION_CONFIG=data/train/reproduce_humanoid_seed32.yaml
