@@ -134,6 +134,23 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     Standardize(references, GroupScales(references, group), &queries, &references);
   }
   std::vector<int> nearest = NearestRows(queries, references);
+  // Which features decide: per commanded skill, the mean squared distance each feature group of
+  // the state layout adds between a policy transition and the reference transition it matched.
+  const nlohmann::json layout = features::StateLayout(robot);
+  std::vector<std::vector<double>> group_distance(labels, std::vector<double>(layout.size(), 0.0));
+  std::vector<long> group_rows(labels, 0);
+  for (size_t k = 0; k < nearest.size(); ++k) {
+    const int l = commanded[owner[k] * steps];
+    ++group_rows[l];
+    for (size_t g = 0; g < layout.size(); ++g) {
+      const int offset = layout[g]["offset"].get<int>(), size = layout[g]["size"].get<int>();
+      for (int half : {0, ds}) {
+        group_distance[l][g] += (queries.row(static_cast<Eigen::Index>(k)).segment(half + offset, size) -
+                                 references.row(nearest[k]).segment(half + offset, size))
+                                    .squaredNorm();
+      }
+    }
+  }
   auto label_of_clip = [&](int c) { return refs.clips()[c].label; };
   // Whole trajectories and halves: the clip with most matches.
   std::vector<std::vector<int>> votes(n, std::vector<int>(refs.clips().size(), 0)), first_votes = votes, second_votes = votes;
@@ -190,6 +207,12 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
       for (double& x : row) x /= total;
   }
   out["confusion"] = confusion;  // rows commanded, columns matched, row-normalised
+  std::vector<std::string> group_names;
+  for (const auto& segment : layout) group_names.push_back(segment["name"].get<std::string>());
+  for (int l = 0; l < labels; ++l) {
+    for (double& d : group_distance[l]) d = group_rows[l] ? d / group_rows[l] : 0.0;
+  }
+  out["feature_groups"] = {{"names", group_names}, {"distance_per_skill", group_distance}};
   out["accuracy"] = classified ? double(correct) / classified : 0.0;
   if (two_labels) {
     int occurring = 0;

@@ -67,11 +67,19 @@ TEST(Match, ATrajectoryCopiedFromClipKMatchesClipK) {
   EXPECT_EQ(m["coverage"]["counts"], nlohmann::json::array({1.0, 2.0, 1.0, 1.0}));
   EXPECT_NEAR(m["coverage"]["normalized_entropy"].get<double>(), 0.9609, 1e-3);  // fractions .2 .4 .2 .2
   EXPECT_FALSE(m.contains("transitions"));
+  // Copies of the clips lie on their references: no feature group adds any distance.
+  const nlohmann::json& groups = m["feature_groups"];
+  ASSERT_EQ(groups["names"].size(), features::StateLayout(robot::LoadRobot(kRobot, {}, false)).size());
+  for (const auto& skill : groups["distance_per_skill"]) {
+    for (const auto& d : skill) EXPECT_NEAR(d.get<double>(), 0.0, 1e-6) << groups.dump();
+  }
   // Commanded wrongly: the confusion matrix says so.
   std::vector<std::pair<int, int>> wrong = {{0, 1}, {0, 1}};
   nlohmann::json w = MatchMetrics(Trajectories(wrong, wrong), Dataset(), kRobot);
   EXPECT_EQ(w["accuracy"], 0.0);
   EXPECT_EQ(w["confusion"][1][0], 1.0);
+  // A walk commanded as March matches its own walk clip: nothing to add either.
+  for (const auto& d : w["feature_groups"]["distance_per_skill"][1]) EXPECT_NEAR(d.get<double>(), 0.0, 1e-6);
 }
 
 TEST(Match, CoverageWithoutFallsLeavesOutTrajectoriesThatFell) {
