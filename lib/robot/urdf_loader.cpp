@@ -18,6 +18,7 @@
 #include "core/nesting.h"
 #include "math/rotation.h"
 #include "robot/mesh_loader.h"
+#include "robot/urdf_values.h"
 
 namespace csi::robot {
 namespace fs = std::filesystem;
@@ -43,10 +44,13 @@ void CheckInertial(const Link& link, double mass, const Eigen::Matrix3d& inertia
   const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly)
                                       .eigenvalues();
   const double scale = std::max(1.0, inertia.cwiseAbs().maxCoeff());
-  if (!inertia.allFinite() || moments.minCoeff() < -1e-9 * scale) {
+  // A rigid body's principal moments obey the triangle inequality (each at most the sum of the
+  // other two); Bullet integrates one that does not into energy from nowhere.
+  const bool triangle = moments[2] <= moments[0] + moments[1] + 1e-6 * scale;
+  if (!inertia.allFinite() || moments.minCoeff() < -1e-9 * scale || !triangle) {
     text << "link '" << link.name << "' in '" << path << "' has an inertia with principal moments "
          << moments.transpose();
-    throw core::FormatError(text.str(), "an inertia tensor is symmetric positive semi-definite (kg m^2)");
+    throw core::FormatError(text.str(), "an inertia tensor is symmetric positive semi-definite, each principal moment at most the sum of the other two (kg m^2)");
   }
   if (!link.inertial.com_in_link.allFinite()) {
     throw core::FormatError("link '" + link.name + "' in '" + path + "' has a non-finite centre of mass");
@@ -174,6 +178,7 @@ RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
                                 std::to_string(core::kMaxTextNesting) + ")",
                             "a URDF nests about 3 levels: robot, link or joint, and their parts");
   }
+  CheckUrdfValues(xml, path);  // before urdfdom drops what it cannot parse
   std::set<std::string> capsules;
   xml = RewriteCapsules(xml, &capsules);
 

@@ -3,9 +3,11 @@
 #include <Eigen/Eigenvalues>
 #include <fstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "robot/robot_config.h"
 #include "robot/urdf_loader.h"
+#include "robot/urdf_values.h"
 #include "test_util.h"
 
 namespace csi::robot {
@@ -85,6 +87,52 @@ TEST(UrdfLoader, ParsesEveryJointTypeGeometryAndCapsules) {
   EXPECT_THROW(LoadUrdf(dir / "toy.urdf", order), core::FormatError);
 }
 
+// Values, not bytes: each number a URDF gives is finite and physical, or the file is refused by
+// the line, the attribute and the value (urdfdom alone dropped an unparsable mass silently).
+TEST(UrdfLoader, NumbersOutsideTheirBoundsAreRefusedByValue) {
+  csi::testing::TempDir dir;
+  const std::string good = core::ReadFile(csi::testing::SourcePath("data/robots/aliengo/aliengo.urdf"));
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases = {
+      {"<mass value=\"11.644\"/>", "<mass value=\"nan\"/>", "<mass value=\"nan\"> is not a number in [0, 100000]"},
+      {"<mass value=\"11.644\"/>", "<mass value=\"inf\"/>", "mass value=\"inf\""},
+      {"<mass value=\"11.644\"/>", "<mass value=\"1e308\"/>", "mass value=\"1e308\""},
+      {"<mass value=\"11.644\"/>", "<mass value=\"abc\"/>", "mass value=\"abc\""},
+      {"ixx=\"0.0340044\"", "ixx=\"nan\"", "inertia ixx=\"nan\""},
+      // Principal moments 0.034, 0.418 and 5.0: 5.0 > 0.034 + 0.418 breaks the triangle inequality.
+      {"izz=\"0.428023\"", "izz=\"5.0\"", "principal moments"},
+      {"<origin xyz=\"0.008 0 0\"", "<origin xyz=\"0.008 nan 0\"", "origin xyz=\"0.008 nan 0\"> is not 3 numbers"},
+      {"<origin xyz=\"0.008 0 0\"", "<origin xyz=\"0.008 0\"", "is not 3 numbers"},
+      {"<box size=\"0.647 0.15 0.112\"/>", "<box size=\"0.647 -0.15 0.112\"/>", "box size=\"0.647 -0.15 0.112\"> is not 3 numbers in (0, 1000]"},
+  };
+  for (const Case& c : cases) {
+    std::string text = good;
+    const size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    core::WriteFileAtomically(dir / "bad.urdf", text);
+    try {
+      LoadUrdf(dir / "bad.urdf", {});
+      ADD_FAILURE() << "accepted: " << c.to;
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.to << ": " << e.what();
+    }
+  }
+  // Spheres: a NaN radius, and one of 1e300 m (which made a render take 45 s).
+  for (const char* radius : {"nan", "1e300", "0"}) {
+    std::ofstream(dir / "sphere.urdf") << "<robot name=\"x\"><link name=\"a\"><collision><geometry><sphere radius=\""
+                                      << radius << "\"/></geometry></collision></link></robot>";
+    EXPECT_THROW(LoadUrdf(dir / "sphere.urdf", {}), core::FormatError) << radius;
+  }
+}
+
+TEST(UrdfLoader, TheValueBoundsAreTheTableInTheDocs) {
+  const std::string docs = core::ReadFile(csi::testing::SourcePath("docs/errors.md"));
+  EXPECT_NE(docs.find(UrdfValueTable()), std::string::npos) << "docs/errors.md lacks, verbatim:\n" << UrdfValueTable();
+}
+
 TEST(UrdfLoader, BadFilesGiveTheirExitCodes) {
   csi::testing::TempDir dir;
   EXPECT_THROW(LoadUrdf(dir / "missing.urdf", {}), core::InputError);
@@ -127,11 +175,11 @@ TEST(UrdfLoader, UnphysicalValuesAreFormatErrorsNamingThem) {
   };
   const std::vector<Case> cases = {
       {robot(inertia, limit), ""},
-      {robot(inertia, limit).replace(robot(inertia, limit).find("value='1'"), 9, "value='-2'"), "has mass -2"},
+      {robot(inertia, limit).replace(robot(inertia, limit).find("value='1'"), 9, "value='-2'"), "<mass value=\"-2\"> is not a number in [0, 100000]"},
       {robot("<inertia ixx='1' ixy='5' ixz='0' iyy='1' iyz='0' izz='1'/>", limit), "principal moments"},
-      {robot("<inertia ixx='-1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>", limit), "principal moments"},
+      {robot("<inertia ixx='-1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>", limit), "<inertia ixx=\"-1\">"},
       {robot(inertia, "<axis xyz='0 0 0'/><limit lower='-1' upper='1' effort='10' velocity='5'/>"), "has axis 0 0 0"},
-      {robot(inertia, "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='-3' velocity='5'/>"), "effort -3"},
+      {robot(inertia, "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='-3' velocity='5'/>"), "<limit effort=\"-3\">"},
       {robot(inertia, "<axis xyz='0 1 0'/><limit lower='1' upper='-1' effort='10' velocity='5'/>"), "limits [1, -1]"},
   };
   for (const Case& c : cases) {
