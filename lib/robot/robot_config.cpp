@@ -59,7 +59,13 @@ RobotConfig LoadRobotConfigUnguarded(const std::string& path) {
   }
   config.floating_base = Get<bool>(root, "floating_base", true, path);
   config.base_height = Get<double>(root, "base_height", 0.0, path);
-  if (!std::isfinite(config.base_height)) Bad(path, "base_height is not finite");
+  // The root's standing height: episodes start and falls are judged from it (0: unknown, a
+  // fixed base mounted at the origin). From a mouse to a giraffe.
+  if (!(config.base_height >= 0 && config.base_height <= 10)) {
+    std::ostringstream text;
+    text << "base_height " << config.base_height << " m, expected in [0, 10] (0: none given)";
+    Bad(path, text.str());
+  }
   if (!root["joints"] || !root["joints"].IsSequence() || root["joints"].size() == 0) {
     Bad(path, "'joints' must be a non-empty list of actuated joints in q order");
   }
@@ -221,6 +227,11 @@ Robot LoadRobot(const std::string& path, const std::vector<std::string>& package
     if (!ee_names.count(foot)) throw core::FormatError(where + ": foot '" + foot + "' is not an end-effector");
   }
   // Contacts, the ground and the standing height are found through the feet.
+  if (have_yaml && config.floating_base && !(config.base_height > 0)) {
+    throw core::FormatError(where + ": base_height " + std::to_string(config.base_height) +
+                                " but a floating-base robot starts its episodes and is judged fallen from it",
+                            "give the root's standing height in metres, e.g. base_height: 0.392");
+  }
   if (have_yaml && config.floating_base && config.feet.empty()) {
     throw core::FormatError(where + ": feet: [] but a floating-base robot stands on its feet",
                             "list the end-effectors it stands on, e.g. feet: [left_foot, right_foot]");

@@ -82,6 +82,9 @@ TEST(RobotConfig, BadYamlIsAFormatErrorNamingTheProblem) {
       {"mirror_sign: -1", "mirror_sign: 2", "mirror_sign 2"},
       {"feet: [left_foot, right_foot]", "feet: [left_foot, left_paw]", "foot 'left_paw'"},
       {"feet: [left_foot, right_foot]", "feet: []", "feet: [] but a floating-base robot"},
+      {"base_height: 1.034", "base_height: -1", "base_height -1 m, expected in [0, 10]"},
+      {"base_height: 1.034", "base_height: 1e20", "base_height 1e+20 m"},
+      {"base_height: 1.034", "base_height: 0", "base_height 0.000000 but a floating-base robot"},
       {"urdf: h1.urdf", "urdf: [1, 2]", "wrong type"},
   };
   for (const Case& c : cases) {
