@@ -7,6 +7,7 @@ function(csi_tool name module)
 endfunction()
 
 csi_tool(csi-inspect csi_inspect)
+target_link_libraries(csi-inspect PRIVATE csi_policy)  # --validate reads a checkpoint's tensors
 csi_tool(csi-retarget csi_retarget)
 csi_tool(csi-label csi_skills)
 csi_tool(csi-render csi_render)

@@ -280,6 +280,7 @@ void InspectCheckpoint(const Options& options) {
   if (!core::FileExists(archive)) {
     throw core::InputError("no checkpoint archive '" + archive + "' beside its sidecar", "copy the .pt with its .pt.json");
   }
+  if (options.verify_checkpoint) options.verify_checkpoint(archive);
   std::printf("\nvalid\n");
 }
 

@@ -1,6 +1,7 @@
 // csi-inspect: human-readable summaries of robots and artifacts, and validation.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct Options {
   std::string up_axis;
   std::string forward_axis;
   std::string asf;
+  // --validate of a checkpoint: reads the .pt itself (its tensors against the header, every value
+  // finite). Set by csi-inspect's main to policy::LoadCheckpoint, so that this module needs no
+  // libtorch; unset, only the sidecar is checked.
+  std::function<void(const std::string& archive)> verify_checkpoint;
 
   void Register(CLI::App& app);
   void Check() const;

@@ -1,6 +1,8 @@
 #include "policy/checkpoint.h"
 
 #include <filesystem>
+#include <sstream>
+#include <tuple>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -44,6 +46,43 @@ void CheckObservationSize(const nlohmann::json& header, int64_t observation_size
                           older ? "retrain it with this csi-train" : "use the checkpoint with the robot it was trained on");
 }
 
+namespace {
+
+// One tensor of a loaded checkpoint: the shape its header implies, every value finite.
+void VerifyTensor(const std::string& name, const torch::Tensor& loaded, at::IntArrayRef want, const std::string& path) {
+  if (loaded.sizes() != want) {
+    std::ostringstream text;
+    text << path << ": '" << name << "' has shape " << loaded.sizes() << " where its header's network has " << want;
+    throw core::FormatError(text.str(), "the .pt and its .pt.json sidecar are of different runs; keep them together");
+  }
+  const int64_t bad = loaded.numel() - torch::isfinite(loaded).sum().item<int64_t>();
+  if (bad > 0) {
+    throw core::FormatError(path + ": '" + name + "' holds " + std::to_string(bad) + " non-finite of " +
+                                std::to_string(loaded.numel()) + " values",
+                            "the run diverged before this checkpoint; take an earlier one (csi-train keeps every "
+                            "--checkpoint_every)");
+  }
+}
+
+// Every parameter and normaliser of `c` against the freshly built `fresh` networks of its header.
+void VerifyLoaded(const Checkpoint& c, const Networks& fresh, int64_t observations, int64_t states,
+                  const std::string& path) {
+  auto each = [&](const torch::nn::Module& loaded, const torch::nn::Module& built, const std::string& prefix) {
+    auto want = built.named_parameters();
+    for (const auto& p : loaded.named_parameters()) VerifyTensor(prefix + p.key(), p.value(), want[p.key()].sizes(), path);
+  };
+  each(*c.model, *fresh.model, "");
+  each(*c.discriminator, *fresh.discriminator, "discriminator.");
+  if (c.motion_encoder) each(*c.motion_encoder, *fresh.motion_encoder, "motion_encoder.");
+  for (const auto& [name, norm, size] : {std::tuple<const char*, const RunningNormalizer*, int64_t>{"obs", &c.observations, observations},
+                                         {"state", &c.states, states}}) {
+    VerifyTensor(std::string(name) + "_mean", norm->mean, {size}, path);
+    VerifyTensor(std::string(name) + "_var", norm->var, {size}, path);
+  }
+}
+
+}  // namespace
+
 Checkpoint LoadCheckpoint(const std::string& path) {
   Checkpoint c;
   c.header = formats::ReadCheckpointHeader(path);
@@ -79,6 +118,7 @@ Checkpoint LoadCheckpoint(const std::string& path) {
     throw core::FormatError(path + ": cannot read the checkpoint archive (" + std::string(e.what_without_backtrace()) + ")",
                             "the file is truncated or from another network shape");
   }
+  VerifyLoaded(c, BuildNetworks(c.header), no, ds, path);
   return c;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -99,6 +100,50 @@ TEST(Checkpoint, RestoresNetworksAndAdamStates) {
   EXPECT_TRUE(SameParameters(*original.discriminator, *restored.discriminator));
   EXPECT_FALSE(SameParameters(*original.model, *fresh.model));
   for (const std::string& p : {path, path + ".json", plain, plain + ".json"}) std::remove(p.c_str());
+}
+
+// Checkpoints are verified, not trusted (the issue "Hostile input, round 2"): a policy weight
+// that is NaN, a normaliser that is Inf, or a truncated archive is refused by name (exit 4), so
+// neither a rollout nor an export runs on it.
+TEST(Checkpoint, NonFiniteTensorsAndTruncatedArchivesAreRefusedByName) {
+  torch::manual_seed(5);
+  Learner learner;
+  const std::string path = (std::filesystem::temp_directory_path() / "csi_checkpoint_nan_test.pt").string();
+  Checkpoint saved;
+  saved.model = learner.model;
+  saved.discriminator = learner.discriminator;
+  saved.observations = RunningNormalizer(kObservations);
+  saved.states = RunningNormalizer(kState);
+  saved.header = Header();
+  SaveCheckpoint(path, saved);
+  EXPECT_NO_THROW(LoadCheckpoint(path));
+  auto refused = [&](const std::string& want) {
+    try {
+      LoadCheckpoint(path);
+      ADD_FAILURE() << "accepted a checkpoint that should say: " << want;
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  };
+  {
+    torch::NoGradGuard no_grad;
+    learner.model->policy->log_std[1] = std::numeric_limits<float>::quiet_NaN();
+  }
+  SaveCheckpoint(path, saved);
+  refused("'policy.log_std' holds 1 non-finite of 3 values");
+  {
+    torch::NoGradGuard no_grad;
+    learner.model->policy->log_std.fill_(0.0);
+  }
+  saved.states.var[2] = std::numeric_limits<float>::infinity();
+  SaveCheckpoint(path, saved);
+  refused("'state_var' holds 1 non-finite");
+  saved.states = RunningNormalizer(kState);
+  SaveCheckpoint(path, saved);
+  const std::string bytes = core::ReadFile(path);
+  core::WriteFileAtomically(path, bytes.substr(0, bytes.size() / 2));
+  refused("cannot read the checkpoint archive");
+  for (const std::string& p : {path, path + ".json"}) std::remove(p.c_str());
 }
 
 // A checkpoint whose policy observes another number of values (one written before the

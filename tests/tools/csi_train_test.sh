@@ -27,6 +27,12 @@ inspect="$(dirname "$tool")/csi-inspect"
 run 0 "csi-inspect --validate a checkpoint" - -- "$inspect" --validate "$tmp/run_calm/checkpoint_2.pt"
 grep -q "method calm  robot bruce  iteration 2" "$tmp/stdout" && grep -q "^valid" "$tmp/stdout" ||
   fail "csi-inspect: no checkpoint summary: $(head -3 "$tmp/stdout")"
+# --validate reads the .pt itself: a truncated archive beside a sound sidecar is refused.
+cp "$tmp/run_calm/checkpoint_2.pt.json" "$tmp/cut.pt.json"
+head -c 4000 "$tmp/run_calm/checkpoint_2.pt" > "$tmp/cut.pt"
+"$inspect" --validate "$tmp/cut.pt" > /dev/null 2> "$tmp/stderr"
+[ $? -eq 4 ] && grep -q "^csi-inspect: error: .*cut.pt: cannot read the checkpoint archive" "$tmp/stderr" ||
+  fail "csi-inspect: a truncated .pt with a sound sidecar was called valid: $(cat "$tmp/stderr")"
 sed 's/"observation_size": [0-9]*/"observation_size": 0/' "$tmp/run_csi/checkpoint_2.pt.json" > "$tmp/damaged.pt.json"
 cp "$tmp/run_csi/checkpoint_2.pt" "$tmp/damaged.pt"
 "$inspect" --validate "$tmp/damaged.pt.json" > /dev/null 2> "$tmp/stderr"
