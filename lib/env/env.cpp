@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/random_state.h"
@@ -50,9 +51,32 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   } catch (const nlohmann::json::exception& e) {
     throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
   }
-  if (!(o.action_scale > 0) || !(o.matched_start_probability >= 0 && o.matched_start_probability <= 1) ||
-      !(o.sim.physics_dt > 0) || o.sim.physics_steps_per_control < 1 || !(o.sim.gain_scale >= 0)) {
-    throw core::FormatError("checkpoint 'env' options out of range: " + json.dump(), "the checkpoint's sidecar is damaged");
+  // Each value within what a simulation of a robot can mean (a 1e8 physics steps per control
+  // step hung csi-rollout; a physics_dt of 0 gave a deploy config an infinite PD rate).
+  struct Bound {
+    const char* key;
+    double value, lower, upper;
+    bool open;  // lower bound exclusive
+  };
+  const Bound bounds[] = {
+      {"reference_start_probability", o.reference_start_probability, 0, 1, false},
+      {"matched_start_probability", o.matched_start_probability, 0, 1, false},
+      {"max_episode_steps", double(o.max_episode_steps), 1, 1e7, false},
+      {"min_height_fraction", o.min_height_fraction, 0, 1, false},
+      {"action_scale", o.action_scale, 0, 100, true},
+      {"physics_dt", o.sim.physics_dt, 0, 0.1, true},
+      {"physics_steps_per_control", double(o.sim.physics_steps_per_control), 1, 1000, false},
+      {"friction", o.sim.friction, 0, 100, false},
+      {"armature", o.sim.armature, 0, 100, false},
+      {"gain_scale", o.sim.gain_scale, 0, 100, false},
+      {"max_joint_speed", o.sim.max_joint_speed, 0, 1e4, true},
+  };
+  for (const Bound& b : bounds) {
+    if (std::isfinite(b.value) && b.value <= b.upper && (b.open ? b.value > b.lower : b.value >= b.lower)) continue;
+    std::ostringstream text;
+    text << "checkpoint 'env' option " << b.key << " " << b.value << " is outside " << (b.open ? "(" : "[") << b.lower
+         << ", " << b.upper << "]";
+    throw core::FormatError(text.str(), "the checkpoint's sidecar is damaged; csi-train writes these values itself");
   }
   return o;
 }

@@ -1,5 +1,7 @@
 #include "formats/checkpoint_header.h"
 
+#include <set>
+
 #include "core/error.h"
 #include "core/atomic_file.h"
 #include "core/json.h"
@@ -82,8 +84,19 @@ void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& w
   for (const char* key : {"iteration", "env_steps"}) {
     if (header[key].get<int64_t>() < 0) Refuse(where, std::string(key) + " " + header[key].dump() + " is negative");
   }
-  if (header.contains("discriminator_states") && header["discriminator_states"].get<int64_t>() < 2) {
-    Refuse(where, "discriminator_states " + header["discriminator_states"].dump() + " is under 2");
+  if (header.contains("discriminator_states") &&
+      (header["discriminator_states"].get<int64_t>() < 2 || header["discriminator_states"].get<int64_t>() > 600)) {
+    Refuse(where, "discriminator_states " + header["discriminator_states"].dump() + " is outside [2, 600] (csi-train's range)");
+  }
+  // Sizes bounded before any network is built from them (a 1e9 observation would be one allocation).
+  for (const char* key : {"observation_size", "action_size", "latent_size", "window"}) {
+    if (header.contains(key) && header[key].get<int64_t>() > 100000) {
+      Refuse(where, std::string(key) + " " + header[key].dump() + " is over 100000");
+    }
+  }
+  static const std::set<std::string> kMethods = {"csi", "baseline-i", "baseline-ii", "camp", "calm"};
+  if (!kMethods.count(header["method"].get<std::string>())) {
+    Refuse(where, "method " + header["method"].dump() + " is not csi, baseline-i, baseline-ii, camp or calm");
   }
   const nlohmann::json& labels = header["label_names"];
   if (labels.empty()) Refuse(where, "label_names is empty");

@@ -222,6 +222,17 @@ TEST(EnvOptionsJson, RoundTripsAndOldHeadersKeepTheDefaults) {
   EXPECT_THROW(EnvOptionsFromJson({{"action_scale", "big"}}), core::FormatError);
   EXPECT_THROW(EnvOptionsFromJson({{"action_scale", -1}}), core::FormatError);
   EXPECT_THROW(EnvOptionsFromJson({{"matched_start_probability", 2}}), core::FormatError);
+  // Every value within its bound, the refusal naming it (issue "Hostile input, round 2").
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+           {"physics_steps_per_control", 1e8}, {"physics_dt", 0}, {"friction", -1}, {"action_scale", 1e308},
+           {"max_episode_steps", -1}, {"max_joint_speed", 0}, {"gain_scale", 1e9}}) {
+    try {
+      EnvOptionsFromJson({{key, value}});
+      ADD_FAILURE() << "accepted " << key << " " << value;
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("option " + key + " "), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
