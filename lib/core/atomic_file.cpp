@@ -74,9 +74,22 @@ std::string ReadFile(const std::string& path) {
   if (S_ISDIR(st.st_mode)) throw InputError("'" + path + "' is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path + "': " + std::strerror(errno), "check the file's permissions");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  if (S_ISREG(st.st_mode)) {
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+  }
+  // A pipe (a shell's <(...)) is read as far as kMaxStreamBytes; a device that never ends
+  // (/dev/zero read 3 GB before anything failed) is refused there.
+  std::string bytes(kMaxStreamBytes + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<size_t>(in.gcount()));
+  if (bytes.size() > kMaxStreamBytes) {
+    throw InputError("'" + path + "' is not a regular file and goes on past " + std::to_string(kMaxStreamBytes >> 20) +
+                         " MiB (a device?)",
+                     "give the path of a file");
+  }
+  return bytes;
 }
 
 }  // namespace csi::core

@@ -30,6 +30,9 @@ class AtomicFile {
 
 void WriteFileAtomically(const std::string& path, std::string_view bytes);
 // Reads a whole file; throws InputError (exit 3) when it is missing or unreadable.
+// The most a non-regular input (a pipe, a shell's <(...)) may hold; past it ReadFile refuses it
+// as a device that never ends (InputError, exit 3).
+constexpr size_t kMaxStreamBytes = size_t{64} << 20;
 std::string ReadFile(const std::string& path);
 bool FileExists(const std::string& path);
 

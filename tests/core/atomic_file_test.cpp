@@ -52,6 +52,21 @@ TEST(ReadFile, MissingIsInputError) {
   }
 }
 
+// A device that never ends is refused by name (/dev/zero as a robot's URDF read 3 GB before
+// anything failed), a directory too; a pipe's few bytes are read (a shell's <(...)).
+TEST(ReadFile, DevicesThatNeverEndAndDirectoriesAreRefusedByName) {
+  EXPECT_EQ(ReadFile("/dev/null"), "");
+  for (const std::string path : {"/dev/zero", "/tmp"}) {
+    try {
+      ReadFile(path);
+      ADD_FAILURE() << "read " << path;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::kInputMissing) << path;
+      EXPECT_NE(std::string(e.what()).find("'" + path + "'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Hash, Sha256KnownVector) {
   EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
