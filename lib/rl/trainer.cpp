@@ -810,9 +810,34 @@ void Trainer::Run() {
 
 }  // namespace
 
+namespace {
+
+// A new run that fails before its first checkpoint leaves nothing: the files csi-train began
+// (config.json, log.csv, eval.csv) go, and the directory too when this run created it. Only
+// from a directory that was new or empty: a user's files and a resumed run's are never touched.
+void RemoveFailedStart(const TrainOptions& options, bool created, bool was_empty) {
+  std::error_code ignored;
+  if (options.resume || !was_empty || !fs::is_directory(options.run_dir, ignored)) return;
+  if (!LatestCheckpoint(options.run_dir).first.empty()) return;
+  for (const char* name : {"config.json", "log.csv", "eval.csv", "best.json"}) {
+    fs::remove(fs::path(options.run_dir) / name, ignored);
+  }
+  if (created && fs::is_empty(options.run_dir, ignored)) fs::remove(options.run_dir, ignored);
+}
+
+}  // namespace
+
 void TrainOnThisRank(const TrainOptions& options, const Distributed& ranks) {
-  Trainer trainer(PrepareRun(options, ranks), ranks);
-  trainer.Run();
+  std::error_code ignored;
+  const bool created = !fs::exists(options.run_dir, ignored);
+  const bool was_empty = created || (fs::is_directory(options.run_dir, ignored) && fs::is_empty(options.run_dir, ignored));
+  try {
+    Trainer trainer(PrepareRun(options, ranks), ranks);
+    trainer.Run();
+  } catch (...) {
+    if (ranks.is_root()) RemoveFailedStart(options, created, was_empty);
+    throw;
+  }
 }
 
 }  // namespace csi::rl

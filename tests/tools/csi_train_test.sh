@@ -167,6 +167,10 @@ for term in observation reward_style reward_torque policy_loss policy_gradient d
   [ "$(rows "$tmp/run_nan_$term")" -eq 1 ] || fail "NaN in $term: log.csv holds $(rows "$tmp/run_nan_$term") rows, expected 1"
   [ -e "$tmp/run_nan_$term/checkpoint_2.pt" ] && fail "NaN in $term: the bad iteration was checkpointed"
 done
+# A run that fails before its first checkpoint leaves no run directory behind.
+export CSI_INJECT_NAN="reward_style@1"
+run 5 "NaN before the first checkpoint" "$tmp/run_nan_first" -- "$tool" "${small[@]}" --iterations 3 --dataset "$tmp/demo.npz" -o "$tmp/run_nan_first"
+unset CSI_INJECT_NAN
 run 0 "resume after a NaN" - -- "$tool" "${small[@]}" --iterations 3 --dataset "$tmp/demo.npz" -o "$tmp/run_nan_reward_style" --resume
 [ "$(rows "$tmp/run_nan_reward_style")" -eq 3 ] || fail "resume after a NaN: log.csv does not hold 3 rows"
 export CSI_INJECT_NAN=reward_style
