@@ -43,7 +43,9 @@ int RunTool(int argc, char** argv, const ToolSpec& spec, const std::function<voi
       return ReportError(e.what(), "run '" + spec.name + " --help' for the options", static_cast<int>(ExitCode::kUsage));
     }
     SetLogLevel(ParseLogLevel(log_level));
-    nlohmann::json options = ResolvedOptions(app);
+    // Recorded as valid UTF-8 (a path may hold any bytes; config.json and the log line are JSON).
+    nlohmann::json options = nlohmann::json::parse(
+        ResolvedOptions(app).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     SetInvocation(spec.name, options);
     LogInfo("options: ", options.dump());
     run();
@@ -53,6 +55,12 @@ int RunTool(int argc, char** argv, const ToolSpec& spec, const std::function<voi
     return 0;
   } catch (const Error& e) {
     return ReportError(e.what(), e.hint(), static_cast<int>(e.code()));
+  } catch (const nlohmann::json::exception& e) {
+    // A JSON input whose value has another type or bytes than its reader expected, where no
+    // reader's own check named it: still a bad input (exit 4), not an internal failure.
+    return ReportError(std::string("a JSON input holds a value of an unexpected type or encoding (") + e.what() + ")",
+                       "check the JSON files the command reads (sidecars, metrics, meta.json)",
+                       static_cast<int>(ExitCode::kBadFormat));
   } catch (const std::bad_alloc&) {
     return ReportError("out of memory", "reduce the batch or the number of environments",
                        static_cast<int>(ExitCode::kFailure));

@@ -22,6 +22,11 @@ run 2 "unknown option" - -- "$tool" --frobnicate x.npz
 run 2 "unknown extension" - -- "$tool" "$src/README.md"
 run 3 "missing file" - -- "$tool" "$tmp/missing.npz"
 grep -q "error: no such file" "$tmp/stderr" || fail "no one-line error"
+# A path that is not valid UTF-8 is still a path: exit 3 with our message, not a raw JSON error.
+run 3 "a missing file whose name is not UTF-8" - -- "$tool" "$tmp/"$'\xff\xfe'".npz"
+grep -q "json.exception" "$tmp/stderr" && fail "a non-UTF-8 path gave a raw library message: $(cat "$tmp/stderr")"
+ln -s /dev/zero "$tmp/zero.urdf"
+run 3 "/dev/zero as a robot" - -- "$tool" --validate "$tmp/zero.urdf"
 grep -q "^hint: " "$tmp/stderr" || fail "no hint"
 head -c 100 "$src/tests/formats/golden/motion_v1.npz" > "$tmp/truncated.npz"
 run 4 "truncated npz" - -- "$tool" "$tmp/truncated.npz"
