@@ -1,11 +1,23 @@
 #include "rl/replay.h"
 
 #include <algorithm>
+#include <string>
+
+#include "core/memory.h"
 
 namespace csi::rl {
 
+namespace {
+int64_t Checked(int64_t capacity, int64_t width) {
+  core::RequireMemory(double(capacity) * double(width * 4 + 8), "--replay_size " + std::to_string(capacity) + " of " +
+                          std::to_string(width) + "-float windows",
+                      "lower --replay_size (ASE keeps 200000 windows)");
+  return capacity;
+}
+}  // namespace
+
 Replay::Replay(int64_t capacity, int64_t width)
-    : data(torch::empty({capacity, width})), labels(torch::empty({capacity}, torch::kLong)) {}
+    : data(torch::empty({Checked(capacity, width), width})), labels(torch::empty({capacity}, torch::kLong)) {}
 
 void Replay::Add(const torch::Tensor& rows, const torch::Tensor& row_labels) {
   torch::NoGradGuard no_grad;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -151,8 +152,18 @@ void TrainOptions::Check() const {
   for (auto [option, count] : std::initializer_list<std::pair<const char*, long>>{
            {"iterations", iterations}, {"num_envs", num_envs}, {"threads", threads}, {"horizon", horizon},
            {"epochs", epochs}, {"minibatch_size", minibatch_size}, {"discriminator_batch", discriminator_batch},
-           {"replay_size", replay_size}, {"checkpoint_every", checkpoint_every}}) {
+           {"replay_size", replay_size}, {"checkpoint_every", checkpoint_every},
+           {"discriminator_updates", discriminator_updates}, {"max_episode_steps", max_episode_steps}}) {
     Require(count >= 1, option, count, "must be >= 1");
+  }
+  // Sizes bounded before anything is allocated from them (1e9 environments, threads or batches
+  // ended in std::bad_alloc after a long wait); the replay's memory is checked where it is built.
+  for (auto [option, count, most] : std::initializer_list<std::tuple<const char*, long, long>>{
+           {"num_envs", num_envs, 65536}, {"threads", threads, 1024}, {"horizon", horizon, 100000},
+           {"discriminator_batch", discriminator_batch, 1 << 22}, {"minibatch_size", minibatch_size, 1 << 26},
+           {"discriminator_updates", discriminator_updates, 100000}, {"replay_size", replay_size, 1000000000},
+           {"iterations", iterations, 100000000}, {"max_episode_steps", max_episode_steps, 10000000}}) {
+    Require(count <= most, option, count, ("must be at most " + std::to_string(most)).c_str());
   }
   Require(discriminator_states >= 2 && discriminator_states <= 600, "discriminator_states", discriminator_states,
           "must be in [2, 600] (2: the paper's (s_t, s_t+1))");
