@@ -108,3 +108,4 @@ csi_test(report claims SOURCES report/claims_test.cpp LIBS csi_report)
 add_subdirectory(fuzz)
 # The include graph of lib/ follows the layers of STYLE.md (no new arrows).
 add_test(NAME tools/layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/layering_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME tools/docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.sh ${PROJECT_SOURCE_DIR})

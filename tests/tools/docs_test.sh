@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The docs cannot drift (scripts/check-docs.py): every relative link of README.md, docs/ and
+# lib/*/README.md resolves (anchors too) and every `make TARGET` they name exists; and the check
+# itself fails on a broken link and an unknown target.
+set -u
+src=$1
+source "$(dirname "$0")/common.sh" check-docs
+check=$src/scripts/check-docs.py
+/usr/bin/env python3 "$check" "$src" > "$tmp/out" 2>&1 || { cat "$tmp/out"; fail "the repository's docs have broken links or targets"; }
+mkdir -p "$tmp/repo/docs"
+cp "$src/Makefile" "$tmp/repo/" && cp -r "$src/pipelines" "$tmp/repo/"
+printf '# Top\n\nSee [the page](docs/page.md#usage) and `make build`.\n' > "$tmp/repo/README.md"
+printf '# Page\n\n## Usage\n\nBack to [the top](../README.md#top).\n' > "$tmp/repo/docs/page.md"
+/usr/bin/env python3 "$check" "$tmp/repo" > "$tmp/out" 2>&1 || { cat "$tmp/out"; fail "a sound tree was refused"; }
+printf '\nA [broken link](docs/gone.md), an [anchor](docs/page.md#nothing) and `make no-such-target`.\n' >> "$tmp/repo/README.md"
+/usr/bin/env python3 "$check" "$tmp/repo" > "$tmp/out" 2>&1 && fail "a broken link passed"
+for want in "link 'docs/gone.md': no such file" "no heading '#nothing'" "\`make no-such-target\` is not a target"; do
+  grep -qF "$want" "$tmp/out" || fail "check-docs does not say: $want ($(cat "$tmp/out"))"
+done
+finish
