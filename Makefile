@@ -10,8 +10,19 @@ CMAKE_FLAGS ?=
 CTEST_FLAGS ?=
 BIN := $(BUILD)/bin
 
-.PHONY: all deps configure build test test-slow test-locomotion test-sanitize fuzz demo clean
+# help: build            install the dependencies (scripts/install-deps.sh) and build into BUILD (build/)
+# help: test             the test suite (about 20 minutes on 2 cores; the `slow` and `locomotion` labels left out)
+# help: test-slow        the H1 learning check (about 12 minutes): CSI performs the commanded skill
+# help: test-locomotion  the AlienGo locomotion check's test (about 40 minutes; needs ../shared/data)
+# help: test-sanitize    the test suite under ASan + UBSan, then the threaded parts under TSan
+# help: fuzz             every parser's libFuzzer target for FUZZ_SECONDS (clang)
+# help: clean            remove BUILD and OUT
+.PHONY: all deps configure build test test-slow test-locomotion test-sanitize fuzz demo clean help
 all: build
+
+# make help: the targets, a line each (the `# help:` lines of the Makefile and pipelines/).
+help:
+	@sed -n 's/^# help: //p' Makefile pipelines/*.mk
 
 deps:
 	bash scripts/install-deps.sh

@@ -36,6 +36,8 @@ floating_compare_STEPS := $(if $(filter smoke,$(SCALE)),$(SMOKE_STEPS),200)
 floating_compare_APD := $(if $(filter smoke,$(SCALE)),$(SMOKE_APD),--samplings 10 --sample_size 60)
 $(eval $(call task_rules,floating_compare))
 
+# help: learning-check-compare  CSI, Baseline-I and CALM on the learning-check task
+# help: compare-floating       CSI and Baseline-I on the floating-base H1 demo task
 .PHONY: learning-check-compare compare-floating
 learning-check-compare: $(check_compare_DIR)/report.md
 	@echo "learning-check-compare: report $<, metrics $(check_compare_DIR)/report.json"

@@ -56,6 +56,8 @@ demo: build
 	@echo "      onnx-drive against the checkpoint: $(demo_check_DIR)/export/drive.json"
 
 # The learning check (tests/tools/learning_check_test.sh): the demo task's coverage and transitions.
+# help: demo             the whole method on shipped data: retarget, label, train, roll out, match, render, report (out/demo/)
+# help: learning-check   CSI on the demo task, the check make test-slow asserts (out/demo/check_h1/csi/)
 .PHONY: learning-check
 learning-check: $(demo_check_DIR)/csi/coverage.json $(demo_check_DIR)/csi/transitions.json $(demo_check_DIR)/export/drive.json
 

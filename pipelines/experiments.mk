@@ -37,6 +37,9 @@ EXP_APD_ROLLOUTS := 10
 EXP_APD_TRAJ := 2000
 endif
 
+# help: data             download the experiments' CMU ASF/AMC and dog key points (needs internet)
+# help: experiments      every paper experiment, all five methods (SCALE=smoke: seconds each)
+# help: language         the paper's two language commands on H-Interaction's CSI policy
 .PHONY: data experiments scalability language $(filter-out scalability_h1,$(EXP_TASKS))
 data:
 	CMU_URL="$(CMU_URL)" MOTION_IMITATION_URL="$(MOTION_IMITATION_URL)" bash scripts/fetch-data.sh $(DATA_DIR)

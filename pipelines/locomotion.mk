@@ -124,6 +124,14 @@ $(eval $(call locomotion_extras,loco_humanoid_control))
 
 # The demo of locomotion: the AlienGo check's pipeline (about 55 minutes on 2 cores: training
 # 50, rollouts, matching and videos 5), ending with the trotting policy switching gaits.
+# help: learning-check-aliengo   six AlienGo gaits, 13.1M steps, pass/fail summary (SEEDS="a b c": over seeds)
+# help: learning-check-humanoid  six BRUCE skills from CMU mocap, 32.8M steps (SEEDS="a b c": over seeds)
+# help: learning-check-aliengo-control  the AlienGo check with the skill input zeroed: at most chance
+# help: learning-check-humanoid-control the humanoid check with the skill input zeroed
+# help: learning-check-aliengo-seeds    the AlienGo recipe on data/train/check_seeds.yaml's fresh seeds
+# help: learning-check-humanoid-seeds   the humanoid recipe on its fresh seeds
+# help: reproduce-humanoid-seed32       a bit-exact replay of the humanoid run that passed on seed 32
+# help: demo-locomotion  the AlienGo check, ending with its switching video
 .PHONY: demo-locomotion
 demo-locomotion: learning-check-aliengo
 	@echo "demo-locomotion: AlienGo switching gaits on command: $(loco_aliengo_DIR)/switches.mp4"

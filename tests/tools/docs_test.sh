@@ -7,6 +7,13 @@ src=$1
 source "$(dirname "$0")/common.sh" check-docs
 check=$src/scripts/check-docs.py
 /usr/bin/env python3 "$check" "$src" > "$tmp/out" 2>&1 || { cat "$tmp/out"; fail "the repository's docs have broken links or targets"; }
+# make help lists only targets that exist.
+known=$(make -pRrq -C "$src" -f Makefile : 2>/dev/null | sed -n 's/^\([A-Za-z0-9][A-Za-z0-9_.-]*\):.*/\1/p' | sort -u)
+listed=$(make --no-print-directory -C "$src" help | awk '{print $1}')
+[ -n "$listed" ] || fail "make help lists nothing"
+for target in $listed; do
+  grep -qx -- "$target" <<< "$known" || fail "make help lists '$target', which is not a target"
+done
 mkdir -p "$tmp/repo/docs"
 cp "$src/Makefile" "$tmp/repo/" && cp -r "$src/pipelines" "$tmp/repo/"
 printf '# Top\n\nSee [the page](docs/page.md#usage) and `make build`.\n' > "$tmp/repo/README.md"
