@@ -11,8 +11,8 @@
 # checkpoint_best.pt: adversarial training oscillates, docs/learning.md), then
 # its learning curves (csi-curves), videos of every skill in turn and of every skill switching
 # to the next, and the pass/fail summary
-# of scripts/check-locomotion.py (commanded-skill accuracy, per-skill rows, falls, root rates
-# against the references), written to summary.json. SCALE=smoke runs the same at seconds of
+# of csi-check (commanded-skill accuracy, per-skill rows, falls, root rates against the
+# references, the gait), written to summary.json. SCALE=smoke runs the same at seconds of
 # training (the summary is printed, not enforced).
 SHARED_DATA ?= $(abspath ../shared/data)
 # SEED=N trains on seed N instead of the config's (a fresh seed for a check of the recipe);
@@ -73,7 +73,7 @@ $(eval $(call locomotion_dataset,loco_humanoid,check_humanoid,mocap/cmu))
 
 # The control of a check (make learning-check-NAME-control): the same run with the policy's and
 # the value function's skill input zeroed (csi-train --blind_policy; the discriminator keeps the
-# label), on the check's dataset, under OUT/check_NAME_control, judged by check-locomotion.py
+# label), on the check's dataset, under OUT/check_NAME_control, judged by csi-check
 # --control: at most chance accuracy. $(1) the check's task, $(2) its title.
 define locomotion_control
 $$(foreach v,DATASET METHODS ROBOT PAPER SELECT ITERATIONS TRAJ STEPS APD ENFORCE SKILLS,\
@@ -114,8 +114,8 @@ $$($(1)_DIR)/switches.mp4: $$($(1)_DIR)/csi/switches.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
 	  --sheet_frames $$(shell expr 4 '*' $$(words $$($(1)_EACH_SWITCH))) --trajectory $$($(1)_EACH_SWITCH)
 
-$$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json scripts/check-locomotion.py
-	$(PYTHON) scripts/check-locomotion.py $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK)
+$$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json $$(BIN)/csi-check
+	$$(BIN)/csi-check $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK) --log_level warning
 endef
 $(eval $(call locomotion_extras,loco_aliengo))
 $(eval $(call locomotion_extras,loco_humanoid))
@@ -164,7 +164,7 @@ $(eval $(call locomotion_check,loco_humanoid_control,humanoid-control))
 # check of its own (learning-check-NAME-artifacts with SEED=S THREADS=1) under
 # OUT/check_NAME_seeds/seed_S, SEED_JOBS of them side by side (two runs at one thread each beat
 # one at two on 2 cores, docs/learning.md); a seed whose check fails does not stop the others.
-# Then seeds.json (scripts/check-seeds.py: each seed's verdict and criteria, k of n, per-skill
+# Then seeds.json (csi-check --seeds: each seed's verdict and criteria, k of n, per-skill
 # margins; enforced: the recipe passes on two thirds of its seeds) and curves.png, every seed's
 # run on one figure (csi-curves). $(2) the check's name (aliengo), $(1) its task.
 define locomotion_seeds
@@ -181,8 +181,8 @@ learning-check-$(2)-seeds-artifacts:
 	@test -n "$$($(1)_SEED_LIST)" || { echo "learning-check-$(2)-seeds: no seeds (SEEDS=\"a b c\" or data/train/check_seeds.yaml)"; exit 2; }
 	$$(MAKE) --no-print-directory -j$$(SEED_JOBS) $$($(1)_SEED_TARGETS)
 	$$(BIN)/csi-curves $$(foreach s,$$($(1)_SEED_LIST),$$($(1)_SEED_RUN)/csi/run) -o $$($(1)_SEEDS_DIR)/curves.png --log_level warning
-	$(PYTHON) scripts/check-seeds.py $$(foreach s,$$($(1)_SEED_LIST),$$(s)=$$($(1)_SEED_RUN)/summary.json) \
-	  -o $$($(1)_SEEDS_DIR)/seeds.json $$($(1)_ENFORCE)
+	$$(BIN)/csi-check --seeds $$(foreach s,$$($(1)_SEED_LIST),$$(s)=$$($(1)_SEED_RUN)/summary.json) \
+	  -o $$($(1)_SEEDS_DIR)/seeds.json $$($(1)_ENFORCE) --log_level warning
 	@echo "learning-check-$(2)-seeds: $$($(1)_SEEDS_DIR)/seeds.json, curves $$($(1)_SEEDS_DIR)/curves.png"
 endef
 $(eval $(call locomotion_seeds,loco_aliengo,aliengo))

@@ -6,7 +6,7 @@
 
 For each checkpoint_N.pt of the run (N from --from on, every --every iterations), the check's
 own protocol: csi-rollout (uniform random labels, mean actions, --trajectories x --steps,
-rollout --seed), csi-match and scripts/check-locomotion.py, into OUT_DIR/N/{rollouts.npz,
+rollout --seed), csi-match and csi-check, into OUT_DIR/N/{rollouts.npz,
 coverage.json, summary.json}; then OUT_DIR/checks.md (a markdown table: accuracy, falls, skills
 passing, csi-match's motion margin, each skill's rates against its references, failing ones in
 bold) and OUT_DIR/checks.json (the same, per checkpoint). A checkpoint whose summary.json is
@@ -56,7 +56,7 @@ def check_one(args, iteration, out):
          "--steps", str(args.steps), "--seed", str(args.seed), "--log_level", "warning"])
     run([os.path.join(args.bin, "csi-match"), "--trajectories", rollouts, "--dataset", args.dataset, "-o", coverage,
          "--log_level", "warning"])
-    run([sys.executable, os.path.join(HERE, "check-locomotion.py"), coverage, "-o", summary])
+    run([os.path.join(args.bin, "csi-check"), coverage, "-o", summary, "--log_level", "warning"])
     if not args.keep_rollouts:
         os.remove(rollouts)
 
@@ -102,7 +102,7 @@ def markdown(rows, args):
     names = [r["name"] for r in rows[0]["rates"]]
     refs = rows[0]["rates"]
     lines = [f"Locomotion check of `{args.run_dir}` (csi-rollout {args.trajectories} x {args.steps}, rollout seed "
-             f"{args.seed}, csi-match, check-locomotion.py); a failing value in bold.", "",
+             f"{args.seed}, csi-match, csi-check); a failing value in bold.", "",
              "| checkpoint | accuracy | falls | skills passing | margin | " +
              " | ".join(f"{n} (ref {r['reference']['forward']:+.2f}, {r['reference']['lateral']:+.2f}, "
                         f"{r['reference']['yaw_rate']:+.2f})" for n, r in zip(names, refs)) + " |",
@@ -146,7 +146,7 @@ def main():
         return fail(2, f"no run directory '{args.run_dir}'", "give the csi-train run directory (-o of csi-train)")
     if not os.path.isfile(args.dataset):
         return fail(2, f"no dataset '{args.dataset}'", "give the dataset the run trained on (csi-label's output)")
-    for tool in ("csi-rollout", "csi-match"):
+    for tool in ("csi-rollout", "csi-match", "csi-check"):
         if not os.access(os.path.join(args.bin, tool), os.X_OK):
             return fail(2, f"no {tool} in '{args.bin}'", "build the tools (make build) or pass --bin")
     todo = checkpoints(args.run_dir, args.first, args.every)

@@ -91,7 +91,7 @@ add_test(NAME tools/learning-check-aliengo COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(tools/learning-check-aliengo PROPERTIES LABELS "locomotion;shared-data" TIMEOUT 5400)
 add_test(NAME tools/learning-check-humanoid COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/locomotion_check_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} humanoid mocap/cmu)
 set_tests_properties(tools/learning-check-humanoid PROPERTIES LABELS "locomotion;shared-data" TIMEOUT 10800)
-add_test(NAME tools/check-locomotion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_locomotion_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME tools/csi-check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_check_test.sh $<TARGET_FILE:csi-check>)
 add_test(NAME tools/locomotion-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/locomotion_smoke_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(tools/locomotion-smoke PROPERTIES LABELS shared-data TIMEOUT 900)
 csi_test(rl calm SOURCES rl/calm_test.cpp LIBS csi_rl csi_skills csi_features)

@@ -15,6 +15,7 @@ csi_tool(csi-train csi_rl)
 csi_tool(csi-rollout csi_policy)
 csi_tool(csi-match csi_eval)
 csi_tool(csi-apd csi_eval)
+csi_tool(csi-check csi_eval)
 csi_tool(csi-command csi_command)
 # The libtorch module it loads on demand (lib/command/torch_module.h) is built with it, and
 # binds to the executable's lib/core (one log level, one interrupt flag): export its symbols.

@@ -44,10 +44,10 @@ CheckpointScore ScoreOf(const nlohmann::json& metrics) {
   CheckpointScore score;
   const auto& skills = metrics["motion"]["skills"];
   for (size_t l = 0; l < skills.size(); ++l) {
-    score.skills_passed += metrics["confusion"][l][l].get<double>() >= kCheckRow && skills[l]["passed"].get<bool>();
+    score.skills_passed += metrics["confusion"][l][l].get<double>() >= eval::kCheckRow && skills[l]["passed"].get<bool>();
   }
   score.fall_rate = metrics["motion"]["fall_rate"].get<double>();
-  score.falls_ok = score.fall_rate < kCheckFalls;
+  score.falls_ok = score.fall_rate < eval::kCheckFalls;
   score.accuracy = metrics["accuracy"].get<double>();
   const nlohmann::json margin = metrics["motion"].value("margin", nlohmann::json());
   if (margin.is_number()) score.margin = margin.get<double>();
@@ -55,14 +55,14 @@ CheckpointScore ScoreOf(const nlohmann::json& metrics) {
 }
 
 bool AtLeastAsGood(const CheckpointScore& a, const CheckpointScore& b) {
-  return std::make_tuple(a.skills_passed, a.falls_ok, a.accuracy >= kCheckAccuracy, a.margin, a.accuracy, -a.fall_rate) >=
-         std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy >= kCheckAccuracy, b.margin, b.accuracy, -b.fall_rate);
+  return std::make_tuple(a.skills_passed, a.falls_ok, a.accuracy >= eval::kCheckAccuracy, a.margin, a.accuracy, -a.fall_rate) >=
+         std::make_tuple(b.skills_passed, b.falls_ok, b.accuracy >= eval::kCheckAccuracy, b.margin, b.accuracy, -b.fall_rate);
 }
 
 std::string CheckpointRule() {
   std::ostringstream rule;
-  rule << "most skills passing (row >= " << kCheckRow << " and motion as the references), then falls < "
-       << kCheckFalls * 100 << " %, then accuracy >= " << kCheckAccuracy
+  rule << "most skills passing (row >= " << eval::kCheckRow << " and motion as the references), then falls < "
+       << eval::kCheckFalls * 100 << " %, then accuracy >= " << eval::kCheckAccuracy
        << ", then the motion's margin to its tolerances, then accuracy, then fewer falls; ties to the later checkpoint";
   return rule.str();
 }
@@ -103,7 +103,7 @@ void TrainingEvaluator::Start(bool resume, int iteration) {
                           best.value("fall_rate", nlohmann::json()).is_number() &&
                           best.value("iteration", nlohmann::json()).is_number();
     if (resume && readable && best["iteration"].get<int>() <= iteration) {
-      best_ = CheckpointScore{best["skills_passed"].get<int>(), best["fall_rate"].get<double>() < kCheckFalls,
+      best_ = CheckpointScore{best["skills_passed"].get<int>(), best["fall_rate"].get<double>() < eval::kCheckFalls,
                               best["accuracy"].get<double>(), best["fall_rate"].get<double>()};
       // A record from before the margin had none: any margin then beats it at equal passes.
       if (best.value("margin", nlohmann::json()).is_number()) best_->margin = best["margin"].get<double>();

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/csv_table.h"
+#include "eval/locomotion_check.h"
 
 namespace csi::rl {
 
@@ -28,12 +29,10 @@ namespace csi::rl {
 // csi-curves); any other header is FormatError (exit 4), the file untouched.
 void TruncateRunCsv(const std::string& path, int iteration, const std::string& header);
 
-// The locomotion check's thresholds (the issue "Locomotion learns"): commanded-skill accuracy,
-// each skill's own row of the confusion, the fall rate (below). scripts/check-locomotion.py
-// states them too; tests/rl/training_eval_test fails when the two disagree.
-inline constexpr double kCheckAccuracy = 0.95, kCheckRow = 0.85, kCheckFalls = 0.05;
+// The locomotion check's thresholds are eval::kCheckAccuracy, kCheckRow and kCheckFalls (the
+// one verdict, eval/locomotion_check.h).
 
-// How well one checkpoint did, by the locomotion check's criteria (scripts/check-locomotion.py):
+// How well one checkpoint did, by the locomotion check's criteria (eval/locomotion_check.h):
 // compared first by the skills that pass (>= 0.85 on their own row of the confusion and moving
 // as their references do), then by fewer than 5 % falls, then by an accuracy of at least 95 %,
 // then by the motion's margin (csi-match's, the smallest over the skills of how far inside its

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "eval/evaluate.h"
+#include "eval/locomotion_check.h"
 #include "eval/matching.h"
 #include "eval/skill_motion.h"
 #include "features/reference.h"
@@ -319,6 +320,13 @@ TEST(SkillMotion, AShuffleAtTheReferenceSpeedShowsInItsGait) {
   std::vector<std::pair<int, int>> stand = {{2, 2}};
   const auto still = MatchMetrics(Trajectories(stand, stand, 120, shuffle), Dataset(), kRobot)["motion"]["skills"][2];
   EXPECT_FALSE(still["ok"].contains("gait_amplitude")) << still.dump();
+}
+
+// The control's bound: the accuracy a label-blind policy exceeds in at most 1 % of rollouts.
+TEST(LocomotionCheck, TheControlsBoundIsTheBinomialsQuantile) {
+  EXPECT_NEAR(ChanceBound(60, 2), 39.0 / 60, 1e-12);  // Binomial(60, 1/2)'s 99th percentile
+  EXPECT_NEAR(ChanceBound(60, 6), 17.0 / 60, 1e-12);  // six skills: 0.28 against chance 0.17
+  EXPECT_NEAR(ChanceBound(1, 1), 1.0, 1e-12);
 }
 
 TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {

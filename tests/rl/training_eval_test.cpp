@@ -35,21 +35,6 @@ TEST(CheckpointScore, CountsSkillsThatAreMatchedAndMoveAsTheirReferences) {
   EXPECT_DOUBLE_EQ(s.fall_rate, 0.06);
 }
 
-// The checkpoint a run keeps is judged by the thresholds the check then applies to it.
-TEST(CheckpointScore, UsesTheThresholdsOfTheLocomotionCheckScript) {
-  std::ifstream in(csi::testing::SourcePath("scripts/check-locomotion.py"));
-  ASSERT_TRUE(in) << "scripts/check-locomotion.py";
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string script = text.str();
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(script, m, std::regex(R"(ACCURACY, ROW, FALLS = ([0-9.]+), ([0-9.]+), ([0-9.]+))")))
-      << "the script's thresholds line";
-  EXPECT_DOUBLE_EQ(std::stod(m[1]), kCheckAccuracy);
-  EXPECT_DOUBLE_EQ(std::stod(m[2]), kCheckRow);
-  EXPECT_DOUBLE_EQ(std::stod(m[3]), kCheckFalls);
-}
-
 // best.json's rule states the thresholds the ranking applies, not a copy of them.
 TEST(CheckpointScore, RuleStatesTheThresholds) {
   const std::string rule = CheckpointRule();

@@ -3,7 +3,7 @@
 # test-locomotion runs the AlienGo one, about 55 minutes on 2 cores; the humanoid one takes
 # about 1 h 40 min): make learning-check-NAME trains data/train/check_NAME.yaml, rolls out the
 # checkpoint the run measured best (60 x 200, uniform labels), matches the rollouts and enforces
-# scripts/check-locomotion.py's criteria (commanded-skill accuracy, every skill's own row, falls,
+# csi-check's criteria (commanded-skill accuracy, every skill's own row, falls,
 # root rates against the references; docs/learning.md). Skips when the check's data is absent.
 # usage: locomotion_check_test.sh SRC BUILD NAME SHARED_SUBDIR
 set -u
@@ -19,7 +19,7 @@ if [ ! -d "$shared/$needs" ]; then
   exit 0
 fi
 make --no-print-directory BUILD="$build" OUT="$tmp/out" SHARED_DATA="$shared" "learning-check-$name-artifacts" > "$tmp/make.log" 2>&1 ||
-  { tail -30 "$tmp/make.log"; fail "make learning-check-$name-artifacts (check-locomotion.py --enforce: a criterion failed)"; }
+  { tail -30 "$tmp/make.log"; fail "make learning-check-$name-artifacts (csi-check --enforce: a criterion failed)"; }
 summary=$tmp/out/check_$name/summary.json
 if [ -s "$summary" ]; then
   /usr/bin/python3 - "$summary" <<'PY' || fail "learning-check-$name: the summary does not pass"

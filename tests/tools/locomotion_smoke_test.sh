@@ -2,7 +2,7 @@
 # The locomotion checks' pipelines at smoke scale (seconds of training, summary printed, not
 # enforced): make learning-check-aliengo and learning-check-humanoid SCALE=smoke must label the
 # third-party data, train, roll out, match, render and summarise every skill, and the AlienGo
-# control (--blind_policy, judged by check-locomotion.py --control) likewise. Skips when
+# control (--blind_policy, judged by csi-check --control) likewise. Skips when
 # ../shared/data is absent.
 set -u
 src=$1
@@ -19,15 +19,15 @@ make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" SEED=21 learning-che
 make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" learning-check-humanoid-artifacts 2>/dev/null |
   grep 'csi-train ' | grep -q -- '--seed' && fail "without SEED csi-train gets a --seed (the config's is meant)"
 # SEEDS="a b" judges the recipe over seeds: each seed's check at one thread in its own directory,
-# then check-seeds.py over their summaries and one figure of their curves.
+# then csi-check --seeds over their summaries and one figure of their curves.
 plan=$(make --no-print-directory -n BUILD="$build" OUT="$tmp/plan" SEEDS="5 6" learning-check-aliengo-artifacts 2>/dev/null)
 for seed in 5 6; do
   grep -q "csi-train .*--config data/train/check_aliengo.yaml --seed $seed --threads 1" <<< "$plan" ||
     fail "SEEDS: seed $seed's run is not planned at one thread"
   grep -q "check_aliengo_seeds/seed_$seed/check_aliengo/summary.json" <<< "$plan" || fail "SEEDS: seed $seed's summary is not planned"
 done
-grep -q "check-seeds.py 5=.*seed_5/check_aliengo/summary.json 6=.*seed_6/check_aliengo/summary.json -o .*/seeds.json --enforce" <<< "$plan" ||
-  fail "SEEDS: check-seeds.py is not run over both seeds' summaries"
+grep -q "csi-check --seeds 5=.*seed_5/check_aliengo/summary.json 6=.*seed_6/check_aliengo/summary.json -o .*/seeds.json --enforce" <<< "$plan" ||
+  fail "SEEDS: csi-check --seeds is not run over both seeds' summaries"
 grep -q "csi-curves .*seed_5/check_aliengo/csi/run .*seed_6/check_aliengo/csi/run -o .*check_aliengo_seeds/curves.png" <<< "$plan" ||
   fail "SEEDS: the seeds' curves are not drawn on one figure"
 # The bit-exact replay of seed 32 trains on its frozen config, not the recipe's.
