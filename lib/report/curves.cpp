@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "charts/charts.h"
@@ -138,6 +139,14 @@ std::map<std::string, double> RewardWeights(const std::string& run_dir) {
   return w;
 }
 
+// A run directory's own name, or its parent's where it is the pipelines' `run`.
+std::string DirectoryName(const std::string& run_dir) {
+  fs::path dir = fs::path(run_dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  if (dir.filename() == "run" && dir.has_parent_path()) return dir.parent_path().filename().string() + "/run";
+  return dir.filename().string();
+}
+
 // A run's name in a comparison: "seed N" from its config.json, else its directory's name.
 std::string RunName(const std::string& run_dir) {
   const std::string path = run_dir + "/config.json";
@@ -148,9 +157,7 @@ std::string RunName(const std::string& run_dir) {
     }
   } catch (const std::exception&) {
   }
-  fs::path dir = fs::path(run_dir).lexically_normal();
-  if (dir.filename().empty()) dir = dir.parent_path();
-  return dir.filename().string();
+  return DirectoryName(run_dir);
 }
 
 }  // namespace
@@ -219,6 +226,11 @@ void CompareRuns(const CurvesOptions& options) {
     logs.push_back(ReadCsvTable(dir + "/log.csv"));
     evals.push_back(core::FileExists(dir + "/eval.csv") ? ReadCsvTable(dir + "/eval.csv") : CsvTable{});
     names.push_back(RunName(dir));
+  }
+  // Runs of one seed (an ablation) are told apart by their directories instead.
+  std::set<std::string> distinct(names.begin(), names.end());
+  if (distinct.size() < names.size()) {
+    for (size_t r = 0; r < runs.size(); ++r) names[r] = DirectoryName(runs[r]);
   }
   auto across = [&](const std::vector<CsvTable>& tables, const std::string& column, double floor) {
     std::vector<Series> out;

@@ -112,6 +112,10 @@ run 0 "resume a run with an older log.csv" - -- "$tool" "${small[@]}" --iteratio
 awk -F, 'NR > 1 && NF != n { bad = 1 } NR == 1 { n = NF } END { exit bad }' "$tmp/run_old/log.csv" || fail "older log.csv: rows of unequal length"
 tool_name=csi-curves
 run 0 "curves of the resumed older run" - -- "$(dirname "$tool")/csi-curves" "$tmp/run_old" -o "$tmp/old_curves.png"
+# Several runs on one figure (a check's seeds, an ablation): a panel per measure, a series per run.
+run 0 "curves of three runs compared" - -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/run_calm" "$tmp/run_camp" -o "$tmp/compare.png"
+[ -s "$tmp/compare.png" ] || fail "csi-curves wrote no comparison"
+run 3 "a comparison with a run that is not one" "$tmp/compare2.png" -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/nowhere" -o "$tmp/compare2.png"
 tool_name=csi-train
 sed -i '1s/^iteration,env_steps/iteration,steps/' "$tmp/run_old/log.csv"
 run 4 "resume a run whose log.csv has other columns" - -- "$tool" "${small[@]}" --iterations 6 --dataset "$tmp/demo.npz" -o "$tmp/run_old" --resume
