@@ -96,8 +96,13 @@ run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --m
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--num_envs 1000000000" "--threads 1000000000" "--discriminator_batch 1000000000" "--max_episode_steps -1" "--discriminator_updates 0"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--max_episode_steps -1"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
+  grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
+done
+# Sizes bounded before anything is allocated (the options `small` sets, so given alone).
+for bad in "--num_envs 1000000000" "--threads 1000000000" "--discriminator_batch 1000000000" "--discriminator_updates 0"; do
+  run 2 "$bad" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --log_level warning $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
 # A replay that the machine cannot hold is refused with the figure before it is allocated.
