@@ -139,6 +139,20 @@ std::map<std::string, double> RewardWeights(const std::string& run_dir) {
   return w;
 }
 
+// Panels two to a row (a blank one filling an odd count), rows stacked: one figure.
+cv::Mat Grid(std::vector<cv::Mat> panels) {
+  if (panels.size() % 2) panels.push_back(cv::Mat(panels[0].rows, panels[0].cols, CV_8UC3, cv::Scalar(255, 255, 255)));
+  std::vector<cv::Mat> rows;
+  for (size_t i = 0; i < panels.size(); i += 2) {
+    cv::Mat row;
+    cv::hconcat(panels[i], panels[i + 1], row);
+    rows.push_back(row);
+  }
+  cv::Mat image;
+  cv::vconcat(rows, image);
+  return image;
+}
+
 // A run directory's own name, or its parent's where it is the pipelines' `run`.
 std::string DirectoryName(const std::string& run_dir) {
   fs::path dir = fs::path(run_dir).lexically_normal();
@@ -250,15 +264,7 @@ void CompareRuns(const CurvesOptions& options) {
       Panel("evaluation: every skill moving as its references (1: yes)", across(evals, "motion_passed", none)),
       Panel("style reward per step (unweighted)", across(logs, "reward_style", none)),
       Panel("episode length (steps)", across(logs, "episode_length", none))};
-  std::vector<cv::Mat> rows;
-  for (size_t i = 0; i < panels.size(); i += 2) {
-    cv::Mat row;
-    cv::hconcat(panels[i], panels[i + 1], row);
-    rows.push_back(row);
-  }
-  cv::Mat image;
-  cv::vconcat(rows, image);
-  charts::WritePng(options.output, image);
+  charts::WritePng(options.output, Grid(panels));
   core::LogInfo(runs.size(), " runs compared");
   std::printf("%s\n", options.output.c_str());
 }
@@ -336,16 +342,7 @@ void RunCurves(const CurvesOptions& options) {
   }
   panels.push_back(Panel("discriminator outputs", Pick(log, d)));
   panels.push_back(Panel("episode length (steps)", Pick(log, {{"episode_length", "episode length"}})));
-  if (panels.size() % 2) panels.push_back(cv::Mat(panels[0].rows, panels[0].cols, CV_8UC3, cv::Scalar(255, 255, 255)));
-  std::vector<cv::Mat> rows;
-  for (size_t i = 0; i < panels.size(); i += 2) {
-    cv::Mat row;
-    cv::hconcat(panels[i], panels[i + 1], row);
-    rows.push_back(row);
-  }
-  cv::Mat image;
-  cv::vconcat(rows, image);
-  charts::WritePng(options.output, image);
+  charts::WritePng(options.output, Grid(panels));
   core::LogInfo(log.rows(), " iterations", evaluated ? " and the evaluation rows" : "", " plotted");
   std::printf("%s\n", options.output.c_str());
 }
