@@ -85,7 +85,9 @@ SkeletonMap LoadSkeletonMapUnguarded(const std::string& path) {
     if (!kAxes.count(*axis)) Bad(path, "source axis '" + *axis + "' is none of +x -x +y -y +z -z (or leave it out: found from the data)");
   }
   map.import.amc_fps = Get<double>(source, "amc_fps", 120.0, path);
-  if (map.import.units_m < 0) Bad(path, "source units_m must be positive");
+  if (!(map.import.units_m >= 0 && map.import.units_m <= 1000)) {
+    Bad(path, "source units_m " + std::to_string(map.import.units_m) + " is not in [0, 1000] m per file unit (0: found from the data)");
+  }
 
   if (!root["root"]) Bad(path, "missing key 'root'");
   const YAML::Node r = root["root"];

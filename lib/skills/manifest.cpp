@@ -1,5 +1,7 @@
 #include "skills/manifest.h"
 
+#include <algorithm>
+
 
 #include <filesystem>
 #include <set>
@@ -89,6 +91,10 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
     e.end_s = Get<double>(node, "end", -1.0, path);
     e.start_frame = Get<int>(node, "start_frame", -1, path);
     e.end_frame = Get<int>(node, "end_frame", -1, path);
+    if ((node["start_frame"] && e.start_frame < 0) || (node["end_frame"] && e.end_frame <= std::max(0, e.start_frame))) {
+      Bad(path, e.line, "crop frames [" + std::to_string(e.start_frame) + ", " + std::to_string(e.end_frame) +
+                            ") are negative or empty");
+    }
     if ((node["start"] || node["end"]) && (node["start_frame"] || node["end_frame"])) {
       Bad(path, e.line, "give the crop in seconds (start/end) or frames (start_frame/end_frame), not both");
     }
@@ -96,6 +102,9 @@ Manifest LoadManifestUnguarded(const std::string& path, const std::string& data_
       Bad(path, e.line, "crop [" + std::to_string(e.start_s) + ", " + std::to_string(e.end_s) + "] s is empty or negative");
     }
     e.reverse = Get<bool>(node, "reverse", false, path);
+    if (node["label"] && (!node["label"].IsScalar() || node["label"].IsNull())) {
+      Bad(path, e.line, "clip '" + e.name + "' label is not a name");
+    }
     e.label = Get<std::string>(node, "label", "", path);
     if (e.label.empty()) Bad(path, e.line, "clip '" + e.name + "' has no label");
     e.captions = Captions(node, "captions", path);
