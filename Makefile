@@ -40,7 +40,7 @@ test: build
 test-slow: build
 	cd $(BUILD) && ctest --output-on-failure -L slow $(CTEST_FLAGS)
 
-# The AlienGo locomotion check (about 40 minutes; needs ../shared/data): docs/learning.md.
+# The AlienGo locomotion check (about 40 minutes; needs ../shared/data): docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md.
 test-locomotion: build
 	cd $(BUILD) && ctest --output-on-failure -L locomotion $(CTEST_FLAGS)
 

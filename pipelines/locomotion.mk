@@ -8,7 +8,7 @@
 #                                 input zeroed, passing at no more than chance accuracy
 # Each runs pipelines/task.mk (train -> rollouts -> csi-match -> APD -> video -> report) on the
 # checkpoint the run's own evaluation measured best (T_SELECT = best, csi-train's
-# checkpoint_best.pt: adversarial training oscillates, docs/learning.md), then
+# checkpoint_best.pt: adversarial training oscillates, docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md), then
 # its learning curves (csi-curves), videos of every skill in turn and of every skill switching
 # to the next, and the pass/fail summary
 # of csi-check (commanded-skill accuracy, per-skill rows, falls, root rates against the
@@ -90,11 +90,9 @@ $(eval $(call task_rules,loco_humanoid_control))
 
 # Learning curves, the videos and the check itself. skills.mp4 plays one trajectory per skill in
 # turn (csi-rollout --schedule each), 5 s each; switches.mp4 every skill switching to the next,
-# 4 s before the switch and 4 s after, from the switch rollouts the check measured
-# (csi/switches.npz: trajectory k switches between ordered pair k mod K(K-1), enumerated
-# first-skill-major, so pair (a, a+1) is trajectory a*K and pair (K-1, 0) is (K-1)^2; at smoke
-# scale only those of its TRAJ trajectories). Their contact sheets hold four frames of each
-# trajectory, a row each.
+# 4 s before the switch and 4 s after, from the switch rollouts the check measured; csi-render
+# --play finds both by the trajectories' own labels (at smoke scale the switches its TRAJ
+# trajectories hold). Their contact sheets hold four frames of each trajectory, a row each.
 define locomotion_extras
 $$($(1)_DIR)/curves.png: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-curves
 	$$(BIN)/csi-curves $$(dir $$<) -o $$@ --log_level warning
@@ -103,16 +101,13 @@ $$($(1)_DIR)/skills.npz: $$($(1)_csi_CHECKPOINT) $$(BIN)/csi-rollout
 	$$(BIN)/csi-rollout --checkpoint $$($(1)_csi_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule each \
 	  --num_trajectories $$($(1)_SKILLS) --steps 250 --log_level warning
 
-$(1)_EACH_SKILL := $$(shell awk -v k=$$($(1)_SKILLS) 'BEGIN { for (a = 0; a < k; a++) printf "%d ", a }')
-$(1)_EACH_SWITCH := $$(shell awk -v k=$$($(1)_SKILLS) -v n=$$($(1)_TRAJ) \
-  'BEGIN { for (a = 0; a < k; a++) { i = a + 1 < k ? a * k : (k - 1) * (k - 1); if (i < n) printf "%d ", i } }')
 $$($(1)_DIR)/skills.mp4: $$($(1)_DIR)/skills.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
-	  --sheet_frames $$(shell expr 4 '*' $$(words $$($(1)_EACH_SKILL))) --trajectory $$($(1)_EACH_SKILL)
+	  --play each_skill --sheet_frames 0
 
 $$($(1)_DIR)/switches.mp4: $$($(1)_DIR)/csi/switches.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
-	  --sheet_frames $$(shell expr 4 '*' $$(words $$($(1)_EACH_SWITCH))) --trajectory $$($(1)_EACH_SWITCH)
+	  --play switch_chain --sheet_frames 0
 
 $$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json $$(BIN)/csi-check
 	$$(BIN)/csi-check $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK) --log_level warning
@@ -163,7 +158,7 @@ $(eval $(call locomotion_check,loco_humanoid_control,humanoid-control))
 # learning-check-NAME-seeds with data/train/check_seeds.yaml's fresh seeds. Each seed is the
 # check of its own (learning-check-NAME-artifacts with SEED=S THREADS=1) under
 # OUT/check_NAME_seeds/seed_S, SEED_JOBS of them side by side (two runs at one thread each beat
-# one at two on 2 cores, docs/learning.md); a seed whose check fails does not stop the others.
+# one at two on 2 cores, docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md); a seed whose check fails does not stop the others.
 # Then seeds.json (csi-check --seeds: each seed's verdict and criteria, k of n, per-skill
 # margins; enforced: the recipe passes on two thirds of its seeds) and curves.png, every seed's
 # run on one figure (csi-curves). $(2) the check's name (aliengo), $(1) its task.

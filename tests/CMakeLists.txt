@@ -109,3 +109,5 @@ add_subdirectory(fuzz)
 # The include graph of lib/ follows the layers of STYLE.md (no new arrows).
 add_test(NAME tools/layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/layering_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tools/docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.sh ${PROJECT_SOURCE_DIR})
+# Every tool's docs page carries its --help as the options table.
+add_test(NAME tools/tool-docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_docs_test.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

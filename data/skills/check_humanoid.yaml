@@ -11,14 +11,14 @@
 #                  One stepping stride (left stance, right stance, both feet down at each end):
 #                  after its first second the clip is a sideways skip with flight phases (17 % of
 #                  the whole clip's frames airborne, +0.53 m/s), where seeds 14-16's falls came
-#                  from (docs/learning.md); the crop has none airborne. Since seed 17.
+#                  from (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md); the crop has none airborne. Since seed 17.
 #   No turn: the only turns in ../shared/data are pivots. 006_10 (2-7.5 s, 1.15 rad/s) keeps both
 #                  feet down in 89 % of its frames and turns the line between them 68 % of the
 #                  way while both are down, the stance feet sliding at 0.07-0.08 m/s; stepping
 #                  alone gives 0.37 rad/s, what seeds 10-13 learned (0.03-0.57 of 1.15). 006_11
 #                  pivots the same way, 01_01 turns round on planted feet between jumps, 005_02 is
 #                  a dance spin (2 pi in 1.3 s), 131_03 a hopping turn, 131_01 changes direction
-#                  while walking (docs/learning.md, "Why the humanoid check has no turn"). A
+#                  while walking (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md, "Why the humanoid check has no turn"). A
 #                  stepping turn in place (CMU 69_16-69_19) would bring it back.
 #   Stand Still    002_04 2.4-4.0 s: the quiet stand after the jumps (|v| < 0.06, |yaw| < 0.05)
 robot: ../robots/bruce/bruce.yaml

@@ -53,7 +53,7 @@ void Options::Check() const {
   }
   if (text.empty() == false && dataset.empty() && checkpoint.empty()) throw core::UsageError("--text needs --dataset (or --checkpoint)");
   if (backend != "wordnet" && backend != "nli") throw core::UsageError("--backend '" + backend + "' is neither wordnet nor nli");
-  if (backend == "nli" && model.empty()) throw core::UsageError("--backend nli needs --model DIR", "README: Language models");
+  if (backend == "nli" && model.empty()) throw core::UsageError("--backend nli needs --model DIR", "docs/tools/csi-command.md, Language models");
   if (!(hold > 0) || duration < 0 || !(max_duration > 0) || threads < 1) {
     throw core::UsageError("--hold and --max_duration must be positive, --duration >= 0, --threads >= 1");
   }

@@ -1,6 +1,6 @@
 // Whether a multi-threaded stage will share its cores: a training run with --threads 2 beside a
 // second busy process on two cores runs at a quarter of its speed (1.5k instead of 5.6-6.0k env
-// steps/s, docs/learning.md "Throughput"), because its threads meet at a barrier every physics
+// steps/s, docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md "Throughput"), because its threads meet at a barrier every physics
 // step and each wait loses a time slice to the other process. Two runs with --threads 1 each
 // keep 4.0-4.4k steps/s apiece. The stage cannot fix that; it can say so at its start.
 #pragma once

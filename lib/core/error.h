@@ -6,7 +6,7 @@
 
 namespace csi::core {
 
-// Fixed, documented exit codes (README "Exit codes"). Never renumber.
+// Fixed, documented exit codes (docs/errors.md, "Exit codes"). Never renumber.
 enum class ExitCode : int {
   kOk = 0,
   kFailure = 1,       // anything not covered below

@@ -30,7 +30,7 @@ struct DeployConfigInputs {
 inline constexpr const char* kDeployConfigFormat = "csi-deploy";
 inline constexpr int kDeployConfigVersion = 1;
 
-// The config as JSON (the structure README "Deploy config" documents).
+// The config as JSON (the structure docs/tools/csi-export.md documents).
 nlohmann::json DeployConfig(const DeployConfigInputs& inputs);
 // JSON as block YAML, lists of numbers and strings in flow style; numbers round-trip exactly.
 std::string ToYaml(const nlohmann::json& json);

@@ -41,7 +41,7 @@ void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, 
 // o: previous action, v_r and w_r (heading frame), gravity in the root frame, q, qd. The
 // paper's s_propri is {v_r, g_pro, q, qd}; w_r (what an IMU's gyro measures) is ours: without
 // it the policy and its critic cannot tell how fast the robot turns, so the yaw half of the
-// skill-velocity reward is noise to them, and BRUCE's turn in place never turned (docs/learning.md).
+// skill-velocity reward is noise to them, and BRUCE's turn in place never turned (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md).
 void PolicyObservation(const robot::Robot& robot, const KinematicState& state, const Eigen::VectorXd& previous_action,
                        float* out);
 

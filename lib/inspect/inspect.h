@@ -29,7 +29,7 @@ struct Options {
   void Check() const;
 };
 
-// Prints the summary on stdout; throws core errors (see README exit codes).
+// Prints the summary on stdout; throws core errors (docs/errors.md, exit codes).
 void Run(const Options& options);
 
 }  // namespace csi::inspect

@@ -15,7 +15,7 @@ NliEntailment::NliEntailment(const std::string& model_dir, const std::string& de
     : device_(device), batch_(std::max(1, batch)) {
   const std::string model = model_dir + "/model.pt";
   if (!core::FileExists(model)) {
-    throw core::InputError("NLI model '" + model + "' not found", "export one with the commands in README (Language models)");
+    throw core::InputError("NLI model '" + model + "' not found", "export one with the commands in docs/tools/csi-command.md (Language models)");
   }
   try {
     module_ = torch::jit::load(model, device_);

@@ -263,7 +263,7 @@ std::unique_ptr<Tokenizer> LoadTokenizer(const std::string& dir, bool lower_case
   }
   if (core::FileExists(dir + "/vocab.txt")) return std::make_unique<WordPieceTokenizer>(dir + "/vocab.txt", lower_case);
   throw core::InputError("no tokenizer files in '" + dir + "' (vocab.json + merges.txt, or vocab.txt)",
-                         "save the tokenizer beside the TorchScript model (README: Language models)");
+                         "save the tokenizer beside the TorchScript model (docs/tools/csi-command.md, Language models)");
 }
 
 }  // namespace csi::language

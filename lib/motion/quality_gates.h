@@ -1,7 +1,7 @@
 // Quality gates: checks that see wrong targets. The keypoint error measures how well the robot
 // follows its targets, so a wrong axis, swapped sides or wrong units (all of which move the
 // targets) pass it; each gate compares the retargeted motion with what a correct one must look
-// like. Thresholds are fixed here and documented in the README ("Quality gates").
+// like. Thresholds are fixed here and documented in docs/tools/csi-retarget.md ("Quality gates").
 #pragma once
 
 #include <nlohmann/json.hpp>

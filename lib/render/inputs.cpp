@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/log.h"
 #include "formats/artifact.h"
 #include "math/rotation.h"
 #include "mocap/mocap_io.h"
@@ -73,6 +74,36 @@ void AppendTrajectory(const Trajectories& file, int64_t k, int nq, Track* track)
     frame.caption = caption;
     track->frames().push_back(frame);
   }
+  track->AddPiece();
+}
+
+// The trajectories --play names, read from the file's labels (first step: the skill commanded;
+// last step: the skill switched to), so a video of csi-rollout's schedules never depends on
+// the order in which it drew them.
+std::vector<int> PlayList(const Trajectories& file, const std::string& play, const std::string& source) {
+  const int skills = static_cast<int>(file.names.size());
+  std::vector<int> out;
+  std::vector<std::string> missing;
+  for (int skill = 0; skill < skills; ++skill) {
+    const int next = (skill + 1) % skills;
+    int found = -1;
+    for (int64_t k = 0; k < file.count && found < 0; ++k) {
+      const int32_t first = file.labels[k * file.steps], last = file.labels[(k + 1) * file.steps - 1];
+      if (first == skill && (play == "each_skill" || last == next)) found = static_cast<int>(k);
+    }
+    if (found >= 0) {
+      out.push_back(found);
+    } else {
+      missing.push_back(file.names[skill].get<std::string>());
+    }
+  }
+  if (out.empty()) {
+    throw core::UsageError("--play " + play + ": " + source + " holds no such trajectory",
+                           play == "switch_chain" ? "roll out with csi-rollout --schedule switch" : "roll out with csi-rollout --schedule each");
+  }
+  if (!missing.empty()) core::LogWarning("--play ", play, ": none for ", nlohmann::json(missing).dump());
+  core::LogInfo("--play ", play, ": trajectories ", nlohmann::json(out).dump());
+  return out;
 }
 
 Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) {
@@ -81,6 +112,9 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
   const auto& shape = a.Get("states").shape;
   file.count = shape[0], file.steps = shape[1], file.state_size = shape[2];
   if (options.trajectories.empty()) throw core::UsageError("--trajectory needs at least one index");
+  if (options.play != "" && options.play != "each_skill" && options.play != "switch_chain") {
+    throw core::UsageError("--play '" + options.play + "' is not each_skill or switch_chain");
+  }
   for (int k : options.trajectories) {
     if (k < 0 || k >= file.count) {
       throw core::UsageError("--trajectory " + std::to_string(k) + " is outside the file's " + std::to_string(file.count) +
@@ -110,7 +144,8 @@ Track FromTrajectories(const formats::Artifact& a, const InputOptions& options) 
   file.commands = a.meta().value("commands", nlohmann::json::array());
   Track track(fs::path(a.source()).filename().string(), a.meta()["fps"].get<double>(), robot);
   // Several trajectories play one after another (csi-rollout --schedule each: every skill in turn).
-  for (int k : options.trajectories) AppendTrajectory(file, k, robot->model.nq(), &track);
+  const std::vector<int> chosen = options.play.empty() ? options.trajectories : PlayList(file, options.play, a.source());
+  for (int k : chosen) AppendTrajectory(file, k, robot->model.nq(), &track);
   return track;
 }
 

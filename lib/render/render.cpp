@@ -71,6 +71,10 @@ void Options::Register(CLI::App& app) {
   app.add_option("--clip", inputs.clip, "dataset: render one clip (default: all in sequence)");
   app.add_option("--trajectory", inputs.trajectories,
                  "trajectories: which (default 0); several play one after another, each from the origin");
+  app.add_option("--play", inputs.play,
+                 "trajectories, by their labels instead of --trajectory: each_skill (the first of each skill) or switch_chain "
+                 "(for each skill the first switching to the next)")
+      ->excludes("--trajectory");
   app.add_option("--map", inputs.map, "mocap: skeleton map giving the file's units and axes");
   app.add_option("--units_m", inputs.units_m, "mocap without a map: metres per file unit");
   app.add_option("--up_axis", inputs.up_axis, "mocap without a map: the file's up axis");
@@ -82,7 +86,7 @@ void Options::Register(CLI::App& app) {
   app.add_option("--azimuth_deg", azimuth_deg, "camera azimuth around the robot (0: in front)");
   app.add_option("--elevation_deg", elevation_deg, "camera elevation above the horizon");
   app.add_option("--distance", distance, "camera distance, m (0: from the robot's size)");
-  app.add_option("--sheet_frames", sheet_frames, "frames on the contact sheet");
+  app.add_option("--sheet_frames", sheet_frames, "frames on the contact sheet (0: a row of --sheet_columns per trajectory played)");
   app.add_option("--sheet_columns", sheet_columns, "columns of the contact sheet");
 }
 
@@ -101,7 +105,10 @@ void Options::Check() const {
   }
   if (fps < 0 || fps > 240) throw core::UsageError("--fps " + std::to_string(fps) + " is out of range");
   if (end_s >= 0 && end_s <= start_s) throw core::UsageError("--end must be after --start");
-  if (sheet_frames < 1 || sheet_columns < 1) throw core::UsageError("--sheet_frames and --sheet_columns must be positive");
+  if (sheet_frames < 0 || sheet_columns < 1) {
+    throw core::UsageError("--sheet_frames " + std::to_string(sheet_frames) + " / --sheet_columns " + std::to_string(sheet_columns) +
+                           ": frames must be 0 or more, columns positive");
+  }
 }
 
 cv::Mat RenderFrame(const std::vector<Track>& tracks, const Options& options, double t) {
@@ -141,9 +148,12 @@ void Run(const Options& options) {
   std::unique_ptr<VideoFile> video;
   cv::Size size(options.width() * static_cast<int>(tracks.size()), options.height());
   if (!options.output.empty()) video = std::make_unique<VideoFile>(options.output, fps, size);
+  // 0 frames: a row per trajectory played (one row for anything else).
+  const int sheet_frames = options.sheet_frames > 0 ? options.sheet_frames
+                                                    : options.sheet_columns * std::max(1, tracks.front().pieces());
   std::vector<int> sheet_at;
-  for (int k = 0; k < options.sheet_frames; ++k) {
-    sheet_at.push_back(options.sheet_frames == 1 ? 0 : static_cast<int>(std::lround(double(k) * (frames - 1) / (options.sheet_frames - 1))));
+  for (int k = 0; k < sheet_frames; ++k) {
+    sheet_at.push_back(sheet_frames == 1 ? 0 : static_cast<int>(std::lround(double(k) * (frames - 1) / (sheet_frames - 1))));
   }
   std::vector<cv::Mat> sheet_images;
   core::Progress progress("render", frames, "frames");

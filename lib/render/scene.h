@@ -32,6 +32,9 @@ class Track {
   std::vector<TrackFrame>& frames() { return frames_; }
   const TrackFrame& frame(int f) const { return frames_[std::clamp(f, 0, num_frames() - 1)]; }
   bool is_robot() const { return robot_ != nullptr; }
+  // How many trajectories were appended one after another (0 for a motion, a dataset or mocap).
+  int pieces() const { return pieces_; }
+  void AddPiece() { ++pieces_; }
   // Where the camera looks at frame f, and a size for its distance (m).
   Eigen::Vector3d Focus(int f) const;
   double Size() const;
@@ -48,6 +51,7 @@ class Track {
   std::vector<LinkMesh> meshes_;
   std::vector<int> parents_;
   std::vector<TrackFrame> frames_;
+  int pieces_ = 0;
 };
 
 }  // namespace csi::render

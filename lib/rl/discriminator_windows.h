@@ -1,7 +1,7 @@
 // What the discriminator sees: windows of K consecutive discriminator states, s_(t-K+2) ..
 // s_(t+1). K = 2 is the paper's transition (s_t, s_t+1). One transition (20 ms at 50 Hz) cannot
 // show a gait's amplitude or cadence: a biped's 4 Hz shuffle at the walk's speed scored the
-// highest D of all skills (docs/learning.md, "The gait"). ASE and CALM show their
+// highest D of all skills (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md, "The gait"). ASE and CALM show their
 // discriminators 10 states; `csi-train --discriminator_states K` does the same here.
 #pragma once
 

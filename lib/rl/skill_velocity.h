@@ -24,7 +24,7 @@ torch::Tensor SkillRootRates(const robot::Robot& robot, const features::Referenc
 //             (that walk keeps 77 %), and a wider basin far from it.
 // width (--skill_velocity_width) scales sqrt(s) of both halves: 0.5 halves the error at which the
 // reward falls to 1/e and doubles the laplace kernel's slope. Measured on the humanoid check at
-// 0.5 (seed 18, docs/learning.md): the walks kept their speed through the penalty ramp, but as
+// 0.5 (seed 18, docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md): the walks kept their speed through the penalty ramp, but as
 // shuffles (a fifth to a half of the clips' joint swing) and with more falls; 1 stays the default.
 // yaw_width (--skill_velocity_yaw_width) scales the yaw half's sqrt(s_w) once more, for a policy
 // that wanders in yaw at its clip's speed: the linear half, whose narrowing made the shuffles, keeps

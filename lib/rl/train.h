@@ -28,7 +28,7 @@ struct TrainOptions {
   // Ours: the adaptive rate starts at this iteration; before it the rate is the fixed
   // learning_rate. A biped needs the larger fixed step to learn its skills at all, and the
   // schedule only later, when the shrinking exploration noise makes each fixed step move the
-  // policy too far (docs/learning.md, BRUCE).
+  // policy too far (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md, BRUCE).
   int desired_kl_start = 0;
   // PPO's entropy bonus (rsl_rl's entropy_coef; 0 in the paper's table): the loss gains
   // -c * sum(log std), which keeps the exploration noise from collapsing once the policy's
@@ -72,7 +72,7 @@ struct TrainOptions {
   // skill_velocity_fade_start, then down linearly to 0 over skill_velocity_fade_iterations (0
   // there: it never fades). From skill_velocity_floor_start on, never below skill_velocity_floor
   // (0: no floor): the humanoid's run strides only once the weight is near 0, then needs some of
-  // it back for its speed and heading (docs/learning.md, "A floor under the fade").
+  // it back for its speed and heading (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md, "A floor under the fade").
   double w_skill_velocity = 0.0;
   std::string skill_velocity_kernel = "gaussian";
   double skill_velocity_width = 1.0, skill_velocity_yaw_width = 1.0;

@@ -244,7 +244,7 @@ TEST(RetargetSharedData, DogPaceMatchesAmpForHardware) {
 // flags (listed with the reason). The README's table is `build/bench/retarget_table`.
 // CMU 06_10's turn on the spot steps with 3-4 cm lifts; at BRUCE's scale (0.42) they are
 // 1.5-2.5 cm, under the default contact height (3 cm), so the feet are held on the floor and
-// slide round with the body (docs/learning.md). A lower contact height keeps the steps.
+// slide round with the body (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md). A lower contact height keeps the steps.
 TEST(RetargetSharedData, ContactHeightKeepsSmallStepsOfATurnOnBruce) {
   CSI_SKIP_WITHOUT_SHARED_DATA();
   robot::Robot bruce = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);

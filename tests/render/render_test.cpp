@@ -220,5 +220,58 @@ TEST(Render, TrajectoriesRenderWithIntegratedRootAndLabels) {
   EXPECT_NEAR(both.frame(2 * steps - 1).root.translation().x(), track.frame(steps - 1).root.translation().x(), 1e-9);
 }
 
+// --play picks trajectories by their own labels: csi-rollout's schedules may draw them in any
+// order, and a video of every skill, or of every switch to the next skill, still finds them.
+TEST(Render, PlayFindsEachSkillAndEverySwitchToTheNextByTheLabels) {
+  csi::testing::TempDir dir;
+  auto robot = H1();
+  const int steps = 10, ds = features::DiscriminatorStateSize(*robot), count = 5;
+  std::vector<float> states(count * steps * ds, 0.0f);
+  for (int n = 0; n < count; ++n) {
+    for (int t = 0; t < steps; ++t) {
+      features::KinematicState k;
+      k.world_from_root.translation() = Eigen::Vector3d(0, 0, robot->config.base_height);
+      k.root_lin_vel = k.root_ang_vel = Eigen::Vector3d::Zero();
+      k.q = robot->DefaultPose();
+      k.qd = Eigen::VectorXd::Zero(robot->model.nq());
+      k.ee_pos = features::EndEffectorPositions(*robot, k.world_from_root, k.q);
+      features::DiscriminatorState(*robot, k, &states[(n * steps + t) * ds]);
+    }
+  }
+  // Three skills; (first, second) label of each trajectory, in a shuffled order.
+  const std::vector<std::pair<int, int>> schedule = {{2, 1}, {1, 2}, {2, 0}, {0, 1}, {0, 2}};
+  std::vector<int32_t> labels;
+  for (auto [first, second] : schedule) {
+    for (int t = 0; t < steps; ++t) labels.push_back(t < steps / 2 ? first : second);
+  }
+  formats::Artifact a("trajectories");
+  a.meta()["robot"] = "h1";
+  a.meta()["fps"] = 50.0;
+  a.meta()["label_names"] = {"A", "B", "C"};
+  a.meta()["state_layout"] = features::StateLayout(*robot);
+  a.Set("states", formats::Array::From<float>({count, steps, ds}, states));
+  a.Set("labels", formats::Array::From<int32_t>({count, steps}, labels));
+  a.Set("terminated", formats::Array::From<bool>({count, steps}, std::vector<bool>(count * steps, false)));
+  a.Set("seeds", formats::Array::From<uint64_t>({count}, {1, 2, 3, 4, 5}));
+  formats::WriteArtifact(dir / "t.npz", a);
+  InputOptions inputs;
+  inputs.robot = csi::testing::SourcePath("data/robots/h1/h1.yaml");
+  inputs.play = "switch_chain";  // A->B is trajectory 3, B->C 1, C->A 2
+  Track chain = LoadTrack(dir / "t.npz", inputs);
+  ASSERT_EQ(chain.pieces(), 3);
+  EXPECT_EQ(chain.frame(0).clip, "trajectory 3");
+  EXPECT_EQ(chain.frame(steps).clip, "trajectory 1");
+  EXPECT_EQ(chain.frame(2 * steps).clip, "trajectory 2");
+  EXPECT_EQ(chain.frame(2 * steps + steps - 1).label, "A");
+  inputs.play = "each_skill";  // the first trajectory commanded A, B, C: 3, 1, 0
+  Track each = LoadTrack(dir / "t.npz", inputs);
+  ASSERT_EQ(each.pieces(), 3);
+  EXPECT_EQ(each.frame(0).clip, "trajectory 3");
+  EXPECT_EQ(each.frame(steps).clip, "trajectory 1");
+  EXPECT_EQ(each.frame(2 * steps).clip, "trajectory 0");
+  inputs.play = "every_other";
+  EXPECT_THROW(LoadTrack(dir / "t.npz", inputs), core::UsageError);
+}
+
 }  // namespace
 }  // namespace csi::render

@@ -13,6 +13,7 @@ run 0 "mocap next to the robot" - -- "$tool" "$src/data/mocap/demo/wave.bvh" --m
   --compare "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" --sheet "$tmp/side.png" --size 160x120 --end 1
 run 2 "nothing to write" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml"
 run 2 "bad size" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.mp4" --size 12
+run 2 "--play beside --trajectory" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.mp4" --play each_skill --trajectory 0
 run 2 "wrong video extension" "$tmp/out.mp4" -- "$tool" "$tmp/wave.npz" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/out.avi"
 run 3 "missing input" "$tmp/out.mp4" -- "$tool" "$tmp/none.npz" -o "$tmp/out.mp4"
 echo "garbage" > "$tmp/bad.npz"

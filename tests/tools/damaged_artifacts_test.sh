@@ -11,11 +11,11 @@ python=$3
 source "$(dirname "$0")/common.sh" csi-inspect
 cd "$src" || exit 1
 damage() { "$python" "$src/tests/tools/damage_npz.py" "$@" || fail "damage_npz.py $*"; }
-# damaged WHAT MESSAGE GOOD EDIT: writes $tmp/bad.npz from GOOD with EDIT; README's table lists
+# damaged WHAT MESSAGE GOOD EDIT: writes $tmp/bad.npz from GOOD with EDIT; docs/errors.md's table lists
 # WHAT; csi-inspect --validate refuses it saying MESSAGE.
 damaged() {
   local what=$1 message=$2 good=$3 edit=$4
-  grep -qF "| $what |" README.md || fail "README's table of damaged input lacks '$what'"
+  grep -qF "| $what |" docs/errors.md || fail "docs/errors.md's table of damaged input lacks '$what'"
   damage "$good" "$tmp/bad.npz" "$edit"
   tool_name=csi-inspect
   run 4 "$what: --validate" - -- "$bin/csi-inspect" --validate "$tmp/bad.npz"

@@ -4,7 +4,7 @@
 # about 1 h 40 min): make learning-check-NAME trains data/train/check_NAME.yaml, rolls out the
 # checkpoint the run measured best (60 x 200, uniform labels), matches the rollouts and enforces
 # csi-check's criteria (commanded-skill accuracy, every skill's own row, falls,
-# root rates against the references; docs/learning.md). Skips when the check's data is absent.
+# root rates against the references; docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md). Skips when the check's data is absent.
 # usage: locomotion_check_test.sh SRC BUILD NAME SHARED_SUBDIR
 set -u
 src=$1

@@ -50,13 +50,13 @@ sys.exit(0 if m['checkpoint'].endswith('/checkpoint_best.pt') else 1)" "$dir/csi
   got=$(/usr/bin/env python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['skills']))" "$dir/summary.json")
   [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
   # The videos play every skill in turn, and every switch to the next that the switch rollouts
-  # hold (pair (a, a+1) is trajectory a*K, (K-1, 0) is (K-1)^2; at smoke scale only the first),
-  # not the first trajectory only: their contact sheets hold a row of four 240x180 frames each.
+  # hold (by their labels; at smoke scale only some), not the first trajectory only: their
+  # contact sheets hold a row of four 240x180 frames each.
   rows() { /usr/bin/python3 -c "import struct,sys; print(struct.unpack('>II', open(sys.argv[1], 'rb').read()[16:24])[1] // 180)" "$1"; }
-  switches=$(/usr/bin/python3 -c "import re,sys,zipfile
-n = int(re.search(rb\"'shape': \\((\\d+),\", zipfile.ZipFile(sys.argv[1]).open('labels.npy').read(128)).group(1))
+  switches=$(/usr/bin/python3 -c "import io,sys,zipfile,numpy
+labels = numpy.load(io.BytesIO(zipfile.ZipFile(sys.argv[1]).read('labels.npy')))
 k = int(sys.argv[2])
-print(sum(1 for i in [a * k for a in range(k - 1)] + [(k - 1) ** 2] if i < n))" "$dir/csi/switches.npz" "$skills")
+print(sum(1 for a in range(k) if any(t[0] == a and t[-1] == (a + 1) % k for t in labels)))" "$dir/csi/switches.npz" "$skills")
   [ "$(rows "$dir/skills.png")" -eq "$skills" ] || fail "$name: skills.png has $(rows "$dir/skills.png") rows of frames, the manifest $skills skills"
   [ "$(rows "$dir/switches.png")" -eq "$switches" ] || fail "$name: switches.png has $(rows "$dir/switches.png") rows, expected $switches"
   [ "$failures" -eq "$before" ] && echo "ok: $name smoke pipeline ($got skills)"
