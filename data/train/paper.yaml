@@ -1,8 +1,6 @@
 # The paper's training settings, as `csi-train --config` reads them:
 #   csi-train --config data/train/paper.yaml --dataset D.npz --run_dir runs/x --iterations 15259
-# These are csi-train's defaults; the file names every one so a run can start from a copy.
-# Command-line options override the file.
-#
+# These are csi-train's defaults, named so that a run can start from a copy (the command line wins).
 # Whose is each value: [table] is the paper's hyper-parameter table (supplementary, TABLE II),
 # [text] its experiment section, [ours] a value the paper does not give, chosen here (the
 # comment says from where). A reader must not take [ours] for the paper's.
@@ -39,7 +37,6 @@ seed: 1                     # [ours] bookkeeping
 # (csi-train --adjust_ratio, lib/rl/skill_sampling.h: skill draws weighted to the skills the
 # discriminator scores lowest) is left out here because it is a guess and CALM, which shares
 # this file in `make experiments`, has no labels to weight.
-#
 # [ours] the penalty ramp. With the paper's weights the energy and torque penalties cost about
 # 0.13 a step against a style reward of about 0.01 in the first iterations, and standing still
 # wins (the H1 learning check's probes); off for the first 1000 iterations (134M steps at
