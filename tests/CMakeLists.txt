@@ -35,7 +35,7 @@ csi_test(robot vendor SOURCES robot/vendor_urdf_test.cpp LIBS csi_robot tinyxml 
 
 # Shell tests of each tool: success and every documented failure exit code.
 add_test(NAME tools/csi-inspect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_inspect_test.sh
-  $<TARGET_FILE:csi-inspect> ${PROJECT_SOURCE_DIR})
+  $<TARGET_FILE:csi-inspect> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-retarget>)
 
 csi_test(mocap mocap SOURCES mocap/mocap_test.cpp mocap/fbx_bounds_test.cpp LIBS csi_mocap)
 csi_test(motion retarget SOURCES motion/retarget_test.cpp LIBS csi_motion)

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -133,7 +134,9 @@ int Run(const Args& a) {
 
   const int nq = robot.model.nq();
   std::vector<float> skill = SkillRow(config, a.skill), previous_action(nq, 0.0f);
-  std::ofstream out(a.output + ".tmp");
+  // Rows are kept in memory and written once the whole drive succeeded: a failing drive leaves
+  // no file, not even a partial .tmp.
+  std::ostringstream out;
   for (int t = 0; t < a.steps; ++t) {
     const csi::sim::RobotState s = simulation.GetState();
     out << t;
@@ -152,8 +155,14 @@ int Run(const Args& a) {
     }
     if (!simulation.Step(targets)) throw std::runtime_error("the simulation blew up at step " + std::to_string(t));
   }
-  out.close();
-  if (!out || std::rename((a.output + ".tmp").c_str(), a.output.c_str()) != 0) throw std::runtime_error("cannot write " + a.output);
+  const std::string tmp = a.output + ".tmp";
+  std::ofstream file(tmp);
+  file << out.str();
+  file.close();
+  if (!file || std::rename(tmp.c_str(), a.output.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + a.output);
+  }
   return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/version.h"
+#include "core/yaml_util.h"
 
 namespace csi::core {
 namespace {
@@ -66,6 +67,11 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
   std::vector<CLI::ConfigItem> items;
   if (root.IsNull()) return items;
   if (!root.IsMap()) throw UsageError("config file must be a YAML map of option names to values");
+  if (auto repeated = FindRepeatedKey(root)) {
+    throw UsageError("config file gives option '" + repeated->first.Scalar() + "' twice (lines " +
+                         std::to_string(YamlLine(repeated->second)) + " and " + std::to_string(YamlLine(repeated->first)) + ")",
+                     "keep one of them");
+  }
   for (const auto& entry : root) {
     CLI::ConfigItem item;
     if (!entry.first.IsScalar()) {

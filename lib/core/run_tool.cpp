@@ -14,8 +14,15 @@
 namespace csi::core {
 
 int ReportError(const std::string& message, const std::string& hint, int exit_code) {
-  std::fprintf(stderr, "%s: error: %s\n", ToolName().c_str(), message.c_str());
-  if (!hint.empty()) std::fprintf(stderr, "hint: %s\n", hint.c_str());
+  // A library exception may carry no text: the line still says what happened and what to try.
+  const bool silent = message.find_first_not_of(" \t\r\n") == std::string::npos;
+  const std::string line = silent ? "failed without a message (exit " + std::to_string(exit_code) + ")" : message;
+  std::fprintf(stderr, "%s: error: %s\n", ToolName().c_str(), line.c_str());
+  if (!hint.empty()) {
+    std::fprintf(stderr, "hint: %s\n", hint.c_str());
+  } else if (silent) {
+    std::fprintf(stderr, "hint: rerun with --log_level debug to see the last step it reached\n");
+  }
   return exit_code;
 }
 

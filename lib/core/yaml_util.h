@@ -4,15 +4,23 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <set>
+#include <utility>
 #include <string>
 
 #include "core/error.h"
 
 namespace csi::core {
 
-// Reads and parses a YAML file: InputError when unreadable, FormatError when not YAML.
+// Reads and parses a YAML file: InputError when unreadable, FormatError when not YAML or when a
+// map repeats a key (yaml-cpp keeps both and a lookup sees only the first, so the second value,
+// often the one a user just edited, would be ignored without a word).
 YAML::Node LoadYamlFile(const std::string& path, const std::string& hint);
+
+// The first map key of `node`'s tree that repeats an earlier key of its map, as (the repeat,
+// the first); none when every map's keys are unique.
+std::optional<std::pair<YAML::Node, YAML::Node>> FindRepeatedKey(const YAML::Node& node);
 
 // `path:line: what` as a FormatError with `hint`; line 0 leaves it out.
 [[noreturn]] void YamlError(const std::string& path, int line, const std::string& what, const std::string& hint);

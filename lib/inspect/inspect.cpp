@@ -97,6 +97,38 @@ void InspectRobot(const Options& options) {
   if (options.validate) std::printf("\nvalid\n");
 }
 
+// --validate of an artifact: the robot its meta names (shipped, or --robot) has the artifact's
+// joints, name for name (motion, dataset) or in count (trajectories' states). A robot that is not
+// shipped and not given is a warning: the file may be sound, its joints are just not checked.
+void CheckArtifactRobot(const formats::Artifact& artifact, const Options& options) {
+  const auto& meta = artifact.meta();
+  if (!meta.contains("robot")) return;
+  const std::string name = meta["robot"].is_string() ? meta["robot"].get<std::string>() : meta["robot"].dump();
+  std::string path = options.robot.empty() ? robot::ShippedRobotPath(name) : options.robot;
+  if (options.robot.empty() && !core::FileExists(path)) {
+    // Another user's robot: the file may be sound; say what was not checked.
+    core::LogWarning("meta robot '", name, "' is no shipped robot: its joints are not checked (pass its yaml with --robot)");
+    return;
+  }
+  robot::Robot robot = robot::LoadRobot(path, options.package_paths, false);
+  if (robot.config.name != name) {
+    throw core::FormatError(options.path + ": meta robot is '" + name + "', " + path + " is robot '" + robot.config.name + "'");
+  }
+  std::vector<std::string> joints;
+  for (int i = 0; i < robot.model.nq(); ++i) joints.push_back(robot.model.actuated_joint(i).name);
+  if (meta.contains("joint_names") && meta["joint_names"] != nlohmann::json(joints)) {
+    throw core::FormatError(options.path + ": meta joint_names " + meta["joint_names"].dump().substr(0, 200) + " are not robot '" +
+                                name + "''s actuated joints " + nlohmann::json(joints).dump().substr(0, 200),
+                            "an artifact is read against its robot's joints in this order");
+  }
+  for (const auto& segment : meta.value("state_layout", nlohmann::json::array())) {
+    if (segment.value("name", std::string()) == "q" && segment.value("size", -1) != robot.model.nq()) {
+      throw core::FormatError(options.path + ": states hold " + std::to_string(segment.value("size", -1)) + " joints, robot '" +
+                              name + "' has " + std::to_string(robot.model.nq()));
+    }
+  }
+}
+
 void InspectNpz(const Options& options) {
   formats::Artifact artifact = formats::ReadNpz(options.path);
   const auto& meta = artifact.meta();
@@ -140,6 +172,7 @@ void InspectNpz(const Options& options) {
                             "csi artifacts are written by csi tools");
   }
   formats::ReadArtifact(options.path);  // version and field-table checks, throws the first problem
+  CheckArtifactRobot(artifact, options);
   for (const auto& [name, array] : artifact.arrays()) {
     for (double x : array.AsDoubles()) {
       if (!std::isfinite(x)) throw core::FormatError(options.path + ": array '" + name + "' holds NaN or inf");
@@ -291,6 +324,7 @@ void Options::Register(CLI::App& app) {
   core::AddPackagePathOption(app, &package_paths);
   app.add_flag("--validate", validate, "exit 4 when the file has any problem");
   app.add_flag("--skip_meshes", skip_meshes, "do not load mesh files");
+  app.add_option("--robot", robot, "--validate of an artifact: the yaml of the robot its meta names (default data/robots/NAME/NAME.yaml)");
   app.add_option("--units_m", units_m, "mocap: metres per file unit (0: found from the data)");
   app.add_option("--up_axis", up_axis, "mocap: the file's up axis (+x -x +y -y +z -z; default: found from the data)");
   app.add_option("--forward_axis", forward_axis,

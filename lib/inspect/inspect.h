@@ -14,6 +14,7 @@ struct Options {
   std::vector<std::string> package_paths;  // for package:// URIs of a URDF
   bool validate = false;                   // exit 4 when the file has any problem
   bool skip_meshes = false;                // do not load mesh files (faster; no geometry bounds)
+  std::string robot;                       // --validate of an artifact: its robot's yaml (default: shipped)
   // Mocap files: the file's units and axes (a skeleton map gives them for retargeting).
   // (0 / empty: found from the data through the shipped map that fits, motion/source_frame.h).
   double units_m = 0.0;

@@ -21,6 +21,11 @@ Clip ImportKeypointText(const std::string& path, double fps) {
     std::stringstream fields(line);
     std::string field;
     while (std::getline(fields, field, ',')) {
+      if (values.size() == 3 * kMaxKeypoints) {
+        throw core::FormatError(path + ":" + std::to_string(line_no) + ": more than " + std::to_string(3 * kMaxKeypoints) +
+                                    " values, " + std::to_string(kMaxKeypoints) + " keypoints at most",
+                                "one frame per line: x, y, z of each keypoint");
+      }
       size_t begin = field.find_first_not_of(" \t\r");
       if (begin == std::string::npos) continue;
       char* end = nullptr;

@@ -9,7 +9,13 @@
 
 namespace csi::mocap {
 
-// Throws InputError (missing) or FormatError (ragged or non-numeric lines, with the line).
+// A keypoint file's points per frame (motion_imitation's dog files hold 19). More is a damaged
+// file, refused before a skeleton of that many joints is built (a row of a million values took
+// 51 s in csi-inspect).
+constexpr size_t kMaxKeypoints = 1000;
+
+// Throws InputError (missing) or FormatError (ragged or non-numeric lines, more than kMaxKeypoints
+// points, with the line).
 Clip ImportKeypointText(const std::string& path, double fps);
 
 }  // namespace csi::mocap

@@ -1,8 +1,7 @@
 #include "skills/manifest.h"
 
 #include <algorithm>
-
-
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -26,10 +25,29 @@ T Get(const YAML::Node& node, const std::string& key, const T& fallback, const s
   return core::YamlGet<T>(node, key, fallback, path, kHint);
 }
 
+// Captions are words (the language stage matches them against commands): a caption with no
+// letter (`captions: 5`, `captions: [.nan]`, an empty string) is a mistake, not a description.
 std::vector<std::string> Captions(const YAML::Node& node, const std::string& key, const std::string& path) {
   if (!node[key]) return {};
-  if (node[key].IsScalar()) return {node[key].as<std::string>()};
-  return Get<std::vector<std::string>>(node, key, {}, path);
+  const YAML::Node value = node[key];
+  std::vector<YAML::Node> items;
+  if (value.IsSequence()) {
+    for (const auto& item : value) items.push_back(item);
+  } else {
+    items.push_back(value);
+  }
+  std::vector<std::string> captions;
+  for (const YAML::Node& item : items) {
+    if (!item.IsScalar()) Bad(path, core::YamlLine(item), "a caption must be text, got: " + YAML::Dump(item).substr(0, 80));
+    const std::string caption = item.Scalar();
+    double number = 0;
+    const bool plain_number = item.Tag() == "?" && YAML::convert<double>::decode(item, number);
+    if (plain_number || std::none_of(caption.begin(), caption.end(), [](unsigned char c) { return std::isalpha(c) || c >= 0x80; })) {
+      Bad(path, core::YamlLine(item), "caption '" + caption + "' holds no word: captions describe the skill in words");
+    }
+    captions.push_back(caption);
+  }
+  return captions;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "core/options.h"
 #include "core/run_tool.h"
+#include "core/yaml_util.h"
 #include "test_util.h"
 
 namespace csi::core {
@@ -63,6 +64,36 @@ TEST(YamlConfig, UnknownKeysNestedMapsAndBadYamlAreUsageErrors) {
   std::ofstream(dir / "map_key.yaml") << "{a: 1}: 2\n";
   EXPECT_EQ(Parse({"t", "--config", dir / "list_key.yaml"}).rc, 2);
   EXPECT_EQ(Parse({"t", "--config", dir / "map_key.yaml"}).rc, 2);
+}
+
+// yaml-cpp keeps both of a repeated key and a lookup sees the first: the second value, often
+// the one just edited, would be ignored without a word. Every YAML reader refuses it, naming both lines.
+TEST(YamlConfig, ARepeatedKeyIsRefusedNamingBothLines) {
+  csi::testing::TempDir dir;
+  std::ofstream(dir / "twice.yaml") << "iterations: 200\nrate: 0.5\niterations: 300\n";
+  EXPECT_EQ(Parse({"t", "--config", dir / "twice.yaml"}).rc, 2);
+  try {
+    std::ofstream(dir / "m.yaml") << "robot: r.yaml\nclips:\n  - {name: a, label: A, label: B}\n";
+    LoadYamlFile(dir / "m.yaml", "hint");
+    FAIL() << "a repeated key in a nested map was read";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:3: key 'label' appears twice in one map (first at line 3)"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "ok.yaml") << "a: {x: 1}\nb: {x: 2}\nc: [{x: 1}, {x: 2}]\n";
+  EXPECT_NO_THROW(LoadYamlFile(dir / "ok.yaml", "hint"));  // the same key in different maps
+}
+
+// An exception without text still gives a line that says so, and a hint.
+TEST(RunTool, AnErrorWithoutAMessageStillSaysWhatHappened) {
+  char name[] = "t";
+  char* argv[] = {name};
+  ::testing::internal::CaptureStderr();
+  const int rc = RunTool(1, argv, {"csi-test", "test"}, [](CLI::App&) {}, [] { throw std::runtime_error(""); });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(err.find("csi-test: error: failed without a message (exit 1)"), std::string::npos) << err;
+  EXPECT_NE(err.find("hint: rerun with --log_level debug"), std::string::npos) << err;
 }
 
 TEST(ResolvedOptions, AreTypedJson) {

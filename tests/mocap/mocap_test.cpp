@@ -320,6 +320,16 @@ TEST(KeypointText, ReadsPointsAndRejectsRaggedLines) {
   EXPECT_THROW(LoadMocap(dir / "bad.txt", options), core::FormatError);
   core::WriteFileAtomically(dir / "bad2.txt", "0, 0.5, zero\n");
   EXPECT_THROW(LoadMocap(dir / "bad2.txt", options), core::FormatError);
+  // A row of a million values is refused at its 3001st, before any skeleton is built.
+  std::string wide;
+  for (int k = 0; k < 1000000; ++k) wide += k ? ", 0" : "0";
+  core::WriteFileAtomically(dir / "wide.txt", wide + "\n");
+  try {
+    LoadMocap(dir / "wide.txt", options);
+    FAIL() << "a million-value row was read";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("wide.txt:1: more than 3000 values, 1000 keypoints at most"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Bvh, JointsNestedBeyondAnySkeletonAreRefusedBeforeAssimpRecursesIntoThem) {

@@ -73,6 +73,11 @@ for steps in abc 12abc 0; do
     data/robots/bruce/bruce.yaml --steps "$steps" -o "$tmp/d.csv"
   grep -q "'$steps'" "$tmp/stderr" || fail "onnx-drive --steps $steps: the error does not name the value"
 done
+# A drive whose output cannot be written (a directory in its place) leaves no partial .tmp.
+mkdir "$tmp/taken.csv"
+run 1 "onnx-drive onto a directory" - -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
+  data/robots/bruce/bruce.yaml --steps 5 -o "$tmp/taken.csv"
+[ -e "$tmp/taken.csv.tmp" ] && fail "onnx-drive left taken.csv.tmp"
 tool_name=csi-export
 run 2 "unknown format" "$tmp/x.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.onnx" --format tflite
 run 2 "onnx to a .pt" "$tmp/x.pt" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.pt"

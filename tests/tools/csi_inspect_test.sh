@@ -3,6 +3,7 @@
 set -u
 tool=$1
 src=$2
+retarget=$3
 source "$(dirname "$0")/common.sh" csi-inspect
 
 run 0 "help" - -- "$tool" --help
@@ -16,6 +17,20 @@ grep -q "dof 12" "$tmp/stdout" || fail "aliengo dof not printed"
 run 0 "golden artifact" - -- "$tool" --validate "$src/tests/formats/golden/motion_v1.npz"
 grep -q "motion artifact, format_version 1" "$tmp/stdout" || fail "header not printed"
 grep -q "joint_pos" "$tmp/stdout" || fail "arrays not printed"
+
+# The robot an artifact names: its joints must be the artifact's, name for name.
+grep -q "is no shipped robot: its joints are not checked" "$tmp/stderr" || fail "the golden toy robot was not reported unchecked"
+damage=$src/tests/tools/damage_npz.py
+"$retarget" "$src/data/mocap/demo/wave.bvh" --robot "$src/data/robots/h1/h1.yaml" -o "$tmp/wave.npz" --end 1 --log_level quiet >/dev/null ||
+  fail "retarget"
+run 0 "an H1 motion against H1" - -- "$tool" --validate "$tmp/wave.npz"
+swapped=$(/usr/bin/python3 -c "import json,sys,zipfile; n=json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json'))['joint_names']
+n[0], n[1] = n[1], n[0]; print(json.dumps(n))" "$tmp/wave.npz")
+/usr/bin/python3 "$damage" "$tmp/wave.npz" "$tmp/swapped.npz" "meta.joint_names=$swapped"
+run 4 "joint_names that are not the robot's" - -- "$tool" --validate "$tmp/swapped.npz"
+grep -q "are not robot 'h1''s actuated joints" "$tmp/stderr" || fail "the joint mismatch is not named: $(cat "$tmp/stderr")"
+run 4 "an H1 motion against --robot BRUCE" - -- "$tool" --validate "$tmp/wave.npz" --robot "$src/data/robots/bruce/bruce.yaml"
+run 3 "a robot yaml that does not exist" - -- "$tool" --validate "$tmp/wave.npz" --robot "$tmp/none.yaml"
 
 run 2 "no arguments" - -- "$tool"
 run 2 "unknown option" - -- "$tool" --frobnicate x.npz

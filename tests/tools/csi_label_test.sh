@@ -13,7 +13,10 @@ run 4 "empty manifest" "$tmp/out.npz" -- "$tool" "$tmp/empty.yaml" -o "$tmp/out.
 run 3 "paper manifest without its data" "$tmp/out.npz" -- "$tool" "$src/data/skills/h_interaction.yaml" -o "$tmp/out.npz" --data_dir "$tmp/nothing"
 grep -q "make data" "$tmp/stderr" || fail "the hint does not say where the data comes from"
 # Values, not bytes: a null label, a negative or empty frame crop, a NaN map unit are refused by line.
-for damage in "s/label: Walk Forward/label: null/" "s/start: 1.0,/start_frame: -3,/" "s/start: 1.0,/start_frame: 10, end_frame: 5,/"; do
+# Also a caption without a word and a repeated key (whose second value would be ignored).
+for damage in "s/label: Walk Forward/label: null/" "s/start: 1.0,/start_frame: -3,/" "s/start: 1.0,/start_frame: 10, end_frame: 5,/" \
+    "s/captions: \[walk forward\]/captions: 5/" "s/captions: \[stand still\]/captions: [.nan]/" \
+    "s/label: Marching,/label: Marching, label: March,/"; do
   sed "$damage" "$src/data/skills/demo_bruce.yaml" | sed "s|\.\./|$src/data/|g" > "$tmp/bad.yaml"
   run 4 "manifest: $damage" "$tmp/out.npz" -- "$tool" "$tmp/bad.yaml" -o "$tmp/out.npz"
 done
