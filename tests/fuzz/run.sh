@@ -36,13 +36,19 @@ seeds() {
     checkpoint_header | tokenizer | wordnet) ;;  # the kept seeds (corpus/TARGET)
   esac
 }
+# Each target's format words (TARGET.dict, where there is one) and the value tokens of
+# values.dict in one file: libFuzzer takes one -dict.
 dictionary() {
+  local words
   case $1 in
-    bvh) echo "-dict=$src/tests/fuzz/bvh.dict" ;;
-    urdf) echo "-dict=$src/tests/fuzz/xml.dict" ;;
-    robot_yaml | map_yaml | manifest | config_yaml) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
-    artifact | frames_json | checkpoint_header | tokenizer) echo "-dict=$src/tests/fuzz/json.dict" ;;
+    bvh) words=bvh.dict ;;
+    urdf) words=xml.dict ;;
+    robot_yaml | map_yaml | manifest | config_yaml) words=yaml.dict ;;
+    artifact | frames_json | checkpoint_header | tokenizer) words=json.dict ;;
+    *) words= ;;
   esac
+  cat ${words:+"$src/tests/fuzz/$words"} "$src/tests/fuzz/values.dict" > "$build/fuzz_$1.dict"
+  echo "-dict=$build/fuzz_$1.dict"
 }
 # assimp has no frame pointers: the fast unwinder stops at the zlib or libc frame it calls, and
 # lsan.supp's libassimp.so line then misses its leaks; the slow one unwinds through it.
