@@ -16,8 +16,9 @@ BIN := $(BUILD)/bin
 # help: test-locomotion  the AlienGo locomotion check's test (about 40 minutes; needs ../shared/data)
 # help: test-sanitize    the test suite under ASan + UBSan, then the threaded parts under TSan
 # help: fuzz             every parser's libFuzzer target for FUZZ_SECONDS (clang)
+# help: probe-values     PROBE_MUTANTS value-level mutants of every input kind through every reader
 # help: clean            remove BUILD and OUT
-.PHONY: all deps configure build test test-slow test-locomotion test-sanitize fuzz demo clean help
+.PHONY: all deps configure build test test-slow test-locomotion test-sanitize fuzz probe-values demo clean help
 all: build
 
 # make help: the targets, a line each (the `# help:` lines of the Makefile and pipelines/).
@@ -62,6 +63,16 @@ test-sanitize: deps
 	cmake --build $(TSAN_BUILD) -j$(JOBS) --target test_core_core test_env_env mpi_equivalence csi-label csi-train
 	cd $(TSAN_BUILD) && TSAN_OPTIONS="suppressions=$(CURDIR)/tests/sanitize/tsan.supp halt_on_error=1" \
 	  ctest --output-on-failure -R '^(core/ThreadPool|env/|tools/mpi$$)'
+
+# The value-level probe (tests/probe/probe_values.py): PROBE_MUTANTS mutants of every input kind
+# (numbers made extreme, lines repeated or cut, counts past the data) through every tool that
+# reads them, one process at a time under 30 s and 4 GB; any crash, hang, memory blow-up, exit 1,
+# missing error line or partial output fails it. Its table and findings: OUT/probe/probe.json.
+PROBE_MUTANTS ?= 5000
+probe-values: build
+	rm -rf $(OUT)/probe && mkdir -p $(OUT)/probe
+	/usr/bin/python3 tests/probe/probe_values.py --bin $(BUILD)/bin --src . --work $(OUT)/probe/work \
+	  --shared $(SHARED_DATA) --mutants $(PROBE_MUTANTS) -o $(OUT)/probe/probe.json
 
 # Every parser's libFuzzer target (tests/fuzz) built with clang, ASan and UBSan in
 # $(FUZZ_BUILD), each run FUZZ_SECONDS; a finding fails it and keeps the input in

@@ -109,5 +109,10 @@ add_subdirectory(fuzz)
 # The include graph of lib/ follows the layers of STYLE.md (no new arrows).
 add_test(NAME tools/layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/layering_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tools/docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.sh ${PROJECT_SOURCE_DIR})
+# The value-level probe at smoke scale (every input kind twice; `make probe-values` runs 5,000).
+add_test(NAME tools/probe-values COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/probe/probe_values.py
+  --bin ${PROJECT_BINARY_DIR}/bin --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/probe
+  --shared ${PROJECT_SOURCE_DIR}/../shared/data --mutants 36 --seed 2)
+set_tests_properties(tools/probe-values PROPERTIES TIMEOUT 600)
 # Every tool's docs page carries its --help as the options table.
 add_test(NAME tools/tool-docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_docs_test.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
