@@ -22,10 +22,12 @@ struct SourceClip {
   SourceFrame detected;                 // what the data say about units and axes
   mocap::ImportOptions import;          // what was applied
   std::vector<std::string> warnings;    // map values the data disagree with
+  // An inferred map's evidence: (source joint, why it was chosen); empty for a map file.
+  std::vector<std::pair<std::string, std::string>> evidence;
 };
 
-// `map_path` a map file, or "auto" / "" for the shipped map of `robot_name` that fits
-// (ChooseMap). `asf` and `amc_fps` (> 0) override the map's for AMC clips.
+// `map_path` a map file, "auto" / "" for the shipped map of `robot_name` that fits (ChooseMap)
+// or else one inferred from the skeleton, "infer" for the inferred map alone (map_inference.h). `asf` and `amc_fps` (> 0) override the map's for AMC clips.
 SourceClip LoadSourceClip(const std::string& path, const std::string& map_path, const std::string& robot_name,
                           const std::string& asf = "", double amc_fps = 0.0);
 

@@ -10,6 +10,7 @@
 #include "formats/artifact.h"
 #include "mocap/mocap_io.h"
 #include "motion/interop.h"
+#include "motion/map_inference.h"
 #include "motion/retarget_clip.h"
 
 namespace csi::retarget {
@@ -22,7 +23,9 @@ void Options::Register(CLI::App& app) {
       ->required();
   app.add_option("--robot", robot, "robot .yaml (or .urdf with its .yaml beside it)")->required();
   app.add_option("--map", map,
-                 "skeleton map .yaml, or auto: the shipped map (data/maps/) of the robot that fits the clip's joints");
+                 "skeleton map .yaml; auto: the shipped map (data/maps/) of the robot that fits the clip's joints, else one inferred "
+                 "from the skeleton; infer: the inferred map");
+  app.add_option("--write_map", write_map, "also write the map used (shipped or inferred) as a map file, for review and --map");
   app.add_flag("--accept_quality_warnings", accept_quality_warnings,
                "write the motion even when a quality gate fails (meta.json lists them under quality_warnings)");
   app.add_option("-o,--output", output, "motion .npz to write")->required();
@@ -136,7 +139,8 @@ void Run(const Options& options) {
     throw core::FormatError("quality gate failed for '" + options.input + "' with map '" + map.name + "': " +
                                 failed_details,
                             "check the map's axes, units and left/right joints (csi-inspect " + options.input +
-                                "); --accept_quality_warnings writes the motion anyway, marked");
+                                "); --accept_quality_warnings writes the motion anyway, marked" +
+                                (map.family == "inferred" ? ", and --write_map FILE the inferred map to review" : ""));
   }
   if (!failed.empty()) core::LogWarning("writing '", options.output, "' with failed quality gates: ", failed);
 
@@ -144,6 +148,7 @@ void Run(const Options& options) {
   artifact.meta()["source"] = options.input;
   artifact.meta()["map"] = map.name;
   artifact.meta()["skeleton_family"] = map.family;
+  artifact.meta()["map_inferred"] = map.family == "inferred";
   artifact.meta()["scale"] = solved.targets.scale;
   artifact.meta()["source_frame"] = {{"units_m", source.import.units_m},
                                      {"up_axis", source.import.up_axis},
@@ -159,11 +164,15 @@ void Run(const Options& options) {
   artifact.meta()["quality_warnings"] = failed_list;
   artifact.AddInput(options.input);
   if (!options.asf.empty()) artifact.AddInput(options.asf);
-  artifact.AddInput(map.path);
+  if (map.family != "inferred") artifact.AddInput(map.path);
   artifact.AddInput(robot.config.yaml_path.empty() ? robot.config.urdf : robot.config.yaml_path);
   artifact.AddInput(robot.config.urdf);
   formats::WriteArtifact(options.output, artifact);
   std::printf("%s\n", options.output.c_str());
+  if (!options.write_map.empty()) {
+    motion::WriteSkeletonMap(map, options.write_map, source.evidence);
+    std::printf("%s\n", options.write_map.c_str());
+  }
   if (!options.amp_json.empty()) {
     WriteFramesJson(options.amp_json, robot, artifact, FramesLayout::kAmpForHardware);
     std::printf("%s\n", options.amp_json.c_str());

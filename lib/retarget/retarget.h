@@ -13,7 +13,8 @@ namespace csi::retarget {
 struct Options {
   std::string input;                       // .bvh, .fbx or .amc
   std::string robot;                       // robot .yaml (or .urdf with its .yaml beside it)
-  std::string map = "auto";                // skeleton map .yaml, or auto (motion/map_choice.h)
+  std::string map = "auto";                // skeleton map .yaml, auto (motion/map_choice.h) or infer (map_inference.h)
+  std::string write_map;                   // also write the map used, for review
   std::string output;                      // motion .npz
   std::vector<std::string> package_paths;  // for the robot's package:// URIs
   std::string asf;                         // ASF of an AMC input (default SUBJECT.asf beside it)

@@ -9,6 +9,7 @@
 // to < 1 mm unless out of reach; 2 cm is the bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -293,6 +294,36 @@ TEST(RetargetSharedData, EveryRealFileWithMapAuto) {
       EXPECT_EQ(FailedGates(solved.gates), expected == expected_failures.end() ? "" : expected->second);
       EXPECT_LT(solved.quality.keypoint_error_mean_m, dog ? 0.02 : std::string(robot_name) == "h1" ? 0.05 : 0.03);
       EXPECT_EQ(solved.quality.joint_limit_violations, 0);
+    }
+  }
+}
+
+// Every human clip of ../shared/data with its map inferred (--map infer) retargets to within
+// 1 cm of its shipped map's keypoint error or better, on H1 and on BRUCE (each clip's first 2 s).
+TEST(RetargetSharedData, EveryHumanClipWithAnInferredMapMatchesItsShippedMap) {
+  CSI_SKIP_WITHOUT_SHARED_DATA();
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(csi::testing::SharedData("mocap"))) {
+    const std::string ext = entry.path().extension().string();
+    if ((ext == ".bvh" || ext == ".fbx" || ext == ".amc") && entry.path().string().find("/dog/") == std::string::npos) {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 20u);
+  for (const char* robot_name : {"h1", "bruce"}) {
+    const robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath(std::string("data/robots/") + robot_name + "/" + robot_name + ".yaml"), {}, false);
+    for (const auto& path : files) {
+      SCOPED_TRACE(std::filesystem::path(path).filename().string() + " -> " + robot_name);
+      double error[2];
+      for (int k = 0; k < 2; ++k) {
+        SourceClip source = LoadSourceClip(path, k == 0 ? "auto" : "infer", robot_name);
+        if (k == 1) EXPECT_EQ(source.map.family, "inferred");
+        const mocap::Clip clip = mocap::Crop(source.clip, 0, std::min(source.clip.num_frames - 1, static_cast<int>(2 * source.clip.fps)));
+        error[k] = RetargetClip(robot, source.map, clip, 50, SpacetimeOptions::WithIterations(6)).quality.keypoint_error_mean_m;
+      }
+      // No worse than 1 cm; it may be better (005_02, a spin, on H1: 2.7 cm against the shipped 4.7).
+      EXPECT_LE(error[1], error[0] + 0.01) << "shipped " << error[0] << " m, inferred " << error[1] << " m";
     }
   }
 }

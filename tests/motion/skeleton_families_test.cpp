@@ -15,6 +15,7 @@
 #include "mocap/joint_names.h"
 #include "mocap/mocap_io.h"
 #include "motion/map_choice.h"
+#include "motion/map_inference.h"
 #include "motion/retarget_clip.h"
 #include "test_util.h"
 
@@ -485,8 +486,8 @@ TEST(SkeletonFamilies, AnUnknownSkeletonNamesTheFamiliesAndTheJointsTheyLack) {
   Rename strange = Sides({{"LeftHip", "LeftThighBone"}, {"LeftKnee", "LeftShinBone"}});
   WriteBvh(dir / "odd.bvh", DemoWalk(), strange, "", 1.0, Eigen::Matrix3d::Identity());
   try {
-    LoadSourceClip(dir / "odd.bvh", "auto", "h1");
-    ADD_FAILURE() << "no map should fit";
+    ChooseMap(mocap::ReadMocapFile(dir / "odd.bvh", mocap::ImportOptions()).skeleton, "h1", dir / "odd.bvh");
+    ADD_FAILURE() << "no shipped map should fit";
   } catch (const core::FormatError& e) {
     std::string message = e.what();
     for (const char* family : {"cmu_cgspeed_bvh", "cmu_motionbuilder", "lafan1", "mixamo", "character_creator", "cmu_asf"}) {
@@ -586,6 +587,148 @@ TEST(SkeletonFamilies, ADogIsFoundAndRetargetedOntoAlienGo) {
     const auto& roots = solved.motion.world_from_root;
     EXPECT_NEAR((roots.back().translation().x() - roots.front().translation().x()) / 4.0, 0.825, 0.1)
         << "the dog's 1 m/s at AlienGo's scale";
+  }
+}
+
+// ---- map inference (motion/map_inference.h) ----------------------------------------------------
+
+// The demo walk's joints as (part, side): 1 left, -1 right, 0 the middle.
+const std::map<std::string, std::pair<std::string, int>> kParts = {
+    {"Hips", {"pelvis", 0}},     {"LHipJoint", {"hipjoint", 1}},   {"LeftHip", {"thigh", 1}},       {"LeftKnee", {"calf", 1}},
+    {"LeftAnkle", {"foot", 1}},  {"LeftToe", {"toe", 1}},          {"RHipJoint", {"hipjoint", -1}}, {"RightHip", {"thigh", -1}},
+    {"RightKnee", {"calf", -1}}, {"RightAnkle", {"foot", -1}},     {"RightToe", {"toe", -1}},       {"lowerback", {"spine", 0}},
+    {"Chest", {"spinemid", 0}},  {"Chest2", {"chest", 0}},         {"lowerneck", {"neck", 0}},      {"Neck", {"neckup", 0}},
+    {"Head", {"head", 0}},       {"LeftCollar", {"clavicle", 1}},  {"LeftShoulder", {"upperarm", 1}},
+    {"LeftElbow", {"forearm", 1}}, {"LeftWrist", {"hand", 1}},     {"RightCollar", {"clavicle", -1}},
+    {"RightShoulder", {"upperarm", -1}}, {"RightElbow", {"forearm", -1}}, {"RightWrist", {"hand", -1}}};
+// SMPL's own part names.
+const std::map<std::string, std::string> kSmplParts = {{"thigh", "Hip"}, {"calf", "Knee"}, {"foot", "Ankle"}, {"toe", "Foot"},
+                                                       {"clavicle", "Collar"}, {"upperarm", "Shoulder"}, {"forearm", "Elbow"},
+                                                       {"hand", "Wrist"}, {"spine", "Spine1"}, {"spinemid", "Spine2"},
+                                                       {"chest", "Spine3"}, {"neck", "Neck"}, {"head", "Head"}, {"pelvis", "Pelvis"}};
+
+std::string Capital(std::string s) {
+  s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+// The demo's joints renamed in a convention none of the shipped families uses.
+Rename Convention(const std::string& style, int swap = 1) {
+  Rename out;
+  int index = 0;
+  for (const auto& [joint, part_side] : kParts) {
+    const auto& [part, given_side] = part_side;
+    const int side = given_side * swap;
+    const std::string l = side > 0 ? "l" : "r", L = side > 0 ? "L" : "R", Left = side > 0 ? "Left" : "Right";
+    std::string name;
+    if (style == "suffix") name = side ? part + "_" + l : part;
+    if (style == "prefix") name = side ? l + Capital(part) : Capital(part);
+    if (style == "blender") name = side ? part + "." + L : part;
+    if (style == "camel") name = side ? Left + Capital(part) : Capital(part);
+    if (style == "lower") name = side ? (side > 0 ? "left" : "right") + part : part;
+    const std::string smpl = kSmplParts.count(part) ? kSmplParts.at(part) : Capital(part);
+    if (style == "smpl") name = side ? L + "_" + smpl : smpl;
+    if (style == "numbered") name = "Bone" + std::to_string(100 + index);
+    out[joint] = name;
+    ++index;
+  }
+  return out;
+}
+
+double KeypointError(const SourceClip& source, const std::string& robot_name) {
+  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+  RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
+  for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
+  return solved.quality.keypoint_error_mean_m;
+}
+
+TEST(MapInference, SideMarkersInAnyConvention) {
+  for (const char* left : {"LeftUpLeg", "lThigh", "L_Hip", "thigh.L", "hip_l", "Bip01 L Thigh", "lhipjoint", "leftthigh", "mixamorig:LeftArm"}) {
+    EXPECT_EQ(SideFromName(left), 1) << left;
+  }
+  for (const char* right : {"RightUpLeg", "rThigh", "R_Hip", "thigh.R", "hip_r", "Bip01 R Thigh", "rfemur", "rightthigh"}) {
+    EXPECT_EQ(SideFromName(right), -1) << right;
+  }
+  for (const char* none : {"Hips", "Spine2", "Head", "Bone104", "lowerback", "Chest"}) EXPECT_EQ(SideFromName(none), 0) << none;
+}
+
+// The demo walk under seven naming conventions no shipped family knows: --map auto infers the map
+// and retargets it onto H1 and BRUCE to the keypoint error of the hand-written map (0.5 cm).
+TEST(MapInference, EachNamingConventionRetargetsAsTheHandMap) {
+  for (const std::string robot : {"h1", "bruce"}) {
+    const double hand = KeypointError(LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), "auto", robot), robot);
+    for (const std::string style : {"suffix", "prefix", "blender", "camel", "lower", "smpl", "numbered"}) {
+      SCOPED_TRACE(style + " on " + robot);
+      csi::testing::TempDir dir;
+      WriteBvh(dir / "walk.bvh", DemoWalk(), Convention(style), "", 1.0, Eigen::Matrix3d::Identity());
+      SourceClip source = LoadSourceClip(dir / "walk.bvh", "auto", robot);
+      EXPECT_EQ(source.map.family, "inferred");
+      EXPECT_NEAR(KeypointError(source, robot), hand, 0.005);
+    }
+  }
+}
+
+TEST(MapInference, AnAsfAmcSkeletonIsInferredToo) {
+  csi::testing::TempDir dir;
+  const mocap::Clip walk = DemoWalk();
+  WriteAsfAmc(dir / "01.asf", dir / "01_01.amc", walk, Convention("suffix"), Turn("+y", "+z"));
+  const double hand = KeypointError(LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), "auto", "h1"), "h1");
+  SourceClip source = LoadSourceClip(dir / "01_01.amc", "infer", "h1", "", walk.fps);
+  EXPECT_EQ(source.map.family, "inferred");
+  EXPECT_NEAR(KeypointError(source, "h1"), hand, 0.005);
+}
+
+// Names that put the left leg on the right side of the rest pose: a swapped skeleton, refused.
+TEST(MapInference, SwappedSidesAreCaught) {
+  csi::testing::TempDir dir;
+  WriteBvh(dir / "swapped.bvh", DemoWalk(), Convention("suffix", -1), "", 1.0, Eigen::Matrix3d::Identity());
+  try {
+    LoadSourceClip(dir / "swapped.bvh", "infer", "h1");
+    ADD_FAILURE() << "a swapped skeleton was inferred";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("swapped sides"), std::string::npos) << e.what();
+  }
+}
+
+// A hand (five alike fingers) and a prop (one chain) have no legs: refused, saying so.
+TEST(MapInference, ASkeletonWithoutLegsIsRefused) {
+  csi::testing::TempDir dir;
+  std::string hand = "HIERARCHY\nROOT Wrist\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n";
+  for (int f = 0; f < 5; ++f) {
+    hand += "  JOINT F" + std::to_string(f) + "a\n  {\n    OFFSET " + std::to_string(f - 2) + " 0 3\n    CHANNELS 3 Zrotation Yrotation Xrotation\n";
+    hand += "    JOINT F" + std::to_string(f) + "b\n    {\n      OFFSET 0 0 3\n      CHANNELS 3 Zrotation Yrotation Xrotation\n";
+    hand += "      End Site\n      {\n        OFFSET 0 0 2\n      }\n    }\n  }\n";
+  }
+  hand += "}\nMOTION\nFrames: 2\nFrame Time: 0.02\n";
+  for (int k = 0; k < 2; ++k) {  // 6 root channels and 3 for each of the 10 finger joints
+    for (int v = 0; v < 6 + 30; ++v) hand += v ? " 0" : "0";
+    hand += "\n";
+  }
+  core::WriteFileAtomically(dir / "hand.bvh", hand);
+  try {
+    LoadSourceClip(dir / "hand.bvh", "infer", "h1");
+    ADD_FAILURE() << "a hand was taken for a human";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("no two legs"), std::string::npos) << e.what();
+  }
+}
+
+// --write_map's file read back is the same map: the same motion, bit for bit.
+TEST(MapInference, TheWrittenMapReadsBackAsTheSameMap) {
+  csi::testing::TempDir dir;
+  WriteBvh(dir / "walk.bvh", DemoWalk(), Convention("blender"), "", 1.0, Eigen::Matrix3d::Identity());
+  SourceClip inferred = LoadSourceClip(dir / "walk.bvh", "infer", "bruce");
+  WriteSkeletonMap(inferred.map, dir / "map.yaml", inferred.evidence);
+  const std::string text = core::ReadFile(dir / "map.yaml");
+  EXPECT_NE(text.find("# as LeftUpLeg: start of the two long leg segments"), std::string::npos) << text;
+  SourceClip reread = LoadSourceClip(dir / "walk.bvh", dir / "map.yaml", "bruce");
+  robot::Robot bruce = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
+  RetargetedClip a = RetargetClip(bruce, inferred.map, inferred.clip, 50, SpacetimeOptions::WithIterations(6));
+  RetargetedClip b = RetargetClip(bruce, reread.map, reread.clip, 50, SpacetimeOptions::WithIterations(6));
+  ASSERT_EQ(a.motion.num_frames(), b.motion.num_frames());
+  for (int f = 0; f < a.motion.num_frames(); ++f) {
+    ASSERT_TRUE(a.motion.q[f] == b.motion.q[f]) << "frame " << f;
+    ASSERT_TRUE(a.motion.world_from_root[f].matrix() == b.motion.world_from_root[f].matrix()) << "frame " << f;
   }
 }
 

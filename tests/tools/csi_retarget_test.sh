@@ -58,8 +58,7 @@ run 0 "mocap without a map: auto" "$tmp/auto.npz" -- "$tool" "$walk" --robot "$r
 grep -q "skeleton family cmu_cgspeed_bvh" "$tmp/stderr" || fail "auto did not name the detected family"
 python3 -c "import zipfile,json,sys; m=json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json')); assert m['skeleton_family']=='cmu_cgspeed_bvh' and m['quality_warnings']==[] and len(m['quality']['gates'])==5, m" "$tmp/auto.npz" || fail "meta.json lacks the family or the gates"
 sed -E 's/\b(Left|Right)Hip\b/\1Thigh/g' "$walk" > "$tmp/unknown.bvh"
-run 4 "a skeleton no shipped map fits" "$tmp/a.npz" -- "$tool" "$tmp/unknown.bvh" --robot "$robot" -o "$tmp/a.npz"
-grep -q "cmu_cgspeed_bvh (lacks LeftHip" "$tmp/stderr" || fail "the error does not say which joints each family lacks"
+run 0 "a skeleton no shipped map fits: inferred" - -- "$tool" "$tmp/unknown.bvh" --robot "$robot" -o "$tmp/thigh.npz" --end 1.5
 
 # Quality gates: a wrong map moves the targets, so the keypoint error stays small; each gate
 # must fail (exit 4, named), and --accept_quality_warnings writes the motion marked.
@@ -79,5 +78,33 @@ python3 -c "import zipfile,json,sys; m=json.loads(zipfile.ZipFile(sys.argv[1]).r
 echo "existing" > "$tmp/keep.npz"
 "$tool" "$tmp/truncated.bvh" --robot "$robot" --map "$map" -o "$tmp/keep.npz" 2>/dev/null
 [ "$(cat "$tmp/keep.npz")" = "existing" ] || fail "a failed run overwrote an existing output"
+
+# A skeleton no shipped family names (Left* renamed *_l): --map auto infers its map, records it
+# in meta.json, --write_map writes it for review, and that file passed back with --map gives the
+# same motion bit for bit.
+sed 's/Left\([A-Za-z]*\)/\1_l/g; s/Right\([A-Za-z]*\)/\1_r/g' "$walk" > "$tmp/renamed.bvh"
+run 0 "an unknown naming, map inferred" - -- "$tool" "$tmp/renamed.bvh" --robot "$robot" -o "$tmp/inferred.npz" --end 1.5 \
+  --write_map "$tmp/inferred_map.yaml"
+grep -q "no shipped map fits; using a map inferred" "$tmp/stderr" || fail "inference not reported"
+grep -q "as LeftUpLeg: start of the two long leg segments" "$tmp/inferred_map.yaml" || fail "the written map has no evidence comments"
+run 0 "the written map passed back" - -- "$tool" "$tmp/renamed.bvh" --robot "$robot" --map "$tmp/inferred_map.yaml" -o "$tmp/reread.npz" --end 1.5
+/usr/bin/python3 - "$tmp/inferred.npz" "$tmp/reread.npz" <<'PY' || fail "the written map does not reproduce the motion bit for bit"
+import json, sys, zipfile
+import numpy as np
+a, b = np.load(sys.argv[1]), np.load(sys.argv[2])
+assert json.loads(zipfile.ZipFile(sys.argv[1]).read("meta.json"))["map_inferred"] is True
+for name in a.files:
+    if name != "meta.json":
+        assert np.array_equal(a[name], b[name]), name
+PY
+# A hand (five alike fingers) has no legs: refused, saying so.
+{ printf 'HIERARCHY\nROOT Wrist\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n'
+  for f in 0 1 2 3 4; do printf ' JOINT F%sa\n {\n  OFFSET %s 0 3\n  CHANNELS 3 Zrotation Yrotation Xrotation\n  End Site\n  {\n   OFFSET 0 0 3\n  }\n }\n' $f $((f - 2)); done
+  printf '}\nMOTION\nFrames: 1\nFrame Time: 0.02\n0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n'; } > "$tmp/hand.bvh"
+run 4 "a hand has no legs" "$tmp/h.npz" -- "$tool" "$tmp/hand.bvh" --robot "$robot" --map infer -o "$tmp/h.npz"
+grep -q "no two legs" "$tmp/stderr" || fail "the hand's refusal does not say what is missing: $(cat "$tmp/stderr")"
+run 4 "a hand under --map auto" "$tmp/h.npz" -- "$tool" "$tmp/hand.bvh" --robot "$robot" -o "$tmp/h.npz"
+grep -q "cmu_cgspeed_bvh (lacks LeftHip" "$tmp/stderr" || fail "the error does not say which joints each family lacks"
+grep -q "nor could one be inferred: .*no two legs" "$tmp/stderr" || fail "the error does not say why inference failed"
 
 finish
