@@ -215,7 +215,6 @@ void RunCheck(const CheckOptions& options) {
       summaries.push_back({seed, pair.substr(eq + 1)});
     }
     verdict = SeedsVerdict(summaries, options.required);
-    core::WriteFileAtomically(options.output, verdict.dump(2) + "\n");
     for (const auto& s : verdict["seeds"]) {
       std::string why;
       if (s.contains("error")) {
@@ -233,7 +232,6 @@ void RunCheck(const CheckOptions& options) {
     const std::string source = std::filesystem::absolute(options.coverage).string();
     verdict = LocomotionVerdict(core::ParseJson(core::ReadFile(options.coverage), options.coverage), source,
                                 options.control);
-    core::WriteFileAtomically(options.output, verdict.dump(2) + "\n");
     const nlohmann::json& c = verdict["criteria"];
     std::printf("accuracy %.3f (>= %g), fall rate %.3f (< %g), %s distance\n", c["accuracy"]["value"].get<double>(),
                 kCheckAccuracy, c["fall_rate"]["value"].get<double>(), kCheckFalls,
@@ -250,6 +248,9 @@ void RunCheck(const CheckOptions& options) {
                   Margin(c["motion"]["margin"], " (motion", ")").c_str());
     }
   }
+  // Written once the report is printed: a metrics file whose values the report cannot read (a
+  // rate that is a list) fails before any output exists.
+  core::WriteFileAtomically(options.output, verdict.dump(2) + "\n");
   std::fflush(stdout);
   if (options.enforce && !verdict["passed"].get<bool>()) {
     throw core::FailureError(std::string(options.seeds.empty() ? "the check" : "the recipe") + " failed (" +

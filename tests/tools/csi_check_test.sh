@@ -50,6 +50,10 @@ grep -q "FAILED: the policy tells the skills apart without their label" "$tmp/st
 run 0 "a learned policy fails the control without --enforce, exit 0" "$tmp/s5.json" -- "$tool" "$tmp/learned.json" -o "$tmp/s5.json" --control
 /usr/bin/env python3 -c "import json,sys; sys.exit(1 if json.load(open(sys.argv[1]))['passed'] else 0)" "$tmp/s5.json" ||
   fail "a learned policy's control summary says passed"
+# Metrics whose rate is a list where a number belongs (the value probe's finding): exit 4, no summary.
+sed 's/"yaw_rate": \(-\?[0-9.e-]*\)/"yaw_rate": []/' "$tmp/learned.json" > "$tmp/list_rate.json"
+grep -q '"yaw_rate": \[\]' "$tmp/list_rate.json" || fail "the rate damage did not apply"
+run 4 "a rate that is a list" "$tmp/s10.json" -- "$tool" "$tmp/list_rate.json" -o "$tmp/s10.json"
 # A shuffle at the references' rates: the motion criterion passes, the gait's fails the check.
 metrics 1.0 60 1.0 shuffle > "$tmp/shuffle.json"
 verdict 1 "a shuffle at the right rates fails the check by its gait" -- "$tool" "$tmp/shuffle.json" -o "$tmp/s9.json" --enforce
