@@ -3,7 +3,7 @@
 run through every tool that reads it, one process at a time under a time and memory limit.
 
   probe_values.py --bin build/bin --src . --work DIR [--shared ../shared/data] [--mutants 5000]
-                  [--seed 1] [--timeout 30] [--memory_mb 4096] [-o probe.json]
+                  [--seed 1] [--timeout 30] [--memory_mb 4096] [--kinds bvh,urdf,...] [-o probe.json]
 
 A run is a finding when it dies by a signal (crash), runs past --timeout (hang), runs out of
 memory under the limit (exit 1 "out of memory"), exits 1 (a failure no documented code names),
@@ -294,6 +294,7 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--timeout", type=float, default=30)
     parser.add_argument("--memory_mb", type=int, default=4096)
+    parser.add_argument("--kinds", default="", help="comma-separated kinds to probe (default: all)")
     parser.add_argument("-o", "--output", default="")
     args = parser.parse_args()
     args.bin, args.src = os.path.abspath(args.bin), os.path.abspath(args.src)
@@ -304,6 +305,14 @@ def main():
     work = os.path.abspath(args.work)
     os.makedirs(work, exist_ok=True)
     kinds = prepare(args, work)
+    if args.kinds:
+        wanted = set(args.kinds.split(","))
+        unknown = wanted - {k.name for k in kinds}
+        if unknown:
+            print(f"probe_values: error: unknown --kinds {sorted(unknown)}", file=sys.stderr)
+            print(f"hint: the kinds are {', '.join(k.name for k in kinds)}", file=sys.stderr)
+            return 2
+        kinds = [k for k in kinds if k.name in wanted]
     rng = random.Random(args.seed)
     counts = {k.name: {"mutants": 0, "runs": 0, "accepted": 0, "refused": {}, "findings": 0} for k in kinds}
     findings = []
