@@ -229,6 +229,11 @@ Clip ImportAsfAmc(const std::string& asf_path, const std::string& amc_path, doub
     double v;
     while (in >> v) values.push_back(v);
     if (!in.eof()) Bad(amc_path, line_no, "non-numeric value for '" + key + "'");
+    for (double value : values) {
+      if (!std::isfinite(value) || std::abs(value) > kMaxMocapValue) {
+        Bad(amc_path, line_no, "'" + key + "' value " + std::to_string(value) + " is beyond +-1e6");
+      }
+    }
     size_t expected = key == "root" ? root_order.size() : bones[key].dofs.size();
     if (values.size() != expected) {
       Bad(amc_path, line_no, "'" + key + "' has " + std::to_string(values.size()) + " values, the ASF declares " +

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "mocap/clip.h"
 
 namespace csi::mocap {
 namespace {
@@ -55,6 +56,16 @@ void CheckBvhText(const std::string& text, const std::string& path) {
       if (!names.insert(joint).second) {
         Bad(path, number, "joint name '" + joint + "' is used twice", "every ROOT and JOINT needs its own name");
       }
+    } else if (word == "OFFSET") {
+      int count = 0;
+      for (std::string token; in >> token; ++count) {
+        double v = 0;
+        if (!FiniteNumber(token, &v) || std::abs(v) > kMaxMocapValue) {
+          Bad(path, number, "OFFSET value '" + token.substr(0, 40) + "' of joint '" + joint + "' is not a finite number within +-1e6",
+              "an OFFSET is the joint's position in its parent's frame, in the file's units");
+        }
+      }
+      if (count != 3) Bad(path, number, "OFFSET of joint '" + joint + "' has " + std::to_string(count) + " values, not 3", "");
     } else if (word == "CHANNELS") {
       std::string count;
       in >> count;
@@ -115,6 +126,9 @@ void CheckBvhText(const std::string& text, const std::string& path) {
     double v = 0;
     for (std::string token; in >> token; ++values) {
       if (!FiniteNumber(token, &v)) Bad(path, number, "'" + token.substr(0, 40) + "' is not a finite number", "");
+      if (std::abs(v) > kMaxMocapValue) {
+        Bad(path, number, "value " + token.substr(0, 40) + " is beyond +-1e6 (the file's units or degrees)", "the frame row is damaged");
+      }
     }
     if (values == 0) continue;
     if (values != channels) {

@@ -20,6 +20,11 @@ struct Skeleton {
   int size() const { return static_cast<int>(joints.size()); }
 };
 
+// The largest magnitude a mocap file's coordinate or angle may have, in the file's own units
+// (1e6: 10 km in centimetres, a million degrees). Beyond it a value is damage: finite, but its
+// velocities overflow downstream. Checked by every mocap reader (BVH, AMC, keypoint text).
+constexpr double kMaxMocapValue = 1e6;
+
 // Local (parent-frame) translation and rotation of every joint at every frame. After LoadMocap
 // the units are metres and the world is Z-up with the subject's rest pose facing +X.
 struct Clip {

@@ -34,6 +34,10 @@ Clip ImportKeypointText(const std::string& path, double fps) {
           !std::isfinite(v)) {
         throw core::FormatError(path + ":" + std::to_string(line_no) + ": '" + field + "' is not a number");
       }
+      if (std::abs(v) > kMaxMocapValue) {
+        throw core::FormatError(path + ":" + std::to_string(line_no) + ": " + field.substr(begin, 40) + " is beyond +-1e6",
+                                "keypoint positions are in the file's units (metres)");
+      }
       values.push_back(v);
     }
     if (values.empty() || values.size() % 3 != 0) {

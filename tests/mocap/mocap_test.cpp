@@ -190,6 +190,9 @@ Frame Time: 0.01
       {"JOINT Spine", "JOINT Hips", "joint name 'Hips' is used twice"},
       {"JOINT Spine", std::string("JOINT Sp\0ine", 12), "no printable name"},
       {"1 0 0 0 0 0 0 0 0", "1 0 0 nan 0 0 0 0 0", "'nan' is not a finite number"},
+      {"1 0 0 0 0 0 0 0 0", "1 1e300 0 0 0 0 0 0 0", "value 1e300 is beyond +-1e6"},
+      {"OFFSET 0 1 0\n    CHANNELS", "OFFSET 0 1e300 0\n    CHANNELS", "OFFSET value '1e300' of joint 'Spine'"},
+      {"OFFSET 0 1 0\n    CHANNELS", "OFFSET 0 1\n    CHANNELS", "OFFSET of joint 'Spine' has 2 values"},
   };
   for (const Case& c : cases) {
     std::string text = good;
@@ -320,6 +323,9 @@ TEST(KeypointText, ReadsPointsAndRejectsRaggedLines) {
   EXPECT_THROW(LoadMocap(dir / "bad.txt", options), core::FormatError);
   core::WriteFileAtomically(dir / "bad2.txt", "0, 0.5, zero\n");
   EXPECT_THROW(LoadMocap(dir / "bad2.txt", options), core::FormatError);
+  // A finite value past +-1e6 (its velocities would overflow downstream) is damage.
+  core::WriteFileAtomically(dir / "huge.txt", "0, 0.5, 0, 1, 0.5, 0\n0.1, 1e300, 0, 1.1, 0.5, 0\n");
+  EXPECT_THROW(LoadMocap(dir / "huge.txt", options), core::FormatError);
   // A row of a million values is refused at its 3001st, before any skeleton is built.
   std::string wide;
   for (int k = 0; k < 1000000; ++k) wide += k ? ", 0" : "0";
