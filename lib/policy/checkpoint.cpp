@@ -83,6 +83,20 @@ void VerifyLoaded(const Checkpoint& c, const Networks& fresh, int64_t observatio
 
 }  // namespace
 
+namespace {
+
+// The first non-blank line of a library message.
+std::string FirstLine(const std::string& text) {
+  size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return "no message";
+  size_t end = text.find('\n', begin);
+  std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  while (!line.empty() && (line.back() == ':' || line.back() == ' ' || line.back() == '\r')) line.pop_back();
+  return line;
+}
+
+}  // namespace
+
 Checkpoint LoadCheckpoint(const std::string& path) {
   Checkpoint c;
   c.header = formats::ReadCheckpointHeader(path);
@@ -117,6 +131,13 @@ Checkpoint LoadCheckpoint(const std::string& path) {
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the checkpoint archive (" + std::string(e.what_without_backtrace()) + ")",
                             "the file is truncated or from another network shape");
+  } catch (const core::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A damaged archive can reach TorchScript's type parser (torch::jit::ErrorReport, not a
+    // c10::Error): its message is several lines of source context, the first says what.
+    throw core::FormatError(path + ": cannot read the checkpoint archive (" + FirstLine(e.what()) + ")",
+                            "the file is damaged: restore it from a copy or retrain");
   }
   VerifyLoaded(c, BuildNetworks(c.header), no, ds, path);
   return c;
@@ -158,15 +179,17 @@ bool RestoreTrainingState(const std::string& path, const Checkpoint& from, Actor
   CopyParameters(*from.discriminator, *discriminator);
   if (encoder && *encoder && from.motion_encoder) CopyParameters(*from.motion_encoder, **encoder);
   torch::serialize::InputArchive archive;
-  archive.load_from(path);
   torch::serialize::InputArchive policy, disc;
-  if (!archive.try_read("policy_optimizer", policy) || !archive.try_read("discriminator_optimizer", disc)) return false;
   try {
+    archive.load_from(path);
+    if (!archive.try_read("policy_optimizer", policy) || !archive.try_read("discriminator_optimizer", disc)) return false;
     policy_optimizer.load(policy);
     discriminator_optimizer.load(disc);
   } catch (const c10::Error& e) {
     throw core::FormatError(path + ": cannot read the optimiser states (" + std::string(e.what_without_backtrace()) + ")",
                             "the checkpoint is from another network shape");
+  } catch (const std::exception& e) {
+    throw core::FormatError(path + ": cannot read the optimiser states (" + FirstLine(e.what()) + ")", "the file is damaged");
   }
   return true;
 }

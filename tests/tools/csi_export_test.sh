@@ -78,6 +78,27 @@ mkdir "$tmp/taken.csv"
 run 1 "onnx-drive onto a directory" - -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
   data/robots/bruce/bruce.yaml --steps 5 -o "$tmp/taken.csv"
 [ -e "$tmp/taken.csv.tmp" ] && fail "onnx-drive left taken.csv.tmp"
+# A checkpoint damaged inside its pickled structure (8 bytes zeroed at points of data.pkl; the
+# value probe reached TorchScript's type parser this way, exit 1) is refused as damaged (exit 4),
+# or, where the bytes change nothing it reads, validates.
+tool_name=csi-inspect
+for k in 1 2 3 4 5 6 7 8; do
+  "$python" - "$ckpt" "$tmp/pkl.pt" "$k" <<'PY'
+import shutil, sys, zipfile
+src, dst, k = sys.argv[1], sys.argv[2], int(sys.argv[3])
+info = next(i for i in zipfile.ZipFile(src).infolist() if i.filename.endswith("data.pkl"))
+data = bytearray(open(src, "rb").read())
+start = info.header_offset + 30 + len(info.filename) + len(info.extra)
+at = start + k * info.file_size // 9
+data[at:at + 8] = bytes(8)
+open(dst, "wb").write(bytes(data))
+PY
+  cp "$ckpt.json" "$tmp/pkl.pt.json"
+  "$bin/csi-inspect" --validate "$tmp/pkl.pt" > "$tmp/stdout" 2> "$tmp/stderr"
+  code=$?
+  [ "$code" -eq 0 ] || [ "$code" -eq 4 ] || fail "a checkpoint damaged in data.pkl (point $k): exit $code: $(grep error "$tmp/stderr")"
+  [ "$code" -eq 0 ] || grep -q "^csi-inspect: error: .*pkl.pt: " "$tmp/stderr" || fail "point $k: no one-line error naming the file"
+done
 tool_name=csi-export
 run 2 "unknown format" "$tmp/x.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.onnx" --format tflite
 run 2 "onnx to a .pt" "$tmp/x.pt" -- "$tool" --checkpoint "$ckpt" -o "$tmp/x.pt"
