@@ -29,7 +29,7 @@ struct HumanChains {
   FoundJoint pelvis, chest, head;
   // [0] left, [1] right: hip, knee, ankle, toe, toe end, shoulder, elbow, hand.
   FoundJoint hip[2], knee[2], ankle[2], toe[2], toe_end[2], shoulder[2], elbow[2], hand[2];
-  std::string up_axis;  // the file axis from the feet to the head in the rest pose
+  std::string up_axis;  // the file axis from the feet to the chest (frame 0, or the rest pose where it agrees)
 };
 
 // The chains of a human skeleton, from its hierarchy, its segment lengths and its pose (frame 0
