@@ -193,19 +193,31 @@ mocap::ImportOptions DescribeSourceFrame(const Options& options, const mocap::Cl
   std::vector<std::string> families = motion::FittingFamilies(file_clip.skeleton);
   // The chains map inference finds (what `--map infer`, and `--map auto` without a fitting
   // family, would map), or why it finds none.
+  // A quadruped's test (four feet level, a level spine) refuses humans; a human's alone would
+  // take some dogs' poses for upright.
+  auto name = [&](const motion::FoundJoint& f) { return f.joint < 0 ? std::string("-") : file_clip.skeleton.joints[f.joint].name; };
   try {
-    const motion::HumanChains chains = motion::FindHumanChains(file_clip, options.path);
-    auto name = [&](const motion::FoundJoint& f) { return f.joint < 0 ? std::string("-") : file_clip.skeleton.joints[f.joint].name; };
-    std::printf("chains found (map inference): pelvis %s, chest %s, head %s, up %s\n", name(chains.pelvis).c_str(),
-                name(chains.chest).c_str(), name(chains.head).c_str(), chains.up_axis.c_str());
+    const motion::QuadrupedChains chains = motion::FindQuadrupedChains(file_clip, options.path);
+    std::printf("chains found (map inference, quadruped): pelvis %s, chest %s, neck %s, head %s, up %s\n", name(chains.pelvis).c_str(),
+                name(chains.chest).c_str(), name(chains.neck).c_str(), name(chains.head).c_str(), chains.up_axis.c_str());
     for (int side = 0; side < 2; ++side) {
-      std::printf("  %s leg %s > %s > %s > %s > %s; arm %s > %s > %s\n", side == 0 ? "left " : "right", name(chains.hip[side]).c_str(),
-                  name(chains.knee[side]).c_str(), name(chains.ankle[side]).c_str(), name(chains.toe[side]).c_str(),
-                  name(chains.toe_end[side]).c_str(), name(chains.shoulder[side]).c_str(), name(chains.elbow[side]).c_str(),
-                  name(chains.hand[side]).c_str());
+      std::printf("  %s hind leg %s > %s; fore leg %s > %s\n", side == 0 ? "left " : "right", name(chains.hind_hip[side]).c_str(),
+                  name(chains.hind_toe[side]).c_str(), name(chains.fore_hip[side]).c_str(), name(chains.fore_toe[side]).c_str());
     }
-  } catch (const core::FormatError& e) {
-    std::printf("chains found (map inference): none: %s\n", e.what());
+  } catch (const core::FormatError& quadruped) {
+    try {
+      const motion::HumanChains chains = motion::FindHumanChains(file_clip, options.path);
+      std::printf("chains found (map inference, human): pelvis %s, chest %s, head %s, up %s\n", name(chains.pelvis).c_str(),
+                  name(chains.chest).c_str(), name(chains.head).c_str(), chains.up_axis.c_str());
+      for (int side = 0; side < 2; ++side) {
+        std::printf("  %s leg %s > %s > %s > %s > %s; arm %s > %s > %s\n", side == 0 ? "left " : "right", name(chains.hip[side]).c_str(),
+                    name(chains.knee[side]).c_str(), name(chains.ankle[side]).c_str(), name(chains.toe[side]).c_str(),
+                    name(chains.toe_end[side]).c_str(), name(chains.shoulder[side]).c_str(), name(chains.elbow[side]).c_str(),
+                    name(chains.hand[side]).c_str());
+      }
+    } catch (const core::FormatError& human) {
+      std::printf("chains found (map inference): none: as a human, %s; as a quadruped, %s\n", human.what(), quadruped.what());
+    }
   }
   if (!motion::AnyFittingMap(file_clip.skeleton, &map)) {
     std::printf("skeleton family: none of the shipped maps fits (see csi-retarget --map auto for the joints each lacks)\n");

@@ -112,6 +112,14 @@ bool InSubtree(const mocap::Skeleton& s, int j, int root) {
   return false;
 }
 
+// Keypoint files hang every point off one root: there is no hierarchy to find limbs in.
+void RefuseFlat(const Tree& t, const std::string& source, const std::string& hint) {
+  if (t.depth.size() > 2 && *std::max_element(t.depth.begin(), t.depth.end()) <= 1) {
+    throw core::FormatError("'" + source + "': every joint hangs off the root (a keypoint file): inference reads limbs from a joint hierarchy",
+                            "use the file's shipped map (--map auto) or " + hint);
+  }
+}
+
 // A limb pair: two siblings whose subtrees mirror each other (same joint count, reach within
 // 15 %), each reaching at least a fifth of the skeleton's extent (legs, arms; not eyes or toes).
 struct LimbPair {
@@ -186,6 +194,35 @@ int NamedSide(const mocap::Skeleton& s, const std::vector<int>& path) {
   return votes > 0 ? 1 : votes < 0 ? -1 : 0;
 }
 
+// Which of a pair of limbs is the left one (a: pa, whose hip or shoulder is ja; b: pb, jb): the
+// geometry, the hips' positions along `left` (zero: no geometry), else the names. A name that
+// contradicts the geometry refuses the skeleton (swapped sides). `pose` names the pose the
+// geometry was read in, `no_forward` why there is no geometry.
+bool FirstIsLeft(const mocap::Skeleton& skeleton, const Tree& t, const std::vector<int>& pa, const std::vector<int>& pb, int ja, int jb,
+                 const Eigen::Vector3d& left, const std::string& what, const std::string& pose, const std::string& no_forward,
+                 const std::string& source, const std::string& hint, std::string* why) {
+  const int named = NamedSide(skeleton, pa) - NamedSide(skeleton, pb);  // > 0: a is left by its names
+  if (left.isZero()) {
+    if (named == 0) {
+      throw core::FormatError("'" + source + "': cannot tell the left " + what + " from the right: " + no_forward + " and no side in the names (" +
+                                  skeleton.joints[pa.front()].name + ", " + skeleton.joints[pb.front()].name + ")",
+                              hint);
+    }
+    *why = "side from the names";
+    return named > 0;
+  }
+  // The hips' (shoulders') positions: the chains' first joints may sit at one point (CMU's
+  // LHipJoint), and feet and hands cross the midline in a spin.
+  const bool a_left = (t.position[ja] - t.position[jb]).dot(left) > 0;
+  if (named != 0 && (named > 0) != a_left) {
+    throw core::FormatError("'" + source + "': the names put " + skeleton.joints[(named > 0 ? pa : pb).front()].name + " on the left, " +
+                                pose + " on the right: a skeleton with swapped sides",
+                            "fix the names (or the pose) or write the map by hand");
+  }
+  *why = named != 0 ? "side from " + pose + ", as the names say" : "side from " + pose;
+  return a_left;
+}
+
 std::string Shortest(double v) {
   char buffer[32];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
@@ -235,6 +272,7 @@ HumanChains FindHumanChains(const mocap::Clip& file_clip, const std::string& sou
     first = rest;
   }
   Tree t = BuildTree(skeleton, rest);
+  RefuseFlat(t, source, hint);
   const double extent = t.reach[0];
   if (!(extent > 0)) throw core::FormatError("'" + source + "': every joint of the rest pose is at one point", hint);
   std::vector<LimbPair> pairs = LimbPairs(t, extent);
@@ -329,6 +367,18 @@ HumanChains FindHumanChains(const mocap::Clip& file_clip, const std::string& sou
   }
   out.up_axis = AxisName(up);
   for (size_t j = 0; j < t.position.size(); ++j) t.position[j] = pose[j].translation();
+  // A human's hands are above its feet; a quadruped's fore feet stand on the floor beside its
+  // hind feet, and its chest may be near enough above them to pass for upright.
+  if (arms) {
+    const int hands[2] = {LongestPath(t, arms->a).back(), LongestPath(t, arms->b).back()};
+    const Eigen::Vector3d feet = (t.position[leg_path[0].back()] + t.position[leg_path[1].back()]) / 2;
+    const double chest_height = (t.position[out.chest.joint] - feet).dot(up);
+    if (std::max((t.position[hands[0]] - feet).dot(up), (t.position[hands[1]] - feet).dot(up)) < 0.3 * chest_height) {
+      throw core::FormatError("'" + source + "': the fore limbs' tips (" + skeleton.joints[hands[0]].name + ", " + skeleton.joints[hands[1]].name +
+                                  ") stand at the feet's height: a quadruped, not a human skeleton",
+                              "retarget it onto a quadruped robot (--robot aliengo), or " + hint);
+    }
+  }
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
   for (int s = 0; s < 2; ++s) {
     const auto& path = leg_path[s];
@@ -339,29 +389,10 @@ HumanChains FindHumanChains(const mocap::Clip& file_clip, const std::string& sou
   const bool geometric = forward.norm() > 1e-3 * extent;
   const Eigen::Vector3d left = geometric ? up.cross(forward.normalized()) : Eigen::Vector3d::Zero();
 
-  // Which of a pair is the left one: the geometry where the toes give a forward, else the names;
-  // a name that contradicts the geometry refuses the skeleton (swapped sides).
+  const std::string pose_name = use_rest ? "the rest pose" : "frame 0";
   auto side_of = [&](const std::vector<int>& pa, const std::vector<int>& pb, int ja, int jb, const std::string& what, std::string* why) {
-    const int named = NamedSide(skeleton, pa) - NamedSide(skeleton, pb);  // > 0: a is left by its names
-    if (!geometric) {
-      if (named == 0) {
-        throw core::FormatError("'" + source + "': cannot tell the left " + what + " from the right: no toes to give a forward and no side in the names (" +
-                                    skeleton.joints[pa.front()].name + ", " + skeleton.joints[pb.front()].name + ")",
-                                hint);
-      }
-      *why = "side from the names";
-      return named > 0;
-    }
-    // The hips' (shoulders') positions: the chains' first joints may sit at one point (CMU's
-    // LHipJoint), and feet and hands cross the midline in a spin.
-    const bool a_left = (t.position[ja] - t.position[jb]).dot(left) > 0;
-    if (named != 0 && (named > 0) != a_left) {
-      throw core::FormatError("'" + source + "': the names put " + skeleton.joints[(named > 0 ? pa : pb).front()].name + " on the left, the rest pose on the right (up " +
-                                  out.up_axis + ", toes forward): a skeleton with swapped sides",
-                              "fix the names (or the rest pose) or write the map by hand");
-    }
-    *why = named != 0 ? "side from the rest pose, as the names say" : "side from the rest pose (toes forward)";
-    return a_left;
+    return FirstIsLeft(skeleton, t, pa, pb, ja, jb, left, what, pose_name + " (up " + out.up_axis + ", toes forward)", "no toes to give a forward",
+                       source, hint, why);
   };
   std::string leg_side;
   const bool a_left = side_of(leg_path[0], leg_path[1], leg_path[0][split[0] - 1], leg_path[1][split[1] - 1], "leg", &leg_side);
@@ -391,6 +422,186 @@ HumanChains FindHumanChains(const mocap::Clip& file_clip, const std::string& sou
       out.elbow[side] = {p[i], "between upper arm and forearm"};
       out.hand[side] = {p[i + 1], "end of the forearm"};
     }
+  }
+  return out;
+}
+
+QuadrupedChains FindQuadrupedChains(const mocap::Clip& file_clip, const std::string& source) {
+  const mocap::Skeleton& skeleton = file_clip.skeleton;
+  const std::string hint = "write a map by hand (see data/maps/zhang2018_dog_aliengo.yaml) and pass it with --map";
+  if (skeleton.size() < 9) {
+    throw core::FormatError("'" + source + "': " + std::to_string(skeleton.size()) + " joints cannot hold four legs and a spine", hint);
+  }
+  std::vector<Eigen::Isometry3d> rest;
+  mocap::RestPose(skeleton, &rest);
+  Tree t = BuildTree(skeleton, rest);
+  RefuseFlat(t, source, hint);
+  const double extent = t.reach[0];
+  if (!(extent > 0)) throw core::FormatError("'" + source + "': every joint of the rest pose is at one point", hint);
+  std::vector<LimbPair> pairs = LimbPairs(t, extent);
+  std::sort(pairs.begin(), pairs.end(), [&](const LimbPair& x, const LimbPair& y) { return t.depth[x.parent] < t.depth[y.parent]; });
+  if (pairs.empty()) {
+    throw core::FormatError("'" + source + "': no four legs found: no pair of sibling chains mirrors the other and reaches a fifth of the "
+                            "skeleton's size (" + std::to_string(skeleton.size()) + " joints)",
+                            hint);
+  }
+  // Hind legs: the pair nearest the root (the hips carry the root in every rig we know); fore
+  // legs: the longest other pair outside them (not ears, not toes).
+  const LimbPair hind = pairs.front();
+  auto limb_reach = [&](int j) { return t.segment[j] + t.reach[j]; };
+  const LimbPair* fore = nullptr;
+  for (size_t i = 1; i < pairs.size(); ++i) {
+    const LimbPair& p = pairs[i];
+    if (InSubtree(skeleton, p.parent, hind.a) || InSubtree(skeleton, p.parent, hind.b)) continue;
+    if (!fore || limb_reach(p.a) > limb_reach(fore->a)) fore = &p;
+  }
+  if (!fore) {
+    throw core::FormatError("'" + source + "': only two legs found (" + skeleton.joints[hind.a].name + ", " + skeleton.joints[hind.b].name +
+                                "): a quadruped needs a second pair of mirrored chains",
+                            hint);
+  }
+  QuadrupedChains out;
+  out.pelvis = {hind.parent, "the joint the hind legs (" + skeleton.joints[hind.a].name + ", " + skeleton.joints[hind.b].name + ") branch from"};
+  out.chest = {fore->parent, "the joint the fore legs (" + skeleton.joints[fore->a].name + ", " + skeleton.joints[fore->b].name + ") branch from"};
+  // The neck: from the chest, the longest branch that is no fore leg and does not lead back to
+  // the pelvis; without one the chest itself stands for it.
+  int neck = -1;
+  for (int c : t.children[out.chest.joint]) {
+    if (c == fore->a || c == fore->b || InSubtree(skeleton, out.pelvis.joint, c)) continue;
+    if (neck < 0 || limb_reach(c) > limb_reach(neck)) neck = c;
+  }
+  if (neck >= 0) {
+    const std::vector<int> head_path = LongestPath(t, neck);
+    out.neck = {neck, "the first joint of the chest's branch that is no leg (" + Describe(skeleton, head_path) + ")"};
+    int head = -1;
+    for (int j : head_path) {
+      if (head < 0 && HasWord(skeleton.joints[j].name, {"head"})) head = j;
+    }
+    out.head = head >= 0 ? FoundJoint{head, "named head"} : FoundJoint{head_path.back(), "the tip of the neck chain"};
+  } else {
+    out.neck = {out.chest.joint, "the chest (no neck branches from it)"};
+  }
+
+  // Each leg down its longest chain to the tip. The hind hip: the first joint away from the
+  // pelvis (a rig's hip joint may sit at the pelvis); the fore hip as many joints above its tip
+  // as the hind hip is above its own (the fore leg's collar bone, the scapula, stays body).
+  const std::vector<int> hind_path[2] = {LongestPath(t, hind.a), LongestPath(t, hind.b)};
+  const std::vector<int> fore_path[2] = {LongestPath(t, fore->a), LongestPath(t, fore->b)};
+  int hind_hip[2], fore_hip[2];
+  for (int s = 0; s < 2; ++s) {
+    const auto& p = hind_path[s];
+    int i = 0;
+    while (i + 2 < static_cast<int>(p.size()) && (t.position[p[i]] - t.position[hind.parent]).norm() < 0.02 * extent) ++i;
+    if (p.size() - i < 3) {
+      throw core::FormatError("'" + source + "': the hind leg " + Describe(skeleton, p) + " has no thigh and shin (3 joints at least)", hint);
+    }
+    hind_hip[s] = i;
+  }
+  const int below_hip = static_cast<int>(hind_path[0].size()) - 1 - hind_hip[0];
+  for (int s = 0; s < 2; ++s) {
+    const auto& p = fore_path[s];
+    if (p.size() < 3) {
+      throw core::FormatError("'" + source + "': the fore leg " + Describe(skeleton, p) + " has no upper and lower leg (3 joints at least)", hint);
+    }
+    fore_hip[s] = std::max(0, static_cast<int>(p.size()) - 1 - below_hip);
+  }
+
+  // Up: gravity, the normal of the floor under the four feet (in each frame the plane through
+  // the hind feet's line and the line from the hind to the fore feet; a lifted foot tilts it one
+  // way, then the other), towards the spine, averaged over the clip. The sides are read in the
+  // frame where the dog stands tallest (the least of its pelvis' height above the hind feet and
+  // its chest's above the fore feet): clips begin sitting or lying.
+  auto pose_at = [&](int f) {
+    std::vector<Eigen::Isometry3d> pose;
+    mocap::GlobalPose(file_clip, f, &pose);
+    return pose;
+  };
+  auto point = [](const std::vector<Eigen::Isometry3d>& pose, int j) { return Eigen::Vector3d(pose[j].translation()); };
+  auto feet_of = [&](const std::vector<Eigen::Isometry3d>& pose, const std::vector<int>* legs) {
+    return Eigen::Vector3d((point(pose, legs[0].back()) + point(pose, legs[1].back())) / 2);
+  };
+  std::vector<int> frames;
+  const int samples = std::min(file_clip.num_frames, 300);
+  for (int k = 0; k < samples; ++k) frames.push_back(static_cast<int>(static_cast<long>(k) * file_clip.num_frames / samples));
+  if (frames.empty()) {
+    throw core::FormatError("'" + source + "': no frames: a quadruped's sides are read from how it stands", hint);
+  }
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  for (int f : frames) {
+    const auto pose = pose_at(f);
+    const Eigen::Vector3d hind_mid = feet_of(pose, hind_path), fore_mid = feet_of(pose, fore_path);
+    Eigen::Vector3d normal = (fore_mid - hind_mid).cross(point(pose, hind_path[0].back()) - point(pose, hind_path[1].back()));
+    const Eigen::Vector3d body = (point(pose, out.pelvis.joint) + point(pose, out.chest.joint)) / 2 - (hind_mid + fore_mid) / 2;
+    if (normal.dot(body) < 0) normal = -normal;
+    if (normal.norm() > 0) up += normal.normalized();
+  }
+  if (!(up.norm() > 1e-9)) throw core::FormatError("'" + source + "': the four feet are on one line in every frame", hint);
+  up.normalize();
+  // A quadruped's fore legs hang down to that floor; a human's arms lie along it (its "floor"
+  // through hands and feet stands upright). Measured over the clip, the mean angle of shoulder
+  // to tip from straight down: 20-39 degrees in the 13 dog clips of ../shared/data (a sitting
+  // dog's hind legs fold, its fore legs stay), 49 degrees or more in its 20 human ones.
+  double hang = 0;  // the mean cosine
+  for (int f : frames) {
+    const auto pose = pose_at(f);
+    for (int s = 0; s < 2; ++s) {
+      const Eigen::Vector3d leg = point(pose, fore_path[s].back()) - point(pose, fore_path[s].front());
+      if (leg.norm() > 0) hang -= leg.normalized().dot(up) / (2.0 * frames.size());
+    }
+  }
+  if (hang < std::cos(45 * M_PI / 180)) {
+    throw core::FormatError("'" + source + "': the fore legs (" + skeleton.joints[fore->a].name + ", " + skeleton.joints[fore->b].name +
+                                ") do not hang down to the floor under the four feet (" +
+                                std::to_string(static_cast<int>(std::lround(std::acos(std::clamp(hang, -1.0, 1.0)) * 180 / M_PI))) +
+                                " degrees off down on average, 45 at most): not a quadruped",
+                            hint);
+  }
+  int stand = frames.front();
+  double tallest = -1e300;
+  for (int f : frames) {
+    const auto pose = pose_at(f);
+    const double score = std::min((point(pose, out.pelvis.joint) - feet_of(pose, hind_path)).dot(up),
+                                  (point(pose, out.chest.joint) - feet_of(pose, fore_path)).dot(up));
+    if (score > tallest) tallest = score, stand = f;
+  }
+  const std::vector<Eigen::Isometry3d> pose = pose_at(stand);
+  const Eigen::Vector3d hind_feet = feet_of(pose, hind_path), fore_feet = feet_of(pose, fore_path);
+  for (size_t j = 0; j < t.position.size(); ++j) t.position[j] = pose[j].translation();
+  out.up_axis = AxisName(up);
+  const std::string pose_name = "frame " + std::to_string(stand) + ", where it stands tallest";
+  // A quadruped stands (or sits, or lies) on four feet at one height; a human's "fore feet" are
+  // hands well above its feet. Forward: from the pelvis to the chest and from the hind feet to
+  // the fore feet, level (a sitting dog's spine rises steeply).
+  const double leg = t.reach[hind_path[0].front()] + t.segment[hind_path[0].front()];
+  if (std::abs((fore_feet - hind_feet).dot(up)) > 0.3 * leg) {
+    throw core::FormatError("'" + source + "': in " + pose_name + " the fore feet (" + skeleton.joints[fore_path[0].back()].name + ", " +
+                                skeleton.joints[fore_path[1].back()].name + ") are " +
+                                std::to_string(static_cast<int>(std::lround(100 * (fore_feet - hind_feet).dot(up) / leg))) +
+                                " % of a hind leg above the hind feet: not a quadruped on four legs",
+                            hint);
+  }
+  Eigen::Vector3d forward = t.position[out.chest.joint] - t.position[out.pelvis.joint] + fore_feet - hind_feet;
+  forward -= forward.dot(up) * up;
+  if (!(forward.norm() > 1e-3 * extent)) {
+    throw core::FormatError("'" + source + "': in " + pose_name + " the chest and fore feet are not ahead of the pelvis and hind feet: no forward to tell the sides by",
+                            hint);
+  }
+  const Eigen::Vector3d left = up.cross(forward.normalized());
+  const std::string frame = pose_name + " (up " + out.up_axis + ", the chest ahead)";
+  std::string hind_side, fore_side;
+  const bool hind_a_left = FirstIsLeft(skeleton, t, hind_path[0], hind_path[1], hind_path[0][hind_hip[0]], hind_path[1][hind_hip[1]], left,
+                                       "hind leg", frame, "", source, hint, &hind_side);
+  const bool fore_a_left = FirstIsLeft(skeleton, t, fore_path[0], fore_path[1], fore_path[0][fore_hip[0]], fore_path[1][fore_hip[1]], left,
+                                       "fore leg", frame, "", source, hint, &fore_side);
+  for (int s = 0; s < 2; ++s) {
+    const int hs = (s == 0) == hind_a_left ? 0 : 1, fs = (s == 0) == fore_a_left ? 0 : 1;
+    const auto& h = hind_path[s];
+    const auto& f = fore_path[s];
+    out.hind_hip[hs] = {h[hind_hip[s]], "the hind leg's first joint away from the pelvis; " + hind_side + " (" + Describe(skeleton, h) + ")"};
+    out.hind_toe[hs] = {h.back(), "the hind leg's tip"};
+    out.fore_hip[fs] = {f[fore_hip[s]], std::to_string(below_hip) + " joints above the fore leg's tip, as the hind hip is above its own; " +
+                                            fore_side + " (" + Describe(skeleton, f) + ")"};
+    out.fore_toe[fs] = {f.back(), "the fore leg's tip"};
   }
   return out;
 }
@@ -479,18 +690,67 @@ SkeletonMap InferHumanMap(const HumanChains& chains, const mocap::Skeleton& skel
   return map;
 }
 
+SkeletonMap InferQuadrupedMap(const QuadrupedChains& chains, const mocap::Skeleton& skeleton, const SkeletonMap& template_map,
+                              std::vector<std::pair<std::string, std::string>>* evidence) {
+  // The template's Zhang et al. 2018 names and the role each plays.
+  static const std::map<std::string, FoundJoint QuadrupedChains::*> kSingle = {{"Hips", &QuadrupedChains::pelvis},
+                                                                              {"Neck", &QuadrupedChains::neck}};
+  static const std::map<std::string, std::pair<FoundJoint (QuadrupedChains::*)[2], int>> kSided = {
+      {"LeftUpLeg", {&QuadrupedChains::hind_hip, 0}},        {"RightUpLeg", {&QuadrupedChains::hind_hip, 1}},
+      {"EndSite_LeftFoot", {&QuadrupedChains::hind_toe, 0}}, {"EndSite_RightFoot", {&QuadrupedChains::hind_toe, 1}},
+      {"LeftArm", {&QuadrupedChains::fore_hip, 0}},          {"RightArm", {&QuadrupedChains::fore_hip, 1}},
+      {"EndSite_LeftHand", {&QuadrupedChains::fore_toe, 0}}, {"EndSite_RightHand", {&QuadrupedChains::fore_toe, 1}}};
+  std::vector<std::pair<std::string, std::string>> used;
+  auto map_name = [&](const std::string& name) -> std::string {
+    const FoundJoint* f = nullptr;
+    if (auto it = kSingle.find(name); it != kSingle.end()) f = &(chains.*(it->second));
+    if (auto it = kSided.find(name); it != kSided.end()) f = &(chains.*(it->second.first))[it->second.second];
+    if (!f) {
+      throw core::FormatError("template map '" + template_map.path + "' names '" + name + "', which is no role inference knows",
+                              "quadruped inference templates use Zhang et al. 2018's joint names (data/maps/zhang2018_dog_*.yaml)");
+    }
+    const std::string joint = skeleton.joints[f->joint].name;
+    if (std::none_of(used.begin(), used.end(), [&](const auto& u) { return u.first == joint; })) {
+      used.emplace_back(joint, "as " + name + ": " + f->evidence);
+    }
+    return joint;
+  };
+  SkeletonMap map = template_map;
+  map.name = "inferred_" + template_map.robot;
+  map.family = "inferred";
+  map.path = "(inferred from the skeleton)";
+  map.import.units_m = 0;  // the template's pinned axes are its family's; this skeleton's come from its data
+  map.import.up_axis.clear();
+  map.import.forward_axis.clear();
+  for (auto& j : map.root_position) j = map_name(j);
+  for (auto& [l, r] : map.root_left) l = map_name(l), r = map_name(r);
+  map.root_forward = {map_name(map.root_forward.first), map_name(map.root_forward.second)};
+  for (auto& j : map.scale_source) j = map_name(j);
+  for (Leg& leg : map.legs) leg.source_toe = map_name(leg.source_toe), leg.source_hip = map_name(leg.source_hip);
+  for (auto& j : map.floor_joints) j = map_name(j);
+  if (evidence) *evidence = used;
+  return map;
+}
+
 SkeletonMap InferenceTemplate(const std::string& robot) {
-  for (const std::string& path : ShippedMapPaths()) {
-    SkeletonMap map = LoadSkeletonMap(path);
-    if (map.robot == robot && map.family == "lafan1" && map.method == "humanoid") return map;
+  std::vector<SkeletonMap> shipped;
+  for (const std::string& path : ShippedMapPaths()) shipped.push_back(LoadSkeletonMap(path));
+  for (const char* family : {"lafan1", "zhang2018_dog"}) {
+    for (const SkeletonMap& map : shipped) {
+      if (map.robot == robot && map.family == family) return map;
+    }
   }
-  throw core::FormatError("robot '" + robot + "' has no template for map inference (a shipped lafan1_" + robot + ".yaml)",
+  throw core::FormatError("robot '" + robot + "' has no template for map inference (a shipped lafan1_" + robot + ".yaml or zhang2018_dog_" +
+                              robot + ".yaml)",
                           "write the map by hand and pass it with --map");
 }
 
 SkeletonMap InferMap(const mocap::Clip& file_clip, const std::string& robot, const std::string& source,
                      std::vector<std::pair<std::string, std::string>>* evidence) {
   const SkeletonMap template_map = InferenceTemplate(robot);
+  if (template_map.method == "quadruped") {
+    return InferQuadrupedMap(FindQuadrupedChains(file_clip, source), file_clip.skeleton, template_map, evidence);
+  }
   return InferHumanMap(FindHumanChains(file_clip, source), file_clip.skeleton, template_map, evidence);
 }
 
@@ -510,7 +770,7 @@ void WriteSkeletonMap(const SkeletonMap& map, const std::string& path, const std
   };
   std::ostringstream out;
   out << "# Skeleton map " << map.name << " (" << map.path << "), written by csi-retarget --write_map: review it, edit it,\n"
-      << "# pass it back with --map. Each keypoint's comment says why its source joint was chosen.\n";
+      << "# pass it back with --map. Each keypoint's (leg's) comment says why its source joint was chosen.\n";
   for (const auto& [joint, text] : comments) {
     if (joint.empty()) out << "# " << text << "\n";
   }
@@ -539,7 +799,7 @@ void WriteSkeletonMap(const SkeletonMap& map, const std::string& path, const std
   if (!map.legs.empty()) out << "legs:\n";
   for (const Leg& leg : map.legs) {
     out << "  - {toe_link: " << q(leg.toe_link) << ", hip_link: " << q(leg.hip_link) << ", source_toe: " << q(leg.source_toe)
-        << ", source_hip: " << q(leg.source_hip) << "}\n";
+        << ", source_hip: " << q(leg.source_hip) << "}" << why(leg.source_hip) << "\n";
   }
   out << "floor_joints: " << list(map.floor_joints) << "\n";
   if (!map.feet.empty()) {

@@ -1,10 +1,11 @@
-// A skeleton map inferred for a human skeleton that no shipped family fits (`--map infer`, and
-// `--map auto` when none fits). The skeleton's hierarchy and rest pose find the pelvis, the
-// spine up to the chest, the head and each side's hip-knee-ankle-toe and shoulder-elbow-wrist
-// chains; the names are evidence (side markers and part words) that must not contradict the
-// geometry. The map is the robot's shipped template map (lafan1_ROBOT.yaml) with each of its
-// source joints replaced by the joint found for the same role, so every robot with a template
-// gets inference.
+// A skeleton map inferred for a skeleton that no shipped family fits (`--map infer`, and
+// `--map auto` when none fits). Humans: the hierarchy and rest pose find the pelvis, the spine
+// up to the chest, the head and each side's hip-knee-ankle-toe and shoulder-elbow-wrist chains.
+// Quadrupeds: the hind and fore leg pairs, the spine between them and the neck. The names are
+// evidence (side markers and part words) that must not contradict the geometry. The map is the
+// robot's shipped template map (lafan1_ROBOT.yaml for a humanoid, zhang2018_dog_ROBOT.yaml for
+// a quadruped) with each of its source joints replaced by the joint found for the same role, so
+// every robot with a template gets inference.
 #pragma once
 
 #include <string>
@@ -39,18 +40,38 @@ struct HumanChains {
 // contradicts the side its geometry gives (`LeftUpLeg` on the right: a swapped skeleton).
 HumanChains FindHumanChains(const mocap::Clip& file_clip, const std::string& source);
 
+// The chains of a quadruped skeleton: two pairs of legs (the hind pair nearest the root, the
+// fore pair the longest other), the spine between their branching joints and the neck, read in
+// frame 0 (or the rest pose where it stands the same way up). FormatError (exit 4) saying what
+// is missing when there are not four legs, when the skeleton does not stand on them (a human:
+// its "fore feet" are hands above the floor, its spine upright), or when a name contradicts the
+// side its geometry gives.
+struct QuadrupedChains {
+  FoundJoint pelvis, chest, neck, head;
+  // [0] left, [1] right. The hip is where the leg leaves the body (the robot's hip follows it),
+  // the toe the leg's tip (the robot's foot follows it relative to the hip).
+  FoundJoint hind_hip[2], hind_toe[2], fore_hip[2], fore_toe[2];
+  std::string up_axis;  // the file axis from the feet to the spine, in the pose the sides are read in
+};
+QuadrupedChains FindQuadrupedChains(const mocap::Clip& file_clip, const std::string& source);
+
 // The template's map with its source joints replaced by the chains' joints; `name`, `family`
 // and `path` say it was inferred. Keypoints whose role the skeleton lacks (no toe, no arm) are
 // dropped. `evidence` (optional) receives one line per source joint used, for --write_map.
 SkeletonMap InferHumanMap(const HumanChains& chains, const mocap::Skeleton& skeleton, const SkeletonMap& template_map,
                           std::vector<std::pair<std::string, std::string>>* evidence = nullptr);
 
-// The robot's template for inference: data/maps/lafan1_ROBOT.yaml. FormatError when the robot
-// has none (quadrupeds, robots without a shipped human map).
+// The quadruped template's map (zhang2018_dog_ROBOT.yaml) with its legs, root and floor joints
+// taken from the chains. The template's units and axes are dropped: the data gives them.
+SkeletonMap InferQuadrupedMap(const QuadrupedChains& chains, const mocap::Skeleton& skeleton, const SkeletonMap& template_map,
+                              std::vector<std::pair<std::string, std::string>>* evidence = nullptr);
+
+// The robot's template for inference: data/maps/lafan1_ROBOT.yaml (humanoids), else
+// data/maps/zhang2018_dog_ROBOT.yaml (quadrupeds). FormatError when the robot has neither.
 SkeletonMap InferenceTemplate(const std::string& robot);
 
-// The clip's inferred map for `robot` (FindHumanChains + InferHumanMap + the template); the clip
-// as read (file units and axes).
+// The clip's inferred map for `robot`: the template's kind of chains (human or quadruped), then
+// the map; the clip as read (file units and axes).
 SkeletonMap InferMap(const mocap::Clip& file_clip, const std::string& robot, const std::string& source,
                      std::vector<std::pair<std::string, std::string>>* evidence = nullptr);
 

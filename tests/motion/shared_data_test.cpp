@@ -298,22 +298,25 @@ TEST(RetargetSharedData, EveryRealFileWithMapAuto) {
   }
 }
 
-// Every human clip of ../shared/data with its map inferred (--map infer) retargets to within
-// 1 cm of its shipped map's keypoint error or better, on H1 and on BRUCE (each clip's first 2 s).
-TEST(RetargetSharedData, EveryHumanClipWithAnInferredMapMatchesItsShippedMap) {
+// Every clip of ../shared/data with its map inferred (--map infer) retargets to within 1 cm of
+// its shipped map's keypoint error or better: the human clips on H1 and on BRUCE, the dog BVHs on
+// AlienGo (each clip's first 2 s). Keypoint files have no hierarchy to infer from: refused.
+TEST(RetargetSharedData, EveryClipWithAnInferredMapMatchesItsShippedMap) {
   CSI_SKIP_WITHOUT_SHARED_DATA();
-  std::vector<std::string> files;
+  std::vector<std::string> human, dog, keypoints;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(csi::testing::SharedData("mocap"))) {
-    const std::string ext = entry.path().extension().string();
-    if ((ext == ".bvh" || ext == ".fbx" || ext == ".amc") && entry.path().string().find("/dog/") == std::string::npos) {
-      files.push_back(entry.path().string());
-    }
+    const std::string ext = entry.path().extension().string(), path = entry.path().string();
+    const bool is_dog = path.find("/dog/") != std::string::npos;
+    if (ext == ".bvh" || ext == ".fbx" || ext == ".amc") (is_dog ? dog : human).push_back(path);
+    if (path.find("_joint_pos.txt") != std::string::npos) keypoints.push_back(path);
   }
-  std::sort(files.begin(), files.end());
-  ASSERT_GE(files.size(), 20u);
-  for (const char* robot_name : {"h1", "bruce"}) {
+  std::sort(human.begin(), human.end());
+  std::sort(dog.begin(), dog.end());
+  ASSERT_GE(human.size(), 20u);
+  ASSERT_GE(dog.size(), 10u);
+  for (const char* robot_name : {"h1", "bruce", "aliengo"}) {
     const robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath(std::string("data/robots/") + robot_name + "/" + robot_name + ".yaml"), {}, false);
-    for (const auto& path : files) {
+    for (const auto& path : std::string(robot_name) == "aliengo" ? dog : human) {
       SCOPED_TRACE(std::filesystem::path(path).filename().string() + " -> " + robot_name);
       double error[2];
       for (int k = 0; k < 2; ++k) {
@@ -324,6 +327,14 @@ TEST(RetargetSharedData, EveryHumanClipWithAnInferredMapMatchesItsShippedMap) {
       }
       // No worse than 1 cm; it may be better (005_02, a spin, on H1: 2.7 cm against the shipped 4.7).
       EXPECT_LE(error[1], error[0] + 0.01) << "shipped " << error[0] << " m, inferred " << error[1] << " m";
+    }
+  }
+  for (const auto& path : keypoints) {
+    try {
+      LoadSourceClip(path, "infer", "aliengo");
+      ADD_FAILURE() << path << ": a keypoint file was inferred";
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("keypoint file"), std::string::npos) << e.what();
     }
   }
 }

@@ -732,5 +732,86 @@ TEST(MapInference, TheWrittenMapReadsBackAsTheSameMap) {
   }
 }
 
+// The procedural dog's joints as (part, side), for renaming it into conventions no shipped dog
+// family uses; its end sites keep the reader's names (EndSite_ + the renamed parent).
+Rename DogConvention(const std::string& style, int swap = 1) {
+  const std::map<std::string, std::pair<std::string, int>> parts = {
+      {"Hips", {"pelvis", 0}},          {"Spine", {"spine", 0}},          {"Spine1", {"chest", 0}},
+      {"Neck", {"neck", 0}},            {"Head", {"head", 0}},            {"Tail", {"tail", 0}},
+      {"LeftShoulder", {"scapula", 1}}, {"LeftArm", {"humerus", 1}},      {"LeftForeArm", {"radius", 1}},
+      {"LeftHand", {"paw", 1}},         {"LeftUpLeg", {"femur", 1}},      {"LeftLeg", {"tibia", 1}},
+      {"LeftFoot", {"hock", 1}},        {"RightShoulder", {"scapula", -1}}, {"RightArm", {"humerus", -1}},
+      {"RightForeArm", {"radius", -1}}, {"RightHand", {"paw", -1}},       {"RightUpLeg", {"femur", -1}},
+      {"RightLeg", {"tibia", -1}},      {"RightFoot", {"hock", -1}}};
+  Rename out;
+  int index = 0;
+  for (const auto& [joint, part_side] : parts) {
+    const int side = part_side.second * swap;
+    const std::string& part = part_side.first;
+    if (style == "blender") out[joint] = side ? part + (side > 0 ? ".L" : ".R") : part;
+    if (style == "suffix") out[joint] = side ? part + (side > 0 ? "_l" : "_r") : part;
+    if (style == "numbered") out[joint] = "Bone" + std::to_string(100 + index);
+    ++index;
+  }
+  return out;
+}
+
+// The procedural dog under conventions no shipped dog family knows: --map auto infers the map
+// onto AlienGo and retargets it as the shipped map does (keypoint error within 0.5 cm, the
+// dog's 1 m/s at AlienGo's scale), whatever the names.
+TEST(MapInference, ADogInAnyConventionRetargetsOntoAlienGoAsTheShippedMap) {
+  csi::testing::TempDir dir;
+  const mocap::Clip dog = ProceduralDog(100);
+  WriteBvh(dir / "shipped.bvh", dog, {}, "", 1.0, Eigen::Matrix3d::Identity());
+  const SourceClip shipped = LoadSourceClip(dir / "shipped.bvh", "auto", "aliengo");
+  ASSERT_EQ(shipped.map.family, "zhang2018_dog");
+  const double hand = KeypointError(shipped, "aliengo");
+  robot::Robot aliengo = robot::LoadRobot(csi::testing::SourcePath("data/robots/aliengo/aliengo.yaml"), {}, false);
+  for (const std::string style : {"blender", "suffix", "numbered"}) {
+    SCOPED_TRACE(style);
+    WriteBvh(dir / (style + ".bvh"), dog, DogConvention(style), "", 1.0, Eigen::Matrix3d::Identity());
+    SourceClip source = LoadSourceClip(dir / (style + ".bvh"), "auto", "aliengo");
+    EXPECT_EQ(source.map.family, "inferred");
+    EXPECT_EQ(source.map.method, "quadruped");
+    EXPECT_NEAR(KeypointError(source, "aliengo"), hand, 0.005);
+    const RetargetedClip solved = RetargetClip(aliengo, source.map, source.clip, 50, SpacetimeOptions::WithIterations(1));
+    const auto& roots = solved.motion.world_from_root;
+    EXPECT_NEAR((roots.back().translation() - roots.front().translation()).norm() / 4.0, 0.825, 0.1);
+  }
+  const mocap::Clip read = mocap::ReadMocapFile(dir / "numbered.bvh", {});
+  const QuadrupedChains chains = FindQuadrupedChains(read, "numbered.bvh");
+  const Rename numbered = DogConvention("numbered");
+  auto name = [&](const FoundJoint& f) { return read.skeleton.joints[f.joint].name; };
+  EXPECT_EQ(name(chains.hind_hip[0]), numbered.at("LeftUpLeg")) << "left from the geometry alone";
+  EXPECT_EQ(name(chains.fore_hip[1]), numbered.at("RightArm")) << "the fore hip as far above the paw as the hind hip";
+  EXPECT_EQ(name(chains.neck), numbered.at("Neck"));
+}
+
+TEST(MapInference, ADogWithSwappedSidesIsCaught) {
+  csi::testing::TempDir dir;
+  WriteBvh(dir / "swapped.bvh", ProceduralDog(100), DogConvention("suffix", -1), "", 1.0, Eigen::Matrix3d::Identity());
+  try {
+    LoadSourceClip(dir / "swapped.bvh", "infer", "aliengo");
+    ADD_FAILURE() << "a swapped dog was inferred";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("swapped sides"), std::string::npos) << e.what();
+  }
+}
+
+// A human onto a quadruped: its arms do not stand on the floor; refused, saying so. And a human
+// finder refuses a dog.
+TEST(MapInference, AHumanIsNoQuadrupedAndADogNoHuman) {
+  csi::testing::TempDir dir;
+  WriteBvh(dir / "walk.bvh", DemoWalk(), Convention("suffix"), "", 1.0, Eigen::Matrix3d::Identity());
+  try {
+    LoadSourceClip(dir / "walk.bvh", "infer", "aliengo");
+    ADD_FAILURE() << "a human was taken for a quadruped";
+  } catch (const core::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a quadruped"), std::string::npos) << e.what();
+  }
+  WriteBvh(dir / "dog.bvh", ProceduralDog(100), DogConvention("suffix"), "", 1.0, Eigen::Matrix3d::Identity());
+  EXPECT_THROW(LoadSourceClip(dir / "dog.bvh", "infer", "h1"), core::FormatError);
+}
+
 }  // namespace
 }  // namespace csi::motion

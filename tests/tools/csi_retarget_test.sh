@@ -106,5 +106,8 @@ grep -q "no two legs" "$tmp/stderr" || fail "the hand's refusal does not say wha
 run 4 "a hand under --map auto" "$tmp/h.npz" -- "$tool" "$tmp/hand.bvh" --robot "$robot" -o "$tmp/h.npz"
 grep -q "cmu_cgspeed_bvh (lacks LeftHip" "$tmp/stderr" || fail "the error does not say which joints each family lacks"
 grep -q "nor could one be inferred: .*no two legs" "$tmp/stderr" || fail "the error does not say why inference failed"
+# A human onto a quadruped robot: inference reads it with the robot's dog template and refuses it.
+run 4 "a human under a quadruped's inference" "$tmp/q.npz" -- "$tool" "$walk" --robot "$src/data/robots/aliengo/aliengo.yaml" --map infer -o "$tmp/q.npz"
+grep -q "not a quadruped" "$tmp/stderr" || fail "the quadruped refusal does not say why: $(cat "$tmp/stderr")"
 
 finish
