@@ -713,25 +713,6 @@ TEST(MapInference, ASkeletonWithoutLegsIsRefused) {
   }
 }
 
-// --write_map's file read back is the same map: the same motion, bit for bit.
-TEST(MapInference, TheWrittenMapReadsBackAsTheSameMap) {
-  csi::testing::TempDir dir;
-  WriteBvh(dir / "walk.bvh", DemoWalk(), Convention("blender"), "", 1.0, Eigen::Matrix3d::Identity());
-  SourceClip inferred = LoadSourceClip(dir / "walk.bvh", "infer", "bruce");
-  WriteSkeletonMap(inferred.map, dir / "map.yaml", inferred.evidence);
-  const std::string text = core::ReadFile(dir / "map.yaml");
-  EXPECT_NE(text.find("# as LeftUpLeg: start of the two long leg segments"), std::string::npos) << text;
-  SourceClip reread = LoadSourceClip(dir / "walk.bvh", dir / "map.yaml", "bruce");
-  robot::Robot bruce = robot::LoadRobot(csi::testing::SourcePath("data/robots/bruce/bruce.yaml"), {}, false);
-  RetargetedClip a = RetargetClip(bruce, inferred.map, inferred.clip, 50, SpacetimeOptions::WithIterations(6));
-  RetargetedClip b = RetargetClip(bruce, reread.map, reread.clip, 50, SpacetimeOptions::WithIterations(6));
-  ASSERT_EQ(a.motion.num_frames(), b.motion.num_frames());
-  for (int f = 0; f < a.motion.num_frames(); ++f) {
-    ASSERT_TRUE(a.motion.q[f] == b.motion.q[f]) << "frame " << f;
-    ASSERT_TRUE(a.motion.world_from_root[f].matrix() == b.motion.world_from_root[f].matrix()) << "frame " << f;
-  }
-}
-
 // The procedural dog's joints as (part, side), for renaming it into conventions no shipped dog
 // family uses; its end sites keep the reader's names (EndSite_ + the renamed parent).
 Rename DogConvention(const std::string& style, int swap = 1) {
@@ -811,6 +792,33 @@ TEST(MapInference, AHumanIsNoQuadrupedAndADogNoHuman) {
   }
   WriteBvh(dir / "dog.bvh", ProceduralDog(100), DogConvention("suffix"), "", 1.0, Eigen::Matrix3d::Identity());
   EXPECT_THROW(LoadSourceClip(dir / "dog.bvh", "infer", "h1"), core::FormatError);
+}
+
+// --write_map's file read back is the same map: the same motion, bit for bit (a human on BRUCE,
+// a dog on AlienGo).
+TEST(MapInference, TheWrittenMapReadsBackAsTheSameMap) {
+  for (const std::string robot_name : {"bruce", "aliengo"}) {
+    SCOPED_TRACE(robot_name);
+    csi::testing::TempDir dir;
+    const bool dog = robot_name == "aliengo";
+    WriteBvh(dir / "clip.bvh", dog ? ProceduralDog(100) : DemoWalk(), dog ? DogConvention("blender") : Convention("blender"), "", 1.0,
+             Eigen::Matrix3d::Identity());
+    SourceClip inferred = LoadSourceClip(dir / "clip.bvh", "infer", robot_name);
+    WriteSkeletonMap(inferred.map, dir / "map.yaml", inferred.evidence);
+    const std::string text = core::ReadFile(dir / "map.yaml");
+    EXPECT_NE(text.find(dog ? "# as LeftArm: 3 joints above the fore leg's tip" : "# as LeftUpLeg: start of the two long leg segments"),
+              std::string::npos)
+        << text;
+    SourceClip reread = LoadSourceClip(dir / "clip.bvh", dir / "map.yaml", robot_name);
+    robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+    RetargetedClip a = RetargetClip(robot, inferred.map, inferred.clip, 50, SpacetimeOptions::WithIterations(6));
+    RetargetedClip b = RetargetClip(robot, reread.map, reread.clip, 50, SpacetimeOptions::WithIterations(6));
+    ASSERT_EQ(a.motion.num_frames(), b.motion.num_frames());
+    for (int f = 0; f < a.motion.num_frames(); ++f) {
+      ASSERT_TRUE(a.motion.q[f] == b.motion.q[f]) << "frame " << f;
+      ASSERT_TRUE(a.motion.world_from_root[f].matrix() == b.motion.world_from_root[f].matrix()) << "frame " << f;
+    }
+  }
 }
 
 }  // namespace
