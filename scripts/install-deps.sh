@@ -13,8 +13,8 @@ packages=(
   libeigen3-dev libsuitesparse-dev
   # lib/robot, lib/mocap
   liburdfdom-dev libtinyxml-dev libassimp-dev
-  # lib/sim
-  libbullet-dev
+  # lib/sim: Bullet trains; MuJoCo is the second simulator exported policies are checked in
+  libbullet-dev libmujoco-dev
   # libtorch falls back to netlib reference BLAS (6x slower) unless OpenBLAS is installed.
   libopenblas0-openmp
   # csi-match / csi-apd: Eigen's products through the system BLAS (libblas.so, cblas.h)

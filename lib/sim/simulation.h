@@ -29,28 +29,44 @@ struct RobotState {
   Eigen::VectorXd q, qd;
 };
 
-class Simulation {
+// What a simulator offers a controller and an evaluator: exact state setting and reading, PD
+// control steps, ground contact and link poses. Bullet (Simulation, below: training) and MuJoCo
+// (mujoco_simulation.h: the second simulator policies are checked in) implement it.
+class Physics {
+ public:
+  virtual ~Physics() = default;
+  virtual void SetState(const RobotState& state) = 0;
+  virtual RobotState GetState() const = 0;
+  // One control step towards PD `targets` (size nq); false when the state blew up.
+  virtual bool Step(const Eigen::VectorXd& targets) = 0;
+  virtual void StepPhysicsOnly(int physics_steps) = 0;
+  virtual bool TouchesGround(int link_idx) const = 0;
+  virtual std::vector<Eigen::Isometry3d> LinkPoses() const = 0;
+  virtual const Eigen::VectorXd& last_torques() const = 0;
+};
+
+class Simulation : public Physics {
  public:
   Simulation(const robot::Robot& robot, const SimOptions& options);
-  ~Simulation();
+  ~Simulation() override;
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   // Sets every coordinate exactly (episode starts from reference states).
-  void SetState(const RobotState& state);
-  RobotState GetState() const;
+  void SetState(const RobotState& state) override;
+  RobotState GetState() const override;
 
   // One control step: physics_steps_per_control PD + physics steps towards `targets` (size nq).
   // Returns false when the state blew up (NaN, absurd speeds); the caller resets.
-  bool Step(const Eigen::VectorXd& targets);
+  bool Step(const Eigen::VectorXd& targets) override;
   // Advances the physics alone, no control (benchmarks compare against it).
-  void StepPhysicsOnly(int physics_steps);
+  void StepPhysicsOnly(int physics_steps) override;
   // Whether link `link_idx` (RobotModel index) touches the ground plane.
-  bool TouchesGround(int link_idx) const;
+  bool TouchesGround(int link_idx) const override;
   // World pose of each model link as Bullet has it (for checks against ForwardKinematics).
-  std::vector<Eigen::Isometry3d> LinkPoses() const;
+  std::vector<Eigen::Isometry3d> LinkPoses() const override;
   // The torques applied in the last physics step (size nq).
-  const Eigen::VectorXd& last_torques() const { return torques_; }
+  const Eigen::VectorXd& last_torques() const override { return torques_; }
 
   const robot::Robot& robot() const { return robot_; }
   const SimOptions& options() const { return options_; }

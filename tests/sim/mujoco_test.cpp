@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.h"
+#include "robot/kinematics.h"
+#include "sim/mujoco_simulation.h"
+#include "test_util.h"
+
+namespace csi::sim {
+namespace {
+
+robot::Robot Load(const std::string& name) {
+  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
+}
+
+// One second holding the default pose from a standing start; the root's final height and the
+// least upright its trunk was.
+std::pair<double, double> Stand(Physics& sim, const robot::Robot& robot, const SimOptions& options) {
+  RobotState start;
+  start.world_from_root.translation().z() = robot.config.base_height + 0.005;
+  start.q = robot.DefaultPose();
+  start.qd = Eigen::VectorXd::Zero(robot.model.nq());
+  sim.SetState(start);
+  double upright = 1;
+  const int steps = static_cast<int>(1.0 / (options.physics_dt * options.physics_steps_per_control));
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_TRUE(sim.Step(robot.DefaultPose()));
+    upright = std::min(upright, sim.GetState().world_from_root.linear()(2, 2));
+  }
+  return {sim.GetState().world_from_root.translation().z(), upright};
+}
+
+// Each shipped robot, loaded in MuJoCo from the URDF csi reads, holds its default pose under PD
+// for a second on the ground and stands as high as in Bullet (2 cm), its feet on the ground.
+TEST(Mujoco, EachShippedRobotStandsAsHighAsInBullet) {
+  for (const char* name : {"h1", "bruce", "aliengo"}) {
+    SCOPED_TRACE(name);
+    const robot::Robot robot = Load(name);
+    const SimOptions options;
+    Simulation bullet(robot, options);
+    MujocoSimulation mujoco(robot, options);
+    const auto [bullet_height, bullet_upright] = Stand(bullet, robot, options);
+    const auto [mujoco_height, mujoco_upright] = Stand(mujoco, robot, options);
+    std::printf("  %s: standing height Bullet %.4f m, MuJoCo %.4f m (upright %.3f, %.3f)\n", name, bullet_height, mujoco_height,
+                bullet_upright, mujoco_upright);
+    EXPECT_NEAR(mujoco_height, bullet_height, 0.02);
+    EXPECT_GT(mujoco_upright, 0.95);
+    for (const std::string& foot : robot.config.feet) {
+      for (const auto& ee : robot.config.end_effectors) {
+        if (ee.name == foot) EXPECT_TRUE(mujoco.TouchesGround(robot.model.FindLink(ee.link))) << foot;
+      }
+    }
+    for (const auto& link : robot.config.termination_contacts) EXPECT_FALSE(mujoco.TouchesGround(robot.model.FindLink(link))) << link;
+  }
+}
+
+// The MJCF places every link where csi's kinematics does, and the state reads back exactly.
+TEST(Mujoco, SetStateIsExactAndLinksSitWhereTheKinematicsPutThem) {
+  for (const char* name : {"h1", "aliengo"}) {
+    SCOPED_TRACE(name);
+    const robot::Robot robot = Load(name);
+    MujocoSimulation sim(robot, SimOptions());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    RobotState in;
+    in.world_from_root.linear() = Eigen::AngleAxisd(u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized()).toRotationMatrix();
+    in.world_from_root.translation() = Eigen::Vector3d(u(rng), u(rng), 1 + u(rng));
+    in.root_lin_vel = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    in.root_ang_vel = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    in.q = robot.DefaultPose();
+    in.qd = Eigen::VectorXd::Zero(robot.model.nq());
+    for (int i = 0; i < robot.model.nq(); ++i) in.q[i] += 0.1 * u(rng), in.qd[i] = u(rng);
+    sim.SetState(in);
+    robot::RobotData data(robot.model);
+    robot::ForwardKinematics(robot.model, data, in.world_from_root, in.q);
+    const std::vector<Eigen::Isometry3d> poses = sim.LinkPoses();
+    for (size_t l = 0; l < poses.size(); ++l) {
+      EXPECT_TRUE(poses[l].isApprox(data.world_from_link[l], 1e-9)) << robot.model.links()[l].name;
+    }
+    const RobotState out = sim.GetState();
+    EXPECT_TRUE(out.world_from_root.isApprox(in.world_from_root, 1e-12));
+    EXPECT_TRUE(out.root_lin_vel.isApprox(in.root_lin_vel, 1e-12));
+    EXPECT_TRUE(out.root_ang_vel.isApprox(in.root_ang_vel, 1e-12));
+    EXPECT_TRUE(out.q.isApprox(in.q, 1e-12));
+    EXPECT_TRUE(out.qd.isApprox(in.qd, 1e-12));
+  }
+}
+
+// Without gains the robot falls in MuJoCo as in Bullet: the PD law is what holds it up.
+TEST(Mujoco, ALimpRobotFalls) {
+  const robot::Robot robot = Load("aliengo");
+  SimOptions limp;
+  limp.gain_scale = 0;
+  MujocoSimulation sim(robot, limp);
+  EXPECT_LT(Stand(sim, robot, limp).first, 0.6 * robot.config.base_height);
+}
+
+TEST(Mujoco, AnUnknownSimulatorIsAUsageError) {
+  const robot::Robot robot = Load("aliengo");
+  EXPECT_NE(dynamic_cast<MujocoSimulation*>(MakePhysics("mujoco", robot, SimOptions()).get()), nullptr);
+  EXPECT_NE(dynamic_cast<Simulation*>(MakePhysics("bullet", robot, SimOptions()).get()), nullptr);
+  EXPECT_THROW(MakePhysics("ode", robot, SimOptions()), core::UsageError);
+}
+
+}  // namespace
+}  // namespace csi::sim
