@@ -66,7 +66,7 @@ csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_env csi_skills)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
   $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label>)
 if(CSI_HAVE_MUJOCO)
-  csi_test(sim mujoco SOURCES sim/mujoco_test.cpp LIBS csi_sim_mujoco)
+  csi_test(sim mujoco SOURCES sim/mujoco_test.cpp LIBS csi_sim)
 endif()
 csi_test(sim vendor SOURCES sim/vendor_sim_test.cpp LIBS csi_sim LABELS shared-data)
 csi_test(eval evaluate SOURCES eval/evaluate_test.cpp LIBS csi_eval csi_skills csi_features csi_robot)

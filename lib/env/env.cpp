@@ -12,7 +12,7 @@ namespace csi::env {
 Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, const EnvOptions& options,
          uint64_t seed)
     : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
-      sim_(std::make_unique<sim::Simulation>(robot, options.sim)) {
+      sim_(sim::MakePhysics(options.simulator, robot, options.sim)) {
   previous_action_ = Eigen::VectorXd::Zero(robot.model.nq());
   Reset();
 }
@@ -85,7 +85,7 @@ double ControlRate(const EnvOptions& options) {
   return 1.0 / (options.sim.physics_dt * options.sim.physics_steps_per_control);
 }
 
-features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation) {
+features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Physics& simulation) {
   sim::RobotState s = simulation.GetState();
   features::KinematicState state;
   state.world_from_root = s.world_from_root;
@@ -249,7 +249,7 @@ void Env::CheckSnapshot(const EnvSnapshot& s) const {
 
 void Env::Restore(const EnvSnapshot& s) {
   CheckSnapshot(s);
-  sim_ = std::make_unique<sim::Simulation>(robot_, options_.sim);
+  sim_ = sim::MakePhysics(options_.simulator, robot_, options_.sim);
   sim_->SetState(s.robot);
   rng_ = core::RandomStateFromText(s.rng, "environment snapshot");
   previous_action_ = s.previous_action;

@@ -24,6 +24,9 @@ struct EnvOptions {
   int max_episode_steps = 300;               // time-out (6 s at 50 Hz)
   double min_height_fraction = 0.4;          // terminate when the root drops below this x base_height
   double action_scale = 1.0;                 // PD target = default pose + action_scale * action
+  // The world: "bullet" (training, and what a checkpoint header's options describe) or
+  // "mujoco" (csi-sim2sim's check of an exported policy). Not in the header: training is Bullet's.
+  std::string simulator = "bullet";
 };
 
 // The options as a checkpoint header records them ("env"), so that rollouts simulate what the
@@ -66,7 +69,7 @@ struct EnvSnapshot {
 };
 
 // The simulator's state as the features see it (end-effectors by forward kinematics).
-features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Simulation& simulation);
+features::KinematicState ReadKinematicState(const robot::Robot& robot, const sim::Physics& simulation);
 
 class Env {
  public:
@@ -101,10 +104,10 @@ class Env {
   int tracked_frame() const;
   void Observation(float* out) const { features::PolicyObservation(robot_, state_, previous_action_, out); }
   void DiscState(float* out) const { features::DiscriminatorState(robot_, state_, out); }
-  sim::Simulation& simulation() { return *sim_; }
+  sim::Physics& simulation() { return *sim_; }
 
   EnvSnapshot Snapshot() const;
-  // Continues from a snapshot in a freshly built Bullet world. Bullet keeps contact caches
+  // Continues from a snapshot in a freshly built world. Bullet keeps contact caches
   // (warm-start impulses) and broadphase pairs that no state setter resets, so an unbroken run
   // that restores its own snapshot and a resumed run step identical worlds from here on.
   void Restore(const EnvSnapshot& snapshot);
@@ -117,7 +120,7 @@ class Env {
   int num_labels_;
   EnvOptions options_;
   std::mt19937_64 rng_;
-  std::unique_ptr<sim::Simulation> sim_;
+  std::unique_ptr<sim::Physics> sim_;
   features::KinematicState state_;
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;

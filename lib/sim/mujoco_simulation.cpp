@@ -285,10 +285,4 @@ std::vector<Eigen::Isometry3d> MujocoSimulation::LinkPoses() const {
   return poses;
 }
 
-std::unique_ptr<Physics> MakePhysics(const std::string& simulator, const robot::Robot& robot, const SimOptions& options) {
-  if (simulator == "bullet") return std::make_unique<Simulation>(robot, options);
-  if (simulator == "mujoco") return std::make_unique<MujocoSimulation>(robot, options);
-  throw core::UsageError("--simulator '" + simulator + "' is neither bullet nor mujoco", "bullet trains; mujoco checks an exported policy");
-}
-
 }  // namespace csi::sim

@@ -44,7 +44,4 @@ class MujocoSimulation : public Physics {
   Eigen::VectorXd torques_;
 };
 
-// "bullet" or "mujoco" (UsageError naming the value otherwise).
-std::unique_ptr<Physics> MakePhysics(const std::string& simulator, const robot::Robot& robot, const SimOptions& options);
-
 }  // namespace csi::sim

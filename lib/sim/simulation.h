@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "robot/robot_config.h"
@@ -44,6 +45,10 @@ class Physics {
   virtual std::vector<Eigen::Isometry3d> LinkPoses() const = 0;
   virtual const Eigen::VectorXd& last_torques() const = 0;
 };
+
+// The simulator named: "bullet" (Simulation) or "mujoco" (MujocoSimulation; FailureError in a
+// build without libmujoco-dev). UsageError naming any other value.
+std::unique_ptr<Physics> MakePhysics(const std::string& simulator, const robot::Robot& robot, const SimOptions& options);
 
 class Simulation : public Physics {
  public:
