@@ -15,6 +15,11 @@ namespace csi::policy {
 
 void RolloutOptions::Register(CLI::App& app) {
   app.add_option("--checkpoint", checkpoint, "checkpoint_N.pt of csi-train")->required();
+  RegisterTrajectoryOptions(app);
+  app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
+}
+
+void RolloutOptions::RegisterTrajectoryOptions(CLI::App& app) {
   app.add_option("--dataset", dataset, "dataset for reference starts (default: the checkpoint's)");
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
   app.add_option("-o,--output", output, "trajectories .npz to write")->required();
@@ -22,7 +27,6 @@ void RolloutOptions::Register(CLI::App& app) {
   app.add_option("--steps", steps, "steps per trajectory (50 Hz)");
   app.add_option("--schedule", schedule, "random, switch, list or each (trajectory k: skill k mod the skill count)");
   app.add_option("--labels", labels, "label indices for --schedule list");
-  app.add_flag("--stochastic", stochastic, "sample actions (default: the mean action)");
   app.add_flag("--default_start", default_start,
                "start every trajectory standing in the default pose (default: the training mix of reference states and the default pose)");
   app.add_option("--batch", batch, "environments stepped together");
@@ -60,38 +64,40 @@ int CheckedLabelCount(const nlohmann::json& header, const features::ReferenceMot
 
 }  // namespace
 
-formats::Artifact Rollout(const RolloutOptions& options) {
+LabelSchedule OptionsSchedule(const RolloutOptions& options) {
   // The schedule: first and second label of every trajectory, drawn once the label count is known.
-  std::vector<int> first, second;
+  auto first = std::make_shared<std::vector<int>>(), second = std::make_shared<std::vector<int>>();
   const int64_t n_traj = options.num_trajectories, half = options.steps / 2;
-  return Rollout(options, [&](int64_t begin, int64_t t, int labels, std::vector<int>* now) {
-    if (first.empty()) {
+  return [=](int64_t begin, int64_t t, int labels, std::vector<int>* now) {
+    if (first->empty()) {
       std::mt19937_64 rng(options.seed);
       std::vector<std::pair<int, int>> pairs;
       for (int a = 0; a < labels; ++a)
         for (int b = 0; b < labels; ++b)
           if (a != b) pairs.emplace_back(a, b);
-      first.resize(n_traj);
-      second.resize(n_traj);
+      first->resize(n_traj);
+      second->resize(n_traj);
       for (int64_t k = 0; k < n_traj; ++k) {
         if (options.schedule == "random") {
-          first[k] = second[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
+          (*first)[k] = (*second)[k] = std::uniform_int_distribution<int>(0, labels - 1)(rng);
         } else if (options.schedule == "switch") {
-          std::tie(first[k], second[k]) = pairs[k % pairs.size()];
+          std::tie((*first)[k], (*second)[k]) = pairs[k % pairs.size()];
         } else if (options.schedule == "each") {
-          first[k] = second[k] = static_cast<int>(k % labels);
+          (*first)[k] = (*second)[k] = static_cast<int>(k % labels);
         } else {
-          first[k] = second[k] = options.labels[k % options.labels.size()];
+          (*first)[k] = (*second)[k] = options.labels[k % options.labels.size()];
         }
       }
     }
     for (size_t i = 0; i < now->size(); ++i) {
       const int64_t k = std::min<int64_t>(begin + static_cast<int64_t>(i), n_traj - 1);
-      (*now)[i] = t < half ? first[k] : second[k];
+      (*now)[i] = t < half ? (*first)[k] : (*second)[k];
     }
     return true;
-  });
+  };
 }
+
+formats::Artifact Rollout(const RolloutOptions& options) { return Rollout(options, OptionsSchedule(options)); }
 
 formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& schedule) {
   options.Check();
@@ -111,16 +117,53 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   std::unique_ptr<ReferenceWindows> windows;
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
-
   CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);  // before building the environments
-  env::EnvOptions env_options = env::EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
+
+  RolloutWorld world;
+  world.robot = &robot;
+  world.references = &refs;
+  world.env = env::EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
+  world.label_names = header["label_names"];
+  world.policy_path = options.checkpoint;
+  world.dataset_path = dataset_path;
+  torch::manual_seed(options.seed);
+  const int batch = std::min(options.batch, options.num_trajectories);
+  std::vector<int> latent_skill(batch, -1);
+  torch::Tensor latents = calm ? torch::zeros({batch, header.value("latent_size", CalmOptions().latent)}) : torch::Tensor();
+  return RecordTrajectories(options, world, schedule, [&](const torch::Tensor& raw, const std::vector<int>& now, int64_t t) {
+    if (t == 0) std::fill(latent_skill.begin(), latent_skill.end(), -1);
+    torch::Tensor obs = checkpoint.observations.Normalize(raw);
+    torch::Tensor cond;
+    if (calm) {
+      for (int64_t i = 0; i < batch; ++i) {
+        if (now[i] == latent_skill[i]) continue;
+        const EncodedWindows one = EncodeRandomWindows(*windows, checkpoint.motion_encoder, checkpoint.states, 1, now[i], latent_rng);
+        latents[i].copy_(one.latents[0]);
+        latent_skill[i] = now[i];
+      }
+      cond = latents;
+    } else {
+      cond = LabelConditions(torch::tensor(now, torch::kLong), labels);
+    }
+    torch::Tensor action = checkpoint.model->Mean(obs, PolicyInput(cond, blind));
+    if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
+    return action;
+  });
+}
+
+formats::Artifact RecordTrajectories(const RolloutOptions& options, const RolloutWorld& world, const LabelSchedule& schedule,
+                                     const BatchPolicy& policy) {
+  options.Check();
+  const robot::Robot& robot = *world.robot;
+  const int labels = static_cast<int>(world.label_names.size());
+  env::EnvOptions env_options = world.env;
   env_options.max_episode_steps = options.steps + 1;  // no time-outs inside a trajectory
   if (options.default_start) env_options.reference_start_probability = 0.0;
   // Rollouts start as the paper's evaluation does, whatever training did (csi-train
   // --matched_start_probability): a start state independent of the commanded skill.
   env_options.matched_start_probability = 0.0;
   const int batch = std::min(options.batch, options.num_trajectories);
-  env::VecEnv envs(robot, &refs, labels, batch, options.threads, env_options, options.seed);
+  env::VecEnv envs(robot, world.references, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();
   const int64_t n_traj = options.num_trajectories;
   int64_t steps = options.steps;
@@ -130,14 +173,12 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   std::vector<bool> terminated(static_cast<size_t>(n_traj) * steps, false);
   std::vector<uint64_t> seeds(n_traj);
   torch::NoGradGuard no_grad;
-  torch::manual_seed(options.seed);
   core::Progress progress("rollout", n_traj, "trajectories");
   for (int64_t begin = 0; begin < n_traj; begin += batch) {
     core::ThrowIfInterrupted();
     const int64_t count = std::min<int64_t>(batch, n_traj - begin);
     envs.ResetAll();
-    std::vector<int> now(batch, 0), latent_skill(batch, -1);
-    torch::Tensor latents = calm ? torch::zeros({batch, header.value("latent_size", CalmOptions().latent)}) : torch::Tensor();
+    std::vector<int> now(batch, 0);
     for (int64_t t = 0; t < steps; ++t) {
       if (!schedule(begin, t, labels, &now)) {
         if (count != n_traj) throw core::UsageError("a schedule can end trajectories early only when they fit in one --batch");
@@ -155,24 +196,8 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
         const Eigen::Vector3d p = envs.env(static_cast<int>(i)).state().world_from_root.translation();
         for (int k = 0; k < 3; ++k) root_pos[((begin + i) * options.steps + t) * 3 + k] = static_cast<float>(p[k]);
       }
-      torch::Tensor obs = checkpoint.observations.Normalize(
-          torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone());
-      torch::Tensor cond;
-      if (calm) {
-        for (int64_t i = 0; i < batch; ++i) {
-          if (now[i] == latent_skill[i]) continue;
-          const EncodedWindows one =
-              EncodeRandomWindows(*windows, checkpoint.motion_encoder, checkpoint.states, 1, now[i], latent_rng);
-          latents[i].copy_(one.latents[0]);
-          latent_skill[i] = now[i];
-        }
-        cond = latents;
-      } else {
-        cond = LabelConditions(torch::tensor(now, torch::kLong), labels);
-      }
-      torch::Tensor action = checkpoint.model->Mean(obs, PolicyInput(cond, blind));
-      if (options.stochastic) action = action + checkpoint.model->policy->log_std.exp() * torch::randn(action.sizes());
-      action = action.contiguous();
+      const torch::Tensor raw = torch::from_blob(const_cast<float*>(envs.observations().data()), {batch, no}, torch::kFloat).clone();
+      const torch::Tensor action = policy(raw, now, t).to(torch::kFloat).contiguous();
       envs.Step(action.data_ptr<float>());
       for (int64_t i = 0; i < count; ++i) terminated[(begin + i) * options.steps + t] = envs.terminated()[i];
     }
@@ -200,18 +225,19 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   out.meta()["robot"] = robot.config.name;
   out.meta()["fps"] = env::ControlRate(env_options);
   out.meta()["state_layout"] = features::StateLayout(robot);
-  out.meta()["label_names"] = header["label_names"];
-  out.meta()["checkpoint"] = options.checkpoint;
-  out.meta()["dataset"] = dataset_path;
+  out.meta()["label_names"] = world.label_names;
+  out.meta()["checkpoint"] = world.policy_path;
+  out.meta()["dataset"] = world.dataset_path;
   out.meta()["schedule"] = options.schedule;
   out.meta()["deterministic"] = !options.stochastic;
+  out.meta()["simulator"] = env_options.simulator;
   out.Set("states", formats::Array::From<float>({n_traj, steps, ds}, states));
   out.Set("root_pos", formats::Array::From<float>({n_traj, steps, 3}, root_pos));
   out.Set("labels", formats::Array::From<int32_t>({n_traj, steps}, commanded));
   out.Set("terminated", formats::Array::From<bool>({n_traj, steps}, terminated));
   out.Set("seeds", formats::Array::From<uint64_t>({n_traj}, seeds));
-  out.AddInput(options.checkpoint);
-  out.AddInput(dataset_path);
+  out.AddInput(world.policy_path);
+  out.AddInput(world.dataset_path);
   return out;
 }
 

@@ -17,11 +17,12 @@ allowed() {
     env) echo "core features sim" ;;
     policy) echo "core env features formats" ;;
     # Stages. rl measures as csi-match does (eval), command selects with lib/language, inspect
-    # summarises .onnx files with lib/deploy's reader: the three stage-to-stage edges.
+    # summarises .onnx files with lib/deploy's reader: the three stage-to-stage edges. deploy's
+    # csi-sim2sim steps an exported policy in lib/env's worlds, as csi-rollout (policy) does.
     rl) echo "core env eval features formats policy" ;;
     command) echo "core env formats language policy" ;;
     inspect) echo "core deploy formats mocap motion robot" ;;
-    deploy) echo "core features formats policy robot" ;;
+    deploy) echo "core env features formats policy robot" ;;
     eval|report) echo "charts core features formats" ;;
     render) echo "charts core features formats math mocap motion robot" ;;
     retarget|skills) echo "core formats mocap motion robot" ;;
