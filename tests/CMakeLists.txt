@@ -105,6 +105,8 @@ find_package(OpenCV REQUIRED COMPONENTS core dnn)
 csi_test(deploy export SOURCES deploy/export_test.cpp LIBS csi_deploy csi_robot yaml-cpp ${OpenCV_LIBS})
 add_test(NAME tools/csi-export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_export_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
+add_test(NAME tools/csi-sim2sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_sim2sim_test.sh
+  ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 csi_test(report claims SOURCES report/claims_test.cpp LIBS csi_report)
 
 # Every parser's fuzz target; here (without CSI_FUZZ) each replays its kept corpus.

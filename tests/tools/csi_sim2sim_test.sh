@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# csi-sim2sim: an exported policy rolled out in MuJoCo and in Bullet from its ONNX and deploy
+# config alone; the trajectories artifact is csi-rollout's (csi-match reads it), and each
+# documented failure exits with its code, a one-line error and no output.
+set -u
+bin=$1
+src=$2
+python=$3
+tool="$bin/csi-sim2sim"
+source "$(dirname "$0")/common.sh" csi-sim2sim
+cd "$src" || exit 1
+"$bin/csi-label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
+"$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run" --iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 \
+  --discriminator_batch 64 --checkpoint_every 2 --log_level warning >/dev/null 2>&1 || fail "csi-train"
+"$bin/csi-export" --checkpoint "$tmp/run/checkpoint_2.pt" -o "$tmp/policy.onnx" --log_level quiet >/dev/null || fail "csi-export"
+
+for sim in mujoco bullet; do
+  run 0 "rollout in $sim" "$tmp/$sim.npz" -- "$tool" --policy "$tmp/policy.onnx" --simulator "$sim" --num_trajectories 8 \
+    --steps 40 --schedule each -o "$tmp/$sim.npz"
+  run 0 "csi-match reads the $sim trajectories" "$tmp/$sim.json" -- "$bin/csi-match" --trajectories "$tmp/$sim.npz" \
+    --dataset "$tmp/demo.npz" -o "$tmp/$sim.json"
+done
+"$python" - "$tmp/mujoco.npz" "$tmp/bullet.npz" <<'PY' || fail "the trajectories artifacts"
+import json, sys, zipfile
+import numpy as np
+m, b = np.load(sys.argv[1]), np.load(sys.argv[2])
+meta = json.loads(zipfile.ZipFile(sys.argv[1]).read("meta.json"))
+assert meta["simulator"] == "mujoco" and meta["deploy_config"].endswith("policy.yaml"), meta
+assert json.loads(zipfile.ZipFile(sys.argv[2]).read("meta.json"))["simulator"] == "bullet"
+assert m["states"].shape == b["states"].shape == (8, 40, m["states"].shape[2]), m["states"].shape
+assert list(m["labels"][:, 0]) == [0, 1, 2, 3, 0, 1, 2, 3], m["labels"][:, 0]
+# Two simulators, one start: the first states agree, later ones part.
+assert np.allclose(m["states"][:, 0], b["states"][:, 0], atol=1e-5)
+assert not np.allclose(m["states"][:, -1], b["states"][:, -1], atol=1e-3)
+PY
+
+run 2 "an unknown simulator" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --simulator ode -o "$tmp/x.npz"
+grep -q "'ode'" "$tmp/stderr" || fail "the error does not name the simulator"
+run 3 "a missing policy" "$tmp/x.npz" -- "$tool" --policy "$tmp/none.onnx" -o "$tmp/x.npz"
+printf 'format: something-else\n' > "$tmp/other.yaml"
+run 4 "a file that is no deploy config" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --deploy_config "$tmp/other.yaml" -o "$tmp/x.npz"
+sed 's/^format_version: 1/format_version: 99/' "$tmp/policy.yaml" > "$tmp/v99.yaml"
+run 4 "a deploy config of another version" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --deploy_config "$tmp/v99.yaml" -o "$tmp/x.npz"
+grep -q "version 99" "$tmp/stderr" || fail "the error does not name the version"
+run 4 "another robot's deploy config" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --robot data/robots/aliengo/aliengo.yaml -o "$tmp/x.npz"
+head -c 100 "$tmp/policy.onnx" > "$tmp/cut.onnx"
+cp "$tmp/policy.yaml" "$tmp/cut.yaml"
+run 4 "a truncated ONNX" "$tmp/x.npz" -- "$tool" --policy "$tmp/cut.onnx" -o "$tmp/x.npz"
+finish
