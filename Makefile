@@ -116,3 +116,4 @@ include pipelines/demo.mk
 include pipelines/experiments.mk
 include pipelines/comparisons.mk
 include pipelines/locomotion.mk
+include pipelines/sim2sim.mk

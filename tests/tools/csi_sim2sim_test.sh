@@ -33,6 +33,16 @@ assert list(m["labels"][:, 0]) == [0, 1, 2, 3, 0, 1, 2, 3], m["labels"][:, 0]
 assert np.allclose(m["states"][:, 0], b["states"][:, 0], atol=1e-5)
 assert not np.allclose(m["states"][:, -1], b["states"][:, -1], atol=1e-3)
 PY
+# The side-by-side report (pipelines/sim2sim.mk's last step) from the two simulators' summaries.
+for sim in mujoco bullet; do
+  "$bin/csi-check" "$tmp/$sim.json" -o "$tmp/${sim}_summary.json" --log_level quiet >/dev/null || fail "csi-check $sim"
+done
+"$python" scripts/sim2sim-table.py bullet="$tmp/bullet_summary.json" mujoco="$tmp/mujoco_summary.json" -o "$tmp/sim2sim.md" \
+  --video mujoco="$tmp/mujoco.mp4" >/dev/null || fail "sim2sim-table.py"
+grep -q "^| criterion | bullet | mujoco |" "$tmp/sim2sim.md" || fail "the report has no column per simulator"
+grep -q "^| Walk Forward | " "$tmp/sim2sim.md" || fail "the report has no row per skill"
+"$python" scripts/sim2sim-table.py bullet="$tmp/policy.yaml" -o "$tmp/bad.md" 2>/dev/null
+[ $? -eq 4 ] && [ ! -e "$tmp/bad.md" ] || fail "sim2sim-table.py took a file that is no summary"
 
 run 2 "an unknown simulator" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --simulator ode -o "$tmp/x.npz"
 grep -q "'ode'" "$tmp/stderr" || fail "the error does not name the simulator"
