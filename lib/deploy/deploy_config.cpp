@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "core/version.h"
 #include "features/features.h"
@@ -17,16 +19,21 @@ nlohmann::json Field(const std::string& name, int offset, int size, const std::s
           {"description", description}};
 }
 
-// The layout of features::PolicyObservation, field by field.
+// The layout of features::PolicyObservation, field by field, with what each holds.
 nlohmann::json ObservationFields(const robot::Robot& robot) {
-  const int nq = robot.model.nq();
-  return nlohmann::json::array(
-      {Field("previous_action", 0, nq, "joint order", "action", "the graph's `action` output of the previous control step (0 at the start)"),
-       Field("root_linear_velocity", nq, 3, "heading (root yaw about world z)", "m/s", "root velocity; x forward, y left, z up"),
-       Field("root_angular_velocity", nq + 3, 3, "heading (root yaw about world z)", "rad/s", "root angular velocity; z is the yaw rate"),
-       Field("projected_gravity", nq + 6, 3, "root", "unit vector", "world (0, 0, -1) expressed in the root frame"),
-       Field("joint_positions", nq + 9, nq, "joint order", "rad (m for prismatic)", "measured joint positions"),
-       Field("joint_velocities", 2 * nq + 9, nq, "joint order", "rad/s (m/s for prismatic)", "measured joint velocities")});
+  static const std::map<std::string, std::array<const char*, 3>> kWhat = {
+      {"previous_action", {"joint order", "action", "the graph's `action` output of the previous control step (0 at the start)"}},
+      {"root_linear_velocity", {"heading (root yaw about world z)", "m/s", "root velocity; x forward, y left, z up"}},
+      {"root_angular_velocity", {"heading (root yaw about world z)", "rad/s", "root angular velocity; z is the yaw rate"}},
+      {"projected_gravity", {"root", "unit vector", "world (0, 0, -1) expressed in the root frame"}},
+      {"joint_positions", {"joint order", "rad (m for prismatic)", "measured joint positions"}},
+      {"joint_velocities", {"joint order", "rad/s (m/s for prismatic)", "measured joint velocities"}}};
+  nlohmann::json fields = nlohmann::json::array();
+  for (const auto& f : features::ObservationLayout(robot)) {
+    const auto& what = kWhat.at(f["name"].get<std::string>());
+    fields.push_back(Field(f["name"], f["offset"], f["size"], what[0], what[1], what[2]));
+  }
+  return fields;
 }
 
 void Emit(YAML::Emitter& out, const nlohmann::json& json) {
@@ -125,7 +132,8 @@ nlohmann::json DeployConfig(const DeployConfigInputs& in) {
         {"friction", env.value("friction", 1.0)},
         {"armature", env.value("armature", 0.01)},
         {"self_collision", env.value("self_collision", false)},
-        {"start_height", features::MountHeight(robot)}}},
+        {"start_height", features::MountHeight(robot)},
+        {"randomization", env.value("randomization", nlohmann::json::object())}}},
       {"observation", {{"size", policy.observation_size}, {"fields", ObservationFields(robot)}}},
       {"skill_input", latent ? "latent" : "one_hot"},
       {"skills", skills},

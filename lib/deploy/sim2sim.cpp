@@ -9,6 +9,7 @@
 #include "deploy/deploy_config.h"
 #include "env/env.h"
 #include "features/features.h"
+#include "policy/record_trajectories.h"
 #include "robot/robot_config.h"
 
 namespace csi::deploy {

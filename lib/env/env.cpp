@@ -1,10 +1,12 @@
 #include "env/env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json.h"
 #include "core/random_state.h"
 
 namespace csi::env {
@@ -12,9 +14,71 @@ namespace csi::env {
 Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, const EnvOptions& options,
          uint64_t seed)
     : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
-      sim_(sim::MakePhysics(options.simulator, robot, options.sim)) {
+      sim_(sim::MakePhysics(options.simulator, robot, options.sim)), randomization_rng_(seed ^ 0x5bd1e9955bd1e995ull) {
+  options_.randomization.Check(robot);
   previous_action_ = Eigen::VectorXd::Zero(robot.model.nq());
   Reset();
+}
+
+bool DomainRandomization::Any() const {
+  return friction[1] > 0 || gain_scale != std::array<double, 2>{1, 1} || motor_strength != std::array<double, 2>{1, 1} ||
+         max_delay_steps > 0 || (push_interval_s > 0 && push_velocity > 0) || !observation_noise.empty();
+}
+
+void DomainRandomization::Check(const robot::Robot& robot) const {
+  auto range = [](const char* name, const std::array<double, 2>& r, double lowest) {
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] >= lowest && r[0] <= r[1])) {
+      throw core::UsageError(std::string("--") + name + " " + std::to_string(r[0]) + " " + std::to_string(r[1]) +
+                                 " is no range (lo <= hi, lo >= " + std::to_string(lowest) + ")",
+                             "e.g. --dr_friction 0.5 1.25");
+    }
+  };
+  range("dr_friction", friction, 0.0);
+  range("dr_gain_scale", gain_scale, 1e-6);
+  range("dr_motor_strength", motor_strength, 1e-6);
+  if (max_delay_steps < 0 || max_delay_steps > 100) {
+    throw core::UsageError("--dr_max_delay_steps " + std::to_string(max_delay_steps) + " is not in [0, 100] control steps");
+  }
+  if (!(push_interval_s >= 0 && push_velocity >= 0 && std::isfinite(push_interval_s) && std::isfinite(push_velocity))) {
+    throw core::UsageError("--dr_push_interval_s and --dr_push_velocity must be >= 0");
+  }
+  const nlohmann::json layout = features::ObservationLayout(robot);
+  for (const auto& [field, scale] : observation_noise) {
+    const bool known = std::any_of(layout.begin(), layout.end(), [&](const nlohmann::json& f) { return f["name"] == field; });
+    if (!known) {
+      std::string names;
+      for (const auto& f : layout) names += (names.empty() ? "" : ", ") + f["name"].get<std::string>();
+      throw core::UsageError("--dr_observation_noise: '" + field + "' is no observation field", "the fields: " + names);
+    }
+    if (!(scale >= 0 && std::isfinite(scale))) throw core::UsageError("--dr_observation_noise " + field + "=" + std::to_string(scale) + " must be >= 0");
+  }
+}
+
+nlohmann::json DomainRandomizationToJson(const DomainRandomization& r) {
+  nlohmann::json noise = nlohmann::json::object();
+  for (const auto& [field, scale] : r.observation_noise) noise[field] = scale;
+  return {{"friction", r.friction},
+          {"gain_scale", r.gain_scale},
+          {"motor_strength", r.motor_strength},
+          {"max_delay_steps", r.max_delay_steps},
+          {"push_interval_s", r.push_interval_s},
+          {"push_velocity", r.push_velocity},
+          {"observation_noise", noise}};
+}
+
+DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json) {
+  DomainRandomization r;
+  if (!json.is_object()) return r;
+  r.friction = json.value("friction", r.friction);
+  r.gain_scale = json.value("gain_scale", r.gain_scale);
+  r.motor_strength = json.value("motor_strength", r.motor_strength);
+  r.max_delay_steps = json.value("max_delay_steps", r.max_delay_steps);
+  r.push_interval_s = json.value("push_interval_s", r.push_interval_s);
+  r.push_velocity = json.value("push_velocity", r.push_velocity);
+  for (const auto& [field, scale] : json.value("observation_noise", nlohmann::json::object()).items()) {
+    r.observation_noise.emplace_back(field, scale.get<double>());
+  }
+  return r;
 }
 
 nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
@@ -29,7 +93,8 @@ nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
           {"self_collision", o.sim.self_collision},
           {"armature", o.sim.armature},
           {"gain_scale", o.sim.gain_scale},
-          {"max_joint_speed", o.sim.max_joint_speed}};
+          {"max_joint_speed", o.sim.max_joint_speed},
+          {"randomization", DomainRandomizationToJson(o.randomization)}};
 }
 
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
@@ -48,6 +113,7 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
     o.sim.armature = json.value("armature", o.sim.armature);
     o.sim.gain_scale = json.value("gain_scale", o.sim.gain_scale);
     o.sim.max_joint_speed = json.value("max_joint_speed", o.sim.max_joint_speed);
+    o.randomization = DomainRandomizationFromJson(json.value("randomization", nlohmann::json::object()));
   } catch (const nlohmann::json::exception& e) {
     throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
   }
@@ -219,6 +285,41 @@ void Env::Reset() {
   state_ = ReadKinematicState(robot_, *sim_);
   start_frame_ = ref ? static_cast<int>(ref - references_->frames().data()) : -1;
   Track(start_frame_);
+  if (options_.randomization.Any()) {
+    DrawDynamics();
+    DrawObservationNoise();
+  }
+}
+
+void Env::DrawDynamics() {
+  const DomainRandomization& r = options_.randomization;
+  auto draw = [&](const std::array<double, 2>& range) { return std::uniform_real_distribution<double>(range[0], range[1])(randomization_rng_); };
+  friction_ = r.friction[1] > 0 ? draw(r.friction) : options_.sim.friction;
+  gain_ = draw(r.gain_scale);
+  strength_ = draw(r.motor_strength);
+  delay_ = std::uniform_int_distribution<int>(0, r.max_delay_steps)(randomization_rng_);
+  sim_->SetDynamics(friction_, gain_, strength_);
+  // The delay's queue starts holding "no action" (the default pose), as a robot's bus does.
+  pending_.assign(delay_, Eigen::VectorXd::Zero(robot_.model.nq()));
+}
+
+void Env::DrawObservationNoise() {
+  const auto& noise = options_.randomization.observation_noise;
+  if (noise.empty()) return;
+  const nlohmann::json layout = features::ObservationLayout(robot_);
+  observation_noise_ = Eigen::VectorXf::Zero(features::ObservationSize(robot_));
+  for (const auto& [field, scale] : noise) {
+    for (const auto& f : layout) {
+      if (f["name"] != field) continue;
+      std::uniform_real_distribution<double> u(-scale, scale);
+      for (int k = 0; k < f["size"].get<int>(); ++k) observation_noise_[f["offset"].get<int>() + k] = static_cast<float>(u(randomization_rng_));
+    }
+  }
+}
+
+void Env::Observation(float* out) const {
+  features::PolicyObservation(robot_, state_, previous_action_, out);
+  for (int k = 0; k < observation_noise_.size(); ++k) out[k] += observation_noise_[k];
 }
 
 void Env::RandomizeElapsedSteps() {
@@ -234,6 +335,18 @@ EnvSnapshot Env::Snapshot() const {
   s.tracked_clip = tracked_clip_;
   s.tracked_time = tracked_time_;
   s.rng = core::RandomStateText(rng_);
+  if (options_.randomization.Any()) {
+    nlohmann::json pending = nlohmann::json::array();
+    for (const Eigen::VectorXd& a : pending_) pending.push_back(std::vector<double>(a.data(), a.data() + a.size()));
+    s.randomization = nlohmann::json{{"friction", friction_},
+                                     {"gain", gain_},
+                                     {"strength", strength_},
+                                     {"delay", delay_},
+                                     {"pending", pending},
+                                     {"noise", std::vector<float>(observation_noise_.data(), observation_noise_.data() + observation_noise_.size())},
+                                     {"rng", core::RandomStateText(randomization_rng_)}}
+                          .dump();
+  }
   return s;
 }
 
@@ -256,6 +369,24 @@ void Env::Restore(const EnvSnapshot& s) {
   label_ = s.label;
   steps_ = s.steps;
   state_ = ReadKinematicState(robot_, *sim_);
+  if (options_.randomization.Any()) {
+    if (s.randomization.empty()) {  // a snapshot from a run without it: this episode draws anew
+      DrawDynamics();
+      DrawObservationNoise();
+    } else {
+      const nlohmann::json r = core::ParseJson(s.randomization, "environment snapshot's randomisation");
+      friction_ = r.at("friction"), gain_ = r.at("gain"), strength_ = r.at("strength"), delay_ = r.at("delay");
+      sim_->SetDynamics(friction_, gain_, strength_);
+      pending_.clear();
+      for (const auto& a : r.at("pending")) {
+        const std::vector<double> v = a;
+        pending_.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+      }
+      const std::vector<float> noise = r.at("noise");
+      observation_noise_ = Eigen::Map<const Eigen::VectorXf>(noise.data(), static_cast<Eigen::Index>(noise.size()));
+      randomization_rng_ = core::RandomStateFromText(r.at("rng").get<std::string>(), "environment snapshot");
+    }
+  }
   // A snapshot from before tracking (or of an episode tracking nothing) finds its frame anew.
   const bool tracks = references_ && s.tracked_clip >= 0 &&
                       s.tracked_clip < static_cast<int>(references_->clips().size()) &&
@@ -270,7 +401,14 @@ void Env::Restore(const EnvSnapshot& s) {
 
 StepResult Env::Step(const Eigen::VectorXd& action) {
   StepResult result;
-  Eigen::VectorXd targets = robot_.DefaultPose() + options_.action_scale * action;
+  // With a delay the PD loop gets the action of delay_ steps ago (pending_ holds them).
+  Eigen::VectorXd applied = action;
+  if (delay_ > 0) {
+    pending_.push_back(action);
+    applied = pending_.front();
+    pending_.pop_front();
+  }
+  Eigen::VectorXd targets = robot_.DefaultPose() + options_.action_scale * applied;
   const Eigen::VectorXd qd_before = state_.qd;
   result.blew_up = !sim_->Step(targets);
   result.action_rate = (action - previous_action_).squaredNorm();
@@ -287,6 +425,19 @@ StepResult Env::Step(const Eigen::VectorXd& action) {
     result.terminated = true;
     return result;
   }
+  const DomainRandomization& r = options_.randomization;
+  if (r.push_interval_s > 0 && r.push_velocity > 0 && robot_.config.floating_base) {
+    const int every = std::max(1, static_cast<int>(std::lround(r.push_interval_s * ControlRate(options_))));
+    if (steps_ % every == 0) {
+      sim::RobotState pushed = sim_->GetState();
+      std::uniform_real_distribution<double> kick(-r.push_velocity, r.push_velocity);
+      pushed.root_lin_vel.x() += kick(randomization_rng_);
+      pushed.root_lin_vel.y() += kick(randomization_rng_);
+      sim_->SetState(pushed);
+      state_ = ReadKinematicState(robot_, *sim_);
+    }
+  }
+  if (r.Any()) DrawObservationNoise();
   tracked_time_ += 1.0 / ControlRate(options_);
   KeepTrackInClip();
   if (tracked_clip_ >= 0) result.tracking = TrackingReward(state_, references_->frames()[tracked_frame()]);

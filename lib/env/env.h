@@ -2,7 +2,9 @@
 // pose), an independently drawn skill label, termination and time-outs.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <random>
 #include <vector>
@@ -15,8 +17,28 @@
 
 namespace csi::env {
 
+// Domain randomisation (as legged_gym, AMP_for_hardware and human2humanoid train), each part off
+// by default (the paper has none). Drawn per environment at every reset from the environment's
+// own second random stream, so a run without it draws nothing new and steps as before.
+struct DomainRandomization {
+  std::array<double, 2> friction = {0, 0};        // ground and robot friction in [lo, hi]; {0, 0}: sim.friction
+  std::array<double, 2> gain_scale = {1, 1};      // kp and kd times a factor in [lo, hi]
+  std::array<double, 2> motor_strength = {1, 1};  // applied torques times a factor in [lo, hi]
+  int max_delay_steps = 0;                        // the policy's action reaches the PD loop 0..N control steps late
+  double push_interval_s = 0;                     // every this many seconds (0: never) a push changes
+  double push_velocity = 0;                       // the root's horizontal velocity by up to this, m/s, per axis
+  // Uniform noise of +-scale on named fields of the policy's observation (names of
+  // features::ObservationLayout), drawn every step; the critic sees the same observation, the
+  // discriminator the exact state.
+  std::vector<std::pair<std::string, double>> observation_noise;
+  bool Any() const;
+  // UsageError naming the value when a range is reversed or negative, a field unknown.
+  void Check(const robot::Robot& robot) const;
+};
+
 struct EnvOptions {
   sim::SimOptions sim;
+  DomainRandomization randomization;
   double reference_start_probability = 0.7;  // else the default pose
   // Share of the reference starts drawn from a clip of the episode's own skill (else from any
   // clip, the paper's independent draw). Training only: rollouts keep the paper's draw.
@@ -32,6 +54,8 @@ struct EnvOptions {
 // The options as a checkpoint header records them ("env"), so that rollouts simulate what the
 // policy was trained in; keys a header lacks keep their defaults (checkpoints before them).
 nlohmann::json EnvOptionsToJson(const EnvOptions& options);
+nlohmann::json DomainRandomizationToJson(const DomainRandomization& randomization);
+DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json);
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
 // Policy steps per second (Hz): the physics rate over the physics steps of one control step.
 double ControlRate(const EnvOptions& options);
@@ -66,6 +90,9 @@ struct EnvSnapshot {
   int tracked_clip = -1;
   double tracked_time = 0;
   std::string rng;  // the mt19937_64 in its standard text form
+  // Domain randomisation's state (empty without it): the episode's draws, the actions on their
+  // way to the PD loop, the observation noise of this step and its random stream, as JSON.
+  std::string randomization;
 };
 
 // The simulator's state as the features see it (end-effectors by forward kinematics).
@@ -102,7 +129,7 @@ class Env {
   // step per step, looping clips wrap and a clip that ends hands over to the nearest frame again.
   // Nothing the policy observes: the reward alone (StepResult::tracking) carries it.
   int tracked_frame() const;
-  void Observation(float* out) const { features::PolicyObservation(robot_, state_, previous_action_, out); }
+  void Observation(float* out) const;
   void DiscState(float* out) const { features::DiscriminatorState(robot_, state_, out); }
   sim::Physics& simulation() { return *sim_; }
 
@@ -128,7 +155,16 @@ class Env {
   int tracked_clip_ = -1;
   double tracked_time_ = 0;
   int start_frame_ = -1;
+  // Domain randomisation: its random stream, the episode's draws, the actions waiting out the
+  // delay (oldest first), the policy observation's noise of this step.
+  std::mt19937_64 randomization_rng_;
+  double friction_ = 0, gain_ = 1, strength_ = 1;
+  int delay_ = 0;
+  std::deque<Eigen::VectorXd> pending_;
+  Eigen::VectorXf observation_noise_;
 
+  void DrawDynamics();
+  void DrawObservationNoise();
   int DrawLabel();
   // A random frame of a random clip; of a clip of `label` when one exists and label >= 0.
   const features::KinematicState& DrawReferenceFrame(int label);

@@ -65,6 +65,22 @@ void PolicyObservation(const robot::Robot& robot, const KinematicState& state, c
   for (int i = 0; i < state.qd.size(); ++i) out[k++] = static_cast<float>(state.qd[i]);
 }
 
+nlohmann::json ObservationLayout(const robot::Robot& robot) {
+  const int nq = robot.model.nq();
+  nlohmann::json layout = nlohmann::json::array();
+  int offset = 0;
+  for (const auto& [name, size] : std::vector<std::pair<const char*, int>>{{"previous_action", nq},
+                                                                          {"root_linear_velocity", 3},
+                                                                          {"root_angular_velocity", 3},
+                                                                          {"projected_gravity", 3},
+                                                                          {"joint_positions", nq},
+                                                                          {"joint_velocities", nq}}) {
+    layout.push_back({{"name", name}, {"offset", offset}, {"size", size}});
+    offset += size;
+  }
+  return layout;
+}
+
 double MountHeight(const robot::Robot& robot) { return robot.config.base_height + 0.005; }
 
 std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, const Eigen::Isometry3d& world_from_root,

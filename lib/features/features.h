@@ -45,6 +45,11 @@ void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, 
 void PolicyObservation(const robot::Robot& robot, const KinematicState& state, const Eigen::VectorXd& previous_action,
                        float* out);
 
+// PolicyObservation's fields in order, [{name, offset, size}]: previous_action,
+// root_linear_velocity, root_angular_velocity, projected_gravity, joint_positions,
+// joint_velocities (the deploy config describes each; csi-train's observation noise names them).
+nlohmann::json ObservationLayout(const robot::Robot& robot);
+
 // End-effector world positions from the root pose and q (forward kinematics).
 std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, const Eigen::Isometry3d& world_from_root,
                                                   const Eigen::VectorXd& q);

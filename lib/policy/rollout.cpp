@@ -10,6 +10,7 @@
 #include "env/vec_env.h"
 #include "policy/checkpoint.h"
 #include "policy/motion_encoder.h"
+#include "policy/record_trajectories.h"
 
 namespace csi::policy {
 

@@ -104,6 +104,18 @@ void TrainOptions::Register(CLI::App& app) {
                  "share of the reference starts drawn from a clip of the episode's commanded skill (0: any clip, "
                  "the paper's independent draw)");
   app.add_option("--gain_scale", gain_scale, "multiplies every PD gain of the robot yaml");
+  app.add_option("--dr_friction", dr_friction, "domain randomisation: ground and robot friction drawn per episode in LO HI")
+      ->expected(2);
+  app.add_option("--dr_gain_scale", dr_gain_scale, "domain randomisation: PD gains times a factor in LO HI per episode")->expected(2);
+  app.add_option("--dr_motor_strength", dr_motor_strength, "domain randomisation: applied torques times a factor in LO HI per episode")
+      ->expected(2);
+  app.add_option("--dr_max_delay_steps", dr_max_delay_steps,
+                 "domain randomisation: the action reaches the PD loop 0..N control steps late (drawn per episode)");
+  app.add_option("--dr_push_interval_s", dr_push_interval_s, "domain randomisation: a push every this many seconds (0: none)");
+  app.add_option("--dr_push_velocity", dr_push_velocity, "domain randomisation: a push changes the root's x and y velocity by up to this, m/s");
+  app.add_option("--dr_observation_noise", dr_observation_noise,
+                 "domain randomisation: FIELD=SCALE uniform noise on policy observation fields (previous_action, "
+                 "root_linear_velocity, root_angular_velocity, projected_gravity, joint_positions, joint_velocities)");
   app.add_option("--eval_trajectories", eval_trajectories,
                  "rollouts measured at every checkpoint into eval.csv (0: none)");
   app.add_option("--eval_steps", eval_steps, "steps of each evaluation rollout");

@@ -101,6 +101,13 @@ struct TrainOptions {
   // DeepMimic's reference state initialisation does for its one clip (0: the paper's independent
   // draw, where a skill of one clip out of N starts in its own motion 1/N of the time).
   double matched_start_probability = 0.0;
+  // Domain randomisation (env::DomainRandomization; all off by default, the paper has none):
+  // ranges [lo, hi] of friction (empty: none), gain scale and motor strength, the most control
+  // steps of action delay, pushes (interval s, velocity m/s), FIELD=SCALE observation noise.
+  std::vector<double> dr_friction, dr_gain_scale, dr_motor_strength;
+  int dr_max_delay_steps = 0;
+  double dr_push_interval_s = 0, dr_push_velocity = 0;
+  std::vector<std::string> dr_observation_noise;
   // Learning curves (rl/training_eval.h): at every checkpoint this many rollouts of eval_steps,
   // measured into eval.csv; 0: none.
   int eval_trajectories = 0, eval_steps = 150;

@@ -127,6 +127,11 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
     tracking[i][1] = s.envs[i].tracked_time;
   }
   archive.write("env_tracking", tracking);  // (clip, time) of each env's tracked reference
+  if (!s.envs.empty() && !s.envs[0].randomization.empty()) {  // domain randomisation's state, a JSON line per env
+    std::vector<std::string> lines;
+    for (const EnvSnapshot& e : s.envs) lines.push_back(e.randomization);
+    archive.write("env_randomization", c10::IValue(JoinLines(lines)));
+  }
   archive.write("blow_ups", torch::tensor(static_cast<int64_t>(s.blow_ups), torch::kLong));
   archive.write("generator", s.generator);
   archive.write("default_generator", s.default_generator);
@@ -189,6 +194,15 @@ TrainState LoadTrainState(const std::string& path) {
         s.envs[i].tracked_clip = static_cast<int>(tracking[i][0].item<double>());
         s.envs[i].tracked_time = tracking[i][1].item<double>();
       }
+    }
+    if (c10::IValue lines; archive.try_read("env_randomization", lines)) {
+      const std::vector<std::string> split = SplitLines(lines.toStringRef());
+      if (split.size() != s.envs.size()) {
+        throw core::FormatError(path + ": env_randomization holds " + std::to_string(split.size()) + " lines for " +
+                                    std::to_string(s.envs.size()) + " environments",
+                                "the file is damaged; delete it to resume approximately from the checkpoint alone");
+      }
+      for (size_t i = 0; i < s.envs.size(); ++i) s.envs[i].randomization = split[i];
     }
     s.blow_ups = static_cast<long>(read("blow_ups").item<int64_t>());
     s.generator = read("generator");

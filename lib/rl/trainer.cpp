@@ -1,5 +1,7 @@
 #include "rl/trainer.h"
 
+#include <cstdlib>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -115,6 +117,23 @@ EnvOptions EnvOptionsFrom(const TrainOptions& options) {
   env.reference_start_probability = options.reference_start_probability;
   env.matched_start_probability = options.matched_start_probability;
   env.sim.gain_scale = options.gain_scale;
+  env::DomainRandomization& dr = env.randomization;
+  if (!options.dr_friction.empty()) dr.friction = {options.dr_friction[0], options.dr_friction[1]};
+  if (!options.dr_gain_scale.empty()) dr.gain_scale = {options.dr_gain_scale[0], options.dr_gain_scale[1]};
+  if (!options.dr_motor_strength.empty()) dr.motor_strength = {options.dr_motor_strength[0], options.dr_motor_strength[1]};
+  dr.max_delay_steps = options.dr_max_delay_steps;
+  dr.push_interval_s = options.dr_push_interval_s;
+  dr.push_velocity = options.dr_push_velocity;
+  for (const std::string& entry : options.dr_observation_noise) {
+    const size_t eq = entry.find('=');
+    const std::string number = eq == std::string::npos ? std::string() : entry.substr(eq + 1);
+    char* end = nullptr;
+    const double scale = number.empty() ? 0.0 : std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size()) {
+      throw core::UsageError("--dr_observation_noise '" + entry + "' is not FIELD=SCALE", "e.g. --dr_observation_noise joint_velocities=1.5");
+    }
+    dr.observation_noise.emplace_back(entry.substr(0, eq), scale);
+  }
   return env;
 }
 

@@ -128,6 +128,8 @@ struct MujocoSimulation::Impl {
   std::vector<int> group_of_body;   // MuJoCo body -> the model link of its rigid group
   std::vector<int> qpos_of_q, dof_of_q;
   std::vector<double> kp, kd, torque_limit;
+  std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
+  double torque_scale = 1.0;
   bool floating = false;
   ~Impl() {
     if (data) mj_deleteData(data);
@@ -175,6 +177,8 @@ MujocoSimulation::MujocoSimulation(const robot::Robot& robot, const SimOptions& 
     s.kd.push_back(c.kd * options.gain_scale);
     s.torque_limit.push_back(robot.TorqueLimit(q));
   }
+  s.nominal_kp = s.kp;
+  s.nominal_kd = s.kd;
   torques_ = Eigen::VectorXd::Zero(model.nq());
   RobotState state;
   state.world_from_root.translation().z() = robot.config.base_height;
@@ -238,7 +242,7 @@ bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
     // The PD law at the physics rate, as in the Bullet world: tau = kp (a - q) - kd qd, clamped.
     for (int q = 0; q < nq; ++q) {
       double tau = s.kp[q] * (targets[q] - s.data->qpos[s.qpos_of_q[q]]) - s.kd[q] * s.data->qvel[s.dof_of_q[q]];
-      tau = std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
+      tau = s.torque_scale * std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
       torques_[q] = tau;
       s.data->qfrc_applied[s.dof_of_q[q]] = tau;
     }
@@ -255,6 +259,13 @@ bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
     if (std::abs(s.data->qvel[s.dof_of_q[q]]) > options_.max_joint_speed) return false;
   }
   return true;
+}
+
+void MujocoSimulation::SetDynamics(double friction, double gain_scale, double torque_scale) {
+  Impl& s = *impl_;
+  for (int g = 0; g < s.model->ngeom; ++g) s.model->geom_friction[3 * g] = friction;  // sliding; torsional, rolling kept
+  for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
+  s.torque_scale = torque_scale;
 }
 
 void MujocoSimulation::StepPhysicsOnly(int physics_steps) {

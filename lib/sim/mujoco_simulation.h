@@ -35,6 +35,7 @@ class MujocoSimulation : public Physics {
   bool TouchesGround(int link_idx) const override;
   std::vector<Eigen::Isometry3d> LinkPoses() const override;
   const Eigen::VectorXd& last_torques() const override { return torques_; }
+  void SetDynamics(double friction, double gain_scale, double torque_scale) override;
 
  private:
   struct Impl;

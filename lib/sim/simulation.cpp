@@ -88,6 +88,8 @@ struct Simulation::Impl {
   std::vector<int> body_of_link;  // model link -> body
   std::vector<int> bt_link_of_q;  // q index -> Bullet link index
   std::vector<double> kp, kd, torque_limit;
+  std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
+  double torque_scale = 1.0;
 };
 
 Simulation::Simulation(const robot::Robot& robot, const SimOptions& options)
@@ -230,6 +232,8 @@ Simulation::Simulation(const robot::Robot& robot, const SimOptions& options)
     s.kd.push_back(c.kd * options.gain_scale);
     s.torque_limit.push_back(robot.TorqueLimit(q));
   }
+  s.nominal_kp = s.kp;
+  s.nominal_kd = s.kd;
   torques_ = Eigen::VectorXd::Zero(model.nq());
   RobotState state;
   state.world_from_root.translation().z() = robot.config.base_height;
@@ -293,7 +297,7 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
     for (int q = 0; q < nq; ++q) {
       int link = s.bt_link_of_q[q];
       double tau = s.kp[q] * (targets[q] - s.body->getJointPos(link)) - s.kd[q] * s.body->getJointVel(link);
-      tau = std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
+      tau = s.torque_scale * std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
       torques_[q] = tau;
       s.body->addJointTorque(link, tau);  // cleared by Bullet after every step
     }
@@ -309,6 +313,14 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
     if (!std::isfinite(v) || std::abs(v) > options_.max_joint_speed) return false;
   }
   return true;
+}
+
+void Simulation::SetDynamics(double friction, double gain_scale, double torque_scale) {
+  Impl& s = *impl_;
+  for (auto& collider : s.colliders) collider->setFriction(friction);
+  s.ground->setFriction(friction);
+  for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
+  s.torque_scale = torque_scale;
 }
 
 void Simulation::StepPhysicsOnly(int physics_steps) {

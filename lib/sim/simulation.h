@@ -44,6 +44,11 @@ class Physics {
   virtual bool TouchesGround(int link_idx) const = 0;
   virtual std::vector<Eigen::Isometry3d> LinkPoses() const = 0;
   virtual const Eigen::VectorXd& last_torques() const = 0;
+  // Domain randomisation of one episode: the ground's and the robot's friction, the PD gains
+  // times `gain_scale` (on top of SimOptions::gain_scale) and the applied torques times
+  // `torque_scale` (motor strength; after the PD law's torque limits). (friction, 1, 1) is the
+  // world SimOptions built.
+  virtual void SetDynamics(double friction, double gain_scale, double torque_scale) = 0;
 };
 
 // The simulator named: "bullet" (Simulation) or "mujoco" (MujocoSimulation; FailureError in a
@@ -72,6 +77,7 @@ class Simulation : public Physics {
   std::vector<Eigen::Isometry3d> LinkPoses() const override;
   // The torques applied in the last physics step (size nq).
   const Eigen::VectorXd& last_torques() const override { return torques_; }
+  void SetDynamics(double friction, double gain_scale, double torque_scale) override;
 
   const robot::Robot& robot() const { return robot_; }
   const SimOptions& options() const { return options_; }
