@@ -53,7 +53,8 @@ nlohmann::json& InvocationStorage() {
 
 std::string YamlConfig::to_config(const CLI::App* app, bool, bool, std::string) const {
   std::ostringstream out;
-  for (const auto& [name, value] : ResolvedOptions(*app).items()) out << name << ": " << value.dump() << "\n";
+  const nlohmann::json resolved = ResolvedOptions(*app);  // items() of a temporary would dangle
+  for (const auto& [name, value] : resolved.items()) out << name << ": " << value.dump() << "\n";
   return out.str();
 }
 

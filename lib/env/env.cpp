@@ -75,9 +75,8 @@ DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json) {
   r.max_delay_steps = json.value("max_delay_steps", r.max_delay_steps);
   r.push_interval_s = json.value("push_interval_s", r.push_interval_s);
   r.push_velocity = json.value("push_velocity", r.push_velocity);
-  for (const auto& [field, scale] : json.value("observation_noise", nlohmann::json::object()).items()) {
-    r.observation_noise.emplace_back(field, scale.get<double>());
-  }
+  const nlohmann::json noise = json.value("observation_noise", nlohmann::json::object());  // items() of a temporary dangles
+  for (const auto& [field, scale] : noise.items()) r.observation_noise.emplace_back(field, scale.get<double>());
   return r;
 }
 

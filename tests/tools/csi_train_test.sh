@@ -71,6 +71,18 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
   fail "levers: log.csv $(cat "$tmp/stdout")"
 run 0 "resume with the levers" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_lever" --iterations 3 "${lever[@]}" "${small[@]}" --resume
 grep -q "resuming approximately" "$tmp/stderr" && fail "levers: the resume was not exact: $(cat "$tmp/stderr")"
+# Domain randomisation: recorded in the checkpoint header, and a resume stays exact.
+dr=(--dr_friction 0.5 1.25 --dr_gain_scale 0.9 1.1 --dr_motor_strength 0.9 1.1 --dr_max_delay_steps 2
+    --dr_push_interval_s 0.1 --dr_push_velocity 0.5 --dr_observation_noise joint_velocities=1.5 projected_gravity=0.05)
+run 0 "smoke training: domain randomisation" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_dr" --iterations 2 "${dr[@]}" "${small[@]}"
+/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['env']['randomization']; assert r['friction'] == [0.5, 1.25] and r['max_delay_steps'] == 2 and r['observation_noise'] == {'joint_velocities': 1.5, 'projected_gravity': 0.05}, r" \
+  "$tmp/run_dr/checkpoint_2.pt.json" || fail "the header does not record the randomisation"
+run 0 "resume with domain randomisation" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_dr" --iterations 3 "${dr[@]}" "${small[@]}" --resume
+grep -q "resuming approximately" "$tmp/stderr" && fail "domain randomisation: the resume was not exact"
+run 2 "noise on an unknown observation field" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --dr_observation_noise joint_speed=1
+grep -q "'joint_speed'" "$tmp/stderr" || fail "the error does not name the field"
+run 2 "a reversed friction range" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --dr_friction 1.2 0.4
+run 2 "noise without a scale" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --dr_observation_noise joint_velocities
 run 2 "a fixed and a floored action noise" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --action_std_fixed 0.1 --action_std_floor 0.1
 run 2 "an unknown --discriminator_history" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --discriminator_history clip
 grep -q "'clip'" "$tmp/stderr" || fail "--discriminator_history clip: the error does not name the value"
