@@ -87,16 +87,19 @@ std::vector<float> SkillRow(const YAML::Node& config, const std::string& skill) 
   throw std::invalid_argument("skill '" + skill + "' is not in the deploy config's skills");
 }
 
-// The observation of the deploy config's layout: previous action, root linear and angular
-// velocity in the heading frame, gravity in the root frame, joint positions, joint velocities.
-std::vector<float> Observation(const csi::sim::RobotState& s, const std::vector<float>& previous_action) {
+// The observation of the deploy config's layout: previous action, root linear (unless the layout
+// is the estimator-free one, without root_linear_velocity) and angular velocity in the heading
+// frame, gravity in the root frame, joint positions, joint velocities.
+std::vector<float> Observation(const csi::sim::RobotState& s, const std::vector<float>& previous_action, bool linear_velocity) {
   const Eigen::Matrix3d& r = s.world_from_root.linear();
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   const Eigen::Matrix3d heading = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d v = heading.transpose() * s.root_lin_vel, w = heading.transpose() * s.root_ang_vel;
   const Eigen::Vector3d gravity = r.transpose() * Eigen::Vector3d(0, 0, -1);
   std::vector<float> o(previous_action);
-  for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(v[i]));
+  if (linear_velocity) {
+    for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(v[i]));
+  }
   for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(w[i]));
   for (int i = 0; i < 3; ++i) o.push_back(static_cast<float>(gravity[i]));
   for (int i = 0; i < s.q.size(); ++i) o.push_back(static_cast<float>(s.q[i]));
@@ -133,6 +136,10 @@ int Run(const Args& a) {
   simulation.SetState(start);
 
   const int nq = robot.model.nq();
+  bool linear_velocity = false;
+  for (const auto& field : config["observation"]["fields"]) {
+    linear_velocity = linear_velocity || field["name"].as<std::string>() == "root_linear_velocity";
+  }
   std::vector<float> skill = SkillRow(config, a.skill), previous_action(nq, 0.0f);
   // Rows are kept in memory and written once the whole drive succeeded: a failing drive leaves
   // no file, not even a partial .tmp.
@@ -143,7 +150,7 @@ int Run(const Args& a) {
     for (int k = 0; k < 3; ++k) out << ',' << std::to_string(s.world_from_root.translation()[k]);
     for (int q = 0; q < nq; ++q) out << ',' << std::to_string(s.q[q]);
     out << '\n';
-    std::vector<float> o = Observation(s, previous_action);
+    std::vector<float> o = Observation(s, previous_action, linear_velocity);
     net.setInput(cv::Mat(1, static_cast<int>(o.size()), CV_32F, o.data()).clone(), "observation");
     net.setInput(cv::Mat(1, static_cast<int>(skill.size()), CV_32F, skill.data()).clone(), "skill");
     std::vector<cv::Mat> outputs;

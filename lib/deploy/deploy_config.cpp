@@ -20,7 +20,7 @@ nlohmann::json Field(const std::string& name, int offset, int size, const std::s
 }
 
 // The layout of features::PolicyObservation, field by field, with what each holds.
-nlohmann::json ObservationFields(const robot::Robot& robot) {
+nlohmann::json ObservationFields(const robot::Robot& robot, bool linear_velocity) {
   static const std::map<std::string, std::array<const char*, 3>> kWhat = {
       {"previous_action", {"joint order", "action", "the graph's `action` output of the previous control step (0 at the start)"}},
       {"root_linear_velocity", {"heading (root yaw about world z)", "m/s", "root velocity; x forward, y left, z up"}},
@@ -29,7 +29,7 @@ nlohmann::json ObservationFields(const robot::Robot& robot) {
       {"joint_positions", {"joint order", "rad (m for prismatic)", "measured joint positions"}},
       {"joint_velocities", {"joint order", "rad/s (m/s for prismatic)", "measured joint velocities"}}};
   nlohmann::json fields = nlohmann::json::array();
-  for (const auto& f : features::ObservationLayout(robot)) {
+  for (const auto& f : features::ObservationLayout(robot, linear_velocity)) {
     const auto& what = kWhat.at(f["name"].get<std::string>());
     fields.push_back(Field(f["name"], f["offset"], f["size"], what[0], what[1], what[2]));
   }
@@ -134,7 +134,7 @@ nlohmann::json DeployConfig(const DeployConfigInputs& in) {
         {"self_collision", env.value("self_collision", false)},
         {"start_height", features::MountHeight(robot)},
         {"randomization", env.value("randomization", nlohmann::json::object())}}},
-      {"observation", {{"size", policy.observation_size}, {"fields", ObservationFields(robot)}}},
+      {"observation", {{"size", policy.observation_size}, {"fields", ObservationFields(robot, env.value("policy_linear_velocity", true))}}},
       {"skill_input", latent ? "latent" : "one_hot"},
       {"skills", skills},
       {"producer",

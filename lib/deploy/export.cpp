@@ -85,7 +85,8 @@ void Run(const Options& options) {
     throw core::UsageError("robot '" + robot_path + "' is " + robot.config.name + ", the checkpoint was trained on " + robot_name,
                            "pass the checkpoint's robot with --robot");
   }
-  policy::CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);
+  const bool linear_velocity = header.value("env", nlohmann::json::object()).value("policy_linear_velocity", true);
+  policy::CheckObservationSize(header, features::ObservationSize(robot, linear_velocity), options.checkpoint);
   const ExportedPolicy policy = ExportPolicy(checkpoint, robot.DefaultPose());
   const std::string dataset = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
 

@@ -86,10 +86,16 @@ formats::Artifact Sim2Sim(const Sim2SimOptions& options) {
   const std::string robot_name = Key(Key(config, "robot", config_path), "name", config_path).as<std::string>();
   robot::Robot robot = robot::LoadRobot(options.rollout.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.rollout.robot, {}, false);
   ApplyJoints(Key(config, "joints", config_path), config_path, &robot);
+  // The layout the graph expects: the estimator-free one lacks root_linear_velocity.
   const YAML::Node observation = Key(config, "observation", config_path);
-  if (Key(observation, "size", config_path).as<int>() != features::ObservationSize(robot)) {
+  bool linear_velocity = false;
+  for (const auto& field : Key(observation, "fields", config_path)) {
+    linear_velocity = linear_velocity || Key(field, "name", config_path).as<std::string>() == "root_linear_velocity";
+  }
+  const int observation_size = features::ObservationSize(robot, linear_velocity);
+  if (Key(observation, "size", config_path).as<int>() != observation_size) {
     throw core::FormatError("deploy config '" + config_path + "': observations of " + observation["size"].as<std::string>() + " values, robot '" +
-                                robot.config.name + "' gives " + std::to_string(features::ObservationSize(robot)),
+                                robot.config.name + "' gives " + std::to_string(observation_size),
                             "pass the robot it was exported for with --robot");
   }
   const std::string dataset_path = options.rollout.dataset.empty()
@@ -110,6 +116,7 @@ formats::Artifact Sim2Sim(const Sim2SimOptions& options) {
   world.env.sim.gain_scale = 1.0;  // the config's gains are the ones applied
   world.env.action_scale = Key(Key(config, "action", config_path), "scale", config_path).as<double>();
   world.env.simulator = options.simulator;
+  world.env.policy_linear_velocity = linear_velocity;
   world.label_names = nlohmann::json::array();
   for (const auto& skill : Key(config, "skills", config_path)) world.label_names.push_back(Key(skill, "name", config_path).as<std::string>());
   if (world.label_names.size() != refs.label_names().size()) {
@@ -129,7 +136,7 @@ formats::Artifact Sim2Sim(const Sim2SimOptions& options) {
   } catch (const cv::Exception& e) {
     throw core::FormatError("OpenCV cannot read '" + options.policy + "' as ONNX: " + e.msg, "export it again with csi-export");
   }
-  const int no = features::ObservationSize(robot), na = robot.model.nq();
+  const int no = observation_size, na = robot.model.nq();
   formats::Artifact out = policy::RecordTrajectories(
       options.rollout, world, policy::OptionsSchedule(options.rollout), [&](const torch::Tensor& raw, const std::vector<int>& now, int64_t) {
         const int batch = static_cast<int>(raw.size(0));

@@ -15,7 +15,7 @@ Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references
          uint64_t seed)
     : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
       sim_(sim::MakePhysics(options.simulator, robot, options.sim)), randomization_rng_(seed ^ 0x5bd1e9955bd1e995ull) {
-  options_.randomization.Check(robot);
+  options_.randomization.Check(robot, options.policy_linear_velocity);
   previous_action_ = Eigen::VectorXd::Zero(robot.model.nq());
   Reset();
 }
@@ -25,7 +25,7 @@ bool DomainRandomization::Any() const {
          max_delay_steps > 0 || (push_interval_s > 0 && push_velocity > 0) || !observation_noise.empty();
 }
 
-void DomainRandomization::Check(const robot::Robot& robot) const {
+void DomainRandomization::Check(const robot::Robot& robot, bool linear_velocity) const {
   auto range = [](const char* name, const std::array<double, 2>& r, double lowest) {
     if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] >= lowest && r[0] <= r[1])) {
       throw core::UsageError(std::string("--") + name + " " + std::to_string(r[0]) + " " + std::to_string(r[1]) +
@@ -42,7 +42,7 @@ void DomainRandomization::Check(const robot::Robot& robot) const {
   if (!(push_interval_s >= 0 && push_velocity >= 0 && std::isfinite(push_interval_s) && std::isfinite(push_velocity))) {
     throw core::UsageError("--dr_push_interval_s and --dr_push_velocity must be >= 0");
   }
-  const nlohmann::json layout = features::ObservationLayout(robot);
+  const nlohmann::json layout = features::ObservationLayout(robot, linear_velocity);
   for (const auto& [field, scale] : observation_noise) {
     const bool known = std::any_of(layout.begin(), layout.end(), [&](const nlohmann::json& f) { return f["name"] == field; });
     if (!known) {
@@ -86,6 +86,7 @@ nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
           {"max_episode_steps", o.max_episode_steps},
           {"min_height_fraction", o.min_height_fraction},
           {"action_scale", o.action_scale},
+          {"policy_linear_velocity", o.policy_linear_velocity},
           {"physics_dt", o.sim.physics_dt},
           {"physics_steps_per_control", o.sim.physics_steps_per_control},
           {"friction", o.sim.friction},
@@ -105,6 +106,7 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
     o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
     o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
     o.action_scale = json.value("action_scale", o.action_scale);
+    o.policy_linear_velocity = json.value("policy_linear_velocity", o.policy_linear_velocity);
     o.sim.physics_dt = json.value("physics_dt", o.sim.physics_dt);
     o.sim.physics_steps_per_control = json.value("physics_steps_per_control", o.sim.physics_steps_per_control);
     o.sim.friction = json.value("friction", o.sim.friction);
@@ -305,8 +307,8 @@ void Env::DrawDynamics() {
 void Env::DrawObservationNoise() {
   const auto& noise = options_.randomization.observation_noise;
   if (noise.empty()) return;
-  const nlohmann::json layout = features::ObservationLayout(robot_);
-  observation_noise_ = Eigen::VectorXf::Zero(features::ObservationSize(robot_));
+  const nlohmann::json layout = features::ObservationLayout(robot_, options_.policy_linear_velocity);
+  observation_noise_ = Eigen::VectorXf::Zero(features::ObservationSize(robot_, options_.policy_linear_velocity));
   for (const auto& [field, scale] : noise) {
     for (const auto& f : layout) {
       if (f["name"] != field) continue;
@@ -317,7 +319,7 @@ void Env::DrawObservationNoise() {
 }
 
 void Env::Observation(float* out) const {
-  features::PolicyObservation(robot_, state_, previous_action_, out);
+  features::PolicyObservation(robot_, state_, previous_action_, out, options_.policy_linear_velocity);
   for (int k = 0; k < observation_noise_.size(); ++k) out[k] += observation_noise_[k];
 }
 

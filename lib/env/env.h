@@ -33,7 +33,7 @@ struct DomainRandomization {
   std::vector<std::pair<std::string, double>> observation_noise;
   bool Any() const;
   // UsageError naming the value when a range is reversed or negative, a field unknown.
-  void Check(const robot::Robot& robot) const;
+  void Check(const robot::Robot& robot, bool linear_velocity = true) const;
 };
 
 struct EnvOptions {
@@ -46,6 +46,10 @@ struct EnvOptions {
   int max_episode_steps = 300;               // time-out (6 s at 50 Hz)
   double min_height_fraction = 0.4;          // terminate when the root drops below this x base_height
   double action_scale = 1.0;                 // PD target = default pose + action_scale * action
+  // false: the estimator-free observation (csi-train --estimator_free): the policy and its
+  // critic observe no root linear velocity, which no robot measures directly; the
+  // discriminator's state keeps it.
+  bool policy_linear_velocity = true;
   // The world: "bullet" (training, and what a checkpoint header's options describe) or
   // "mujoco" (csi-sim2sim's check of an exported policy). Not in the header: training is Bullet's.
   std::string simulator = "bullet";

@@ -6,7 +6,7 @@ namespace csi::env {
 
 VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* references, int num_labels, int num_envs, int threads,
                const EnvOptions& options, uint64_t seed)
-    : pool_(threads), nq_(robot.model.nq()), no_(features::ObservationSize(robot)), ds_(features::DiscriminatorStateSize(robot)) {
+    : pool_(threads), nq_(robot.model.nq()), no_(features::ObservationSize(robot, options.policy_linear_velocity)), ds_(features::DiscriminatorStateSize(robot)) {
   std::seed_seq sequence{seed};
   std::vector<uint64_t> seeds(num_envs);
   std::vector<uint32_t> words(2 * num_envs);

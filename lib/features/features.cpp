@@ -11,7 +11,7 @@ int DiscriminatorStateSize(const robot::Robot& robot) {
   return 1 + 6 + 3 + 3 + 2 * robot.model.nq() + 3 * static_cast<int>(robot.config.end_effectors.size());
 }
 
-int ObservationSize(const robot::Robot& robot) { return 3 * robot.model.nq() + 9; }
+int ObservationSize(const robot::Robot& robot, bool linear_velocity) { return 3 * robot.model.nq() + (linear_velocity ? 9 : 6); }
 
 nlohmann::json StateLayout(const robot::Robot& robot) {
   const int nq = robot.model.nq(), ne = static_cast<int>(robot.config.end_effectors.size());
@@ -51,30 +51,33 @@ void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, 
 }
 
 void PolicyObservation(const robot::Robot& robot, const KinematicState& state, const Eigen::VectorXd& previous_action,
-                       float* out) {
+                       float* out, bool linear_velocity) {
   const Eigen::Matrix3d& r = state.world_from_root.linear();
   const Eigen::Matrix3d heading = HeadingFrame(r);
   const Eigen::Vector3d v = heading.transpose() * state.root_lin_vel, w = heading.transpose() * state.root_ang_vel;
   const Eigen::Vector3d gravity = r.transpose() * Eigen::Vector3d(0, 0, -1);
   int k = 0;
   for (int i = 0; i < previous_action.size(); ++i) out[k++] = static_cast<float>(previous_action[i]);
-  for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(v[i]);
+  if (linear_velocity) {
+    for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(v[i]);
+  }
   for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(w[i]);
   for (int i = 0; i < 3; ++i) out[k++] = static_cast<float>(gravity[i]);
   for (int i = 0; i < state.q.size(); ++i) out[k++] = static_cast<float>(state.q[i]);
   for (int i = 0; i < state.qd.size(); ++i) out[k++] = static_cast<float>(state.qd[i]);
 }
 
-nlohmann::json ObservationLayout(const robot::Robot& robot) {
+nlohmann::json ObservationLayout(const robot::Robot& robot, bool linear_velocity) {
   const int nq = robot.model.nq();
   nlohmann::json layout = nlohmann::json::array();
   int offset = 0;
   for (const auto& [name, size] : std::vector<std::pair<const char*, int>>{{"previous_action", nq},
-                                                                          {"root_linear_velocity", 3},
+                                                                          {"root_linear_velocity", linear_velocity ? 3 : 0},
                                                                           {"root_angular_velocity", 3},
                                                                           {"projected_gravity", 3},
                                                                           {"joint_positions", nq},
                                                                           {"joint_velocities", nq}}) {
+    if (size == 0) continue;  // root_linear_velocity of the estimator-free observation
     layout.push_back({{"name", name}, {"offset", offset}, {"size", size}});
     offset += size;
   }

@@ -26,7 +26,9 @@ double MountHeight(const robot::Robot& robot);
 
 // Sizes: ds = 1 + 6 + 3 + 3 + 2 nq + 3 ne; no = nq + 3 + 3 + 3 + nq + nq.
 int DiscriminatorStateSize(const robot::Robot& robot);
-int ObservationSize(const robot::Robot& robot);
+// `linear_velocity` false: the estimator-free observation (csi-train --estimator_free), without
+// v_r, which no robot measures directly: no - 3 values.
+int ObservationSize(const robot::Robot& robot, bool linear_velocity = true);
 // The trajectories artifact's `state_layout`: [{name, offset, size}] of s.
 nlohmann::json StateLayout(const robot::Robot& robot);
 
@@ -43,12 +45,12 @@ void DiscriminatorState(const robot::Robot& robot, const KinematicState& state, 
 // it the policy and its critic cannot tell how fast the robot turns, so the yaw half of the
 // skill-velocity reward is noise to them, and BRUCE's turn in place never turned (docs/notebook/2026-12-16-learning-locomotion-on-a-cpu.md).
 void PolicyObservation(const robot::Robot& robot, const KinematicState& state, const Eigen::VectorXd& previous_action,
-                       float* out);
+                       float* out, bool linear_velocity = true);
 
 // PolicyObservation's fields in order, [{name, offset, size}]: previous_action,
 // root_linear_velocity, root_angular_velocity, projected_gravity, joint_positions,
 // joint_velocities (the deploy config describes each; csi-train's observation noise names them).
-nlohmann::json ObservationLayout(const robot::Robot& robot);
+nlohmann::json ObservationLayout(const robot::Robot& robot, bool linear_velocity = true);
 
 // End-effector world positions from the root pose and q (forward kinematics).
 std::vector<Eigen::Vector3d> EndEffectorPositions(const robot::Robot& robot, const Eigen::Isometry3d& world_from_root,

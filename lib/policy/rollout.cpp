@@ -118,12 +118,12 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   std::unique_ptr<ReferenceWindows> windows;
   if (calm) windows = std::make_unique<ReferenceWindows>(robot, refs, header.value("window", CalmOptions().window));
   std::mt19937_64 latent_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
-  CheckObservationSize(header, features::ObservationSize(robot), options.checkpoint);  // before building the environments
-
   RolloutWorld world;
   world.robot = &robot;
   world.references = &refs;
   world.env = env::EnvOptionsFromJson(header.value("env", nlohmann::json::object()));
+  // before building the environments
+  CheckObservationSize(header, features::ObservationSize(robot, world.env.policy_linear_velocity), options.checkpoint);
   world.label_names = header["label_names"];
   world.policy_path = options.checkpoint;
   world.dataset_path = dataset_path;

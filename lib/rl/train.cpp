@@ -104,6 +104,9 @@ void TrainOptions::Register(CLI::App& app) {
                  "share of the reference starts drawn from a clip of the episode's commanded skill (0: any clip, "
                  "the paper's independent draw)");
   app.add_option("--gain_scale", gain_scale, "multiplies every PD gain of the robot yaml");
+  app.add_flag("--estimator_free", estimator_free,
+               "the policy and its critic observe no root linear velocity (no robot measures it directly); the "
+               "discriminator keeps it; the deploy config's layout says so");
   app.add_option("--dr_friction", dr_friction, "domain randomisation: ground and robot friction drawn per episode in LO HI")
       ->expected(2);
   app.add_option("--dr_gain_scale", dr_gain_scale, "domain randomisation: PD gains times a factor in LO HI per episode")->expected(2);

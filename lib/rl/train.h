@@ -108,6 +108,8 @@ struct TrainOptions {
   int dr_max_delay_steps = 0;
   double dr_push_interval_s = 0, dr_push_velocity = 0;
   std::vector<std::string> dr_observation_noise;
+  // The estimator-free observation: policy and critic without the root's linear velocity.
+  bool estimator_free = false;
   // Learning curves (rl/training_eval.h): at every checkpoint this many rollouts of eval_steps,
   // measured into eval.csv; 0: none.
   int eval_trajectories = 0, eval_steps = 150;

@@ -117,6 +117,7 @@ EnvOptions EnvOptionsFrom(const TrainOptions& options) {
   env.reference_start_probability = options.reference_start_probability;
   env.matched_start_probability = options.matched_start_probability;
   env.sim.gain_scale = options.gain_scale;
+  env.policy_linear_velocity = !options.estimator_free;
   env::DomainRandomization& dr = env.randomization;
   if (!options.dr_friction.empty()) dr.friction = {options.dr_friction[0], options.dr_friction[1]};
   if (!options.dr_gain_scale.empty()) dr.gain_scale = {options.dr_gain_scale[0], options.dr_gain_scale[1]};

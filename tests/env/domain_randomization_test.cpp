@@ -206,5 +206,32 @@ TEST(DomainRandomization, BadRangesAndUnknownFieldsAreUsageErrors) {
   EXPECT_EQ(back.observation_noise, dr.observation_noise);
 }
 
+// The estimator-free observation: the policy's observation without the root's linear velocity
+// (three values fewer, every other field as before), the discriminator's state unchanged.
+TEST(EstimatorFree, ThePolicyObservesNoLinearVelocity) {
+  const robot::Robot robot = AlienGo();
+  EnvOptions options;
+  options.policy_linear_velocity = false;
+  Env blind(robot, nullptr, 1, options, 5), full(robot, nullptr, 1, EnvOptions(), 5);
+  const int nq = robot.model.nq();
+  for (int t = 0; t < 5; ++t) blind.Step(Eigen::VectorXd::Constant(nq, 0.1)), full.Step(Eigen::VectorXd::Constant(nq, 0.1));
+  ASSERT_EQ(features::ObservationSize(robot, false), features::ObservationSize(robot) - 3);
+  std::vector<float> a(features::ObservationSize(robot, false)), b(features::ObservationSize(robot));
+  blind.Observation(a.data());
+  full.Observation(b.data());
+  for (int k = 0; k < nq; ++k) EXPECT_EQ(a[k], b[k]);                                       // previous action
+  for (int k = nq; k < static_cast<int>(a.size()); ++k) EXPECT_EQ(a[k], b[k + 3]) << k;   // the rest, shifted
+  const nlohmann::json layout = features::ObservationLayout(robot, false);
+  for (const auto& f : layout) EXPECT_NE(f["name"], "root_linear_velocity");
+  EXPECT_EQ(layout.back()["offset"].get<int>() + layout.back()["size"].get<int>(), static_cast<int>(a.size()));
+  std::vector<float> sa(features::DiscriminatorStateSize(robot)), sb(sa.size());
+  blind.DiscState(sa.data());
+  full.DiscState(sb.data());
+  EXPECT_EQ(sa, sb);
+  DomainRandomization noise;
+  noise.observation_noise = {{"root_linear_velocity", 0.1}};
+  EXPECT_THROW(noise.Check(robot, false), core::UsageError) << "noise on a field the observation lacks";
+}
+
 }  // namespace
 }  // namespace csi::env

@@ -44,6 +44,17 @@ grep -q "^| Walk Forward | " "$tmp/sim2sim.md" || fail "the report has no row pe
 "$python" scripts/sim2sim-table.py bullet="$tmp/policy.yaml" -o "$tmp/bad.md" 2>/dev/null
 [ $? -eq 4 ] && [ ! -e "$tmp/bad.md" ] || fail "sim2sim-table.py took a file that is no summary"
 
+# The estimator-free variant: its deploy config's layout lacks root_linear_velocity, and
+# csi-sim2sim (and onnx-drive) build that layout.
+"$bin/csi-train" --dataset "$tmp/demo.npz" -o "$tmp/run_ef" --iterations 2 --num_envs 8 --horizon 8 --minibatch_size 32 \
+  --discriminator_batch 64 --checkpoint_every 2 --estimator_free --log_level warning >/dev/null 2>&1 || fail "csi-train --estimator_free"
+"$bin/csi-export" --checkpoint "$tmp/run_ef/checkpoint_2.pt" -o "$tmp/ef.onnx" --log_level quiet >/dev/null || fail "csi-export estimator-free"
+grep -q "root_linear_velocity" "$tmp/ef.yaml" && fail "the estimator-free deploy config lists root_linear_velocity"
+run 0 "an estimator-free policy in mujoco" "$tmp/ef.npz" -- "$tool" --policy "$tmp/ef.onnx" --simulator mujoco --num_trajectories 2 \
+  --steps 10 -o "$tmp/ef.npz"
+run 0 "onnx-drive on the estimator-free layout" "$tmp/ef.csv" -- "$bin/onnx-drive" "$tmp/ef.onnx" "$tmp/ef.yaml" \
+  data/robots/bruce/bruce.yaml --steps 5 -o "$tmp/ef.csv"
+
 run 2 "an unknown simulator" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --simulator ode -o "$tmp/x.npz"
 grep -q "'ode'" "$tmp/stderr" || fail "the error does not name the simulator"
 run 3 "a missing policy" "$tmp/x.npz" -- "$tool" --policy "$tmp/none.onnx" -o "$tmp/x.npz"
