@@ -16,6 +16,13 @@ Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references
     : robot_(robot), references_(references), num_labels_(std::max(1, num_labels)), options_(options), rng_(seed),
       sim_(sim::MakePhysics(options.simulator, robot, options.sim)), randomization_rng_(seed ^ 0x5bd1e9955bd1e995ull) {
   options_.randomization.Check(robot, options.policy_linear_velocity);
+  const nlohmann::json layout = features::ObservationLayout(robot, options.policy_linear_velocity);
+  for (const auto& [field, scale] : options_.randomization.observation_noise) {
+    for (const auto& f : layout) {
+      if (f["name"] == field) noisy_spans_.push_back({f["offset"].get<int>(), f["size"].get<int>(), scale});
+    }
+  }
+  if (!noisy_spans_.empty()) observation_noise_ = Eigen::VectorXf::Zero(features::ObservationSize(robot, options.policy_linear_velocity));
   previous_action_ = Eigen::VectorXd::Zero(robot.model.nq());
   Reset();
 }
@@ -25,23 +32,29 @@ bool DomainRandomization::Any() const {
          max_delay_steps > 0 || (push_interval_s > 0 && push_velocity > 0) || !observation_noise.empty();
 }
 
-void DomainRandomization::Check(const robot::Robot& robot, bool linear_velocity) const {
-  auto range = [](const char* name, const std::array<double, 2>& r, double lowest) {
-    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] >= lowest && r[0] <= r[1])) {
-      throw core::UsageError(std::string("--") + name + " " + std::to_string(r[0]) + " " + std::to_string(r[1]) +
-                                 " is no range (lo <= hi, lo >= " + std::to_string(lowest) + ")",
-                             "e.g. --dr_friction 0.5 1.25");
-    }
+std::string DomainRandomization::RangeProblem() const {
+  auto range = [](const char* name, const std::array<double, 2>& r, double lowest) -> std::string {
+    if (std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] >= lowest && r[0] <= r[1]) return "";
+    std::ostringstream text;
+    text << name << " " << r[0] << " " << r[1] << " is no range (lo <= hi, lo >= " << lowest << ")";
+    return text.str();
   };
-  range("dr_friction", friction, 0.0);
-  range("dr_gain_scale", gain_scale, 1e-6);
-  range("dr_motor_strength", motor_strength, 1e-6);
-  if (max_delay_steps < 0 || max_delay_steps > 100) {
-    throw core::UsageError("--dr_max_delay_steps " + std::to_string(max_delay_steps) + " is not in [0, 100] control steps");
+  for (const std::string& problem :
+       {range("dr_friction", friction, 0.0), range("dr_gain_scale", gain_scale, 1e-6), range("dr_motor_strength", motor_strength, 1e-6)}) {
+    if (!problem.empty()) return problem;
   }
+  if (max_delay_steps < 0 || max_delay_steps > 100) return "dr_max_delay_steps " + std::to_string(max_delay_steps) + " is not in [0, 100] control steps";
   if (!(push_interval_s >= 0 && push_velocity >= 0 && std::isfinite(push_interval_s) && std::isfinite(push_velocity))) {
-    throw core::UsageError("--dr_push_interval_s and --dr_push_velocity must be >= 0");
+    return "dr_push_interval_s and dr_push_velocity must be finite and >= 0";
   }
+  for (const auto& [field, scale] : observation_noise) {
+    if (!(scale >= 0 && std::isfinite(scale))) return "dr_observation_noise " + field + "=" + std::to_string(scale) + " must be finite and >= 0";
+  }
+  return "";
+}
+
+void DomainRandomization::Check(const robot::Robot& robot, bool linear_velocity) const {
+  if (std::string problem = RangeProblem(); !problem.empty()) throw core::UsageError("--" + problem, "e.g. --dr_friction 0.5 1.25");
   const nlohmann::json layout = features::ObservationLayout(robot, linear_velocity);
   for (const auto& [field, scale] : observation_noise) {
     const bool known = std::any_of(layout.begin(), layout.end(), [&](const nlohmann::json& f) { return f["name"] == field; });
@@ -50,7 +63,6 @@ void DomainRandomization::Check(const robot::Robot& robot, bool linear_velocity)
       for (const auto& f : layout) names += (names.empty() ? "" : ", ") + f["name"].get<std::string>();
       throw core::UsageError("--dr_observation_noise: '" + field + "' is no observation field", "the fields: " + names);
     }
-    if (!(scale >= 0 && std::isfinite(scale))) throw core::UsageError("--dr_observation_noise " + field + "=" + std::to_string(scale) + " must be >= 0");
   }
 }
 
@@ -97,27 +109,7 @@ nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
           {"randomization", DomainRandomizationToJson(o.randomization)}};
 }
 
-EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
-  EnvOptions o;
-  if (!json.is_object()) return o;
-  try {
-    o.reference_start_probability = json.value("reference_start_probability", o.reference_start_probability);
-    o.matched_start_probability = json.value("matched_start_probability", o.matched_start_probability);
-    o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
-    o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
-    o.action_scale = json.value("action_scale", o.action_scale);
-    o.policy_linear_velocity = json.value("policy_linear_velocity", o.policy_linear_velocity);
-    o.sim.physics_dt = json.value("physics_dt", o.sim.physics_dt);
-    o.sim.physics_steps_per_control = json.value("physics_steps_per_control", o.sim.physics_steps_per_control);
-    o.sim.friction = json.value("friction", o.sim.friction);
-    o.sim.self_collision = json.value("self_collision", o.sim.self_collision);
-    o.sim.armature = json.value("armature", o.sim.armature);
-    o.sim.gain_scale = json.value("gain_scale", o.sim.gain_scale);
-    o.sim.max_joint_speed = json.value("max_joint_speed", o.sim.max_joint_speed);
-    o.randomization = DomainRandomizationFromJson(json.value("randomization", nlohmann::json::object()));
-  } catch (const nlohmann::json::exception& e) {
-    throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
-  }
+void CheckEnvOptions(const EnvOptions& o, const std::string& source, const std::string& hint) {
   // Each value within what a simulation of a robot can mean (a 1e8 physics steps per control
   // step hung csi-rollout; a physics_dt of 0 gave a deploy config an infinite PD rate).
   struct Bound {
@@ -141,10 +133,35 @@ EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   for (const Bound& b : bounds) {
     if (std::isfinite(b.value) && b.value <= b.upper && (b.open ? b.value > b.lower : b.value >= b.lower)) continue;
     std::ostringstream text;
-    text << "checkpoint 'env' option " << b.key << " " << b.value << " is outside " << (b.open ? "(" : "[") << b.lower
+    text << source << " " << b.key << " " << b.value << " is outside " << (b.open ? "(" : "[") << b.lower
          << ", " << b.upper << "]";
-    throw core::FormatError(text.str(), "the checkpoint's sidecar is damaged; csi-train writes these values itself");
+    throw core::FormatError(text.str(), hint);
   }
+  if (std::string problem = o.randomization.RangeProblem(); !problem.empty()) throw core::FormatError(source + " randomization " + problem, hint);
+}
+
+EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
+  EnvOptions o;
+  if (!json.is_object()) return o;
+  try {
+    o.reference_start_probability = json.value("reference_start_probability", o.reference_start_probability);
+    o.matched_start_probability = json.value("matched_start_probability", o.matched_start_probability);
+    o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
+    o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
+    o.action_scale = json.value("action_scale", o.action_scale);
+    o.policy_linear_velocity = json.value("policy_linear_velocity", o.policy_linear_velocity);
+    o.sim.physics_dt = json.value("physics_dt", o.sim.physics_dt);
+    o.sim.physics_steps_per_control = json.value("physics_steps_per_control", o.sim.physics_steps_per_control);
+    o.sim.friction = json.value("friction", o.sim.friction);
+    o.sim.self_collision = json.value("self_collision", o.sim.self_collision);
+    o.sim.armature = json.value("armature", o.sim.armature);
+    o.sim.gain_scale = json.value("gain_scale", o.sim.gain_scale);
+    o.sim.max_joint_speed = json.value("max_joint_speed", o.sim.max_joint_speed);
+    o.randomization = DomainRandomizationFromJson(json.value("randomization", nlohmann::json::object()));
+  } catch (const nlohmann::json::exception& e) {
+    throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");
+  }
+  CheckEnvOptions(o, "checkpoint 'env' option", "the checkpoint's sidecar is damaged; csi-train writes these values itself");
   return o;
 }
 
@@ -305,16 +322,9 @@ void Env::DrawDynamics() {
 }
 
 void Env::DrawObservationNoise() {
-  const auto& noise = options_.randomization.observation_noise;
-  if (noise.empty()) return;
-  const nlohmann::json layout = features::ObservationLayout(robot_, options_.policy_linear_velocity);
-  observation_noise_ = Eigen::VectorXf::Zero(features::ObservationSize(robot_, options_.policy_linear_velocity));
-  for (const auto& [field, scale] : noise) {
-    for (const auto& f : layout) {
-      if (f["name"] != field) continue;
-      std::uniform_real_distribution<double> u(-scale, scale);
-      for (int k = 0; k < f["size"].get<int>(); ++k) observation_noise_[f["offset"].get<int>() + k] = static_cast<float>(u(randomization_rng_));
-    }
+  for (const NoisySpan& span : noisy_spans_) {
+    std::uniform_real_distribution<double> u(-span.scale, span.scale);
+    for (int k = 0; k < span.size; ++k) observation_noise_[span.offset + k] = static_cast<float>(u(randomization_rng_));
   }
 }
 
@@ -381,9 +391,17 @@ void Env::Restore(const EnvSnapshot& s) {
       pending_.clear();
       for (const auto& a : r.at("pending")) {
         const std::vector<double> v = a;
+        if (static_cast<int>(v.size()) != robot_.model.nq()) {
+          throw core::FormatError("environment snapshot: a delayed action of " + std::to_string(v.size()) + " values for " +
+                                  std::to_string(robot_.model.nq()) + " joints");
+        }
         pending_.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
       }
       const std::vector<float> noise = r.at("noise");
+      if (static_cast<Eigen::Index>(noise.size()) != observation_noise_.size()) {
+        throw core::FormatError("environment snapshot: observation noise of " + std::to_string(noise.size()) + " values, this run's " +
+                                std::to_string(observation_noise_.size()));
+      }
       observation_noise_ = Eigen::Map<const Eigen::VectorXf>(noise.data(), static_cast<Eigen::Index>(noise.size()));
       randomization_rng_ = core::RandomStateFromText(r.at("rng").get<std::string>(), "environment snapshot");
     }

@@ -32,7 +32,9 @@ struct DomainRandomization {
   // discriminator the exact state.
   std::vector<std::pair<std::string, double>> observation_noise;
   bool Any() const;
-  // UsageError naming the value when a range is reversed or negative, a field unknown.
+  // The first value out of its range ("dr_friction -1 2 is no range (...)"), or "".
+  std::string RangeProblem() const;
+  // UsageError (csi-train's options) naming the value when a range is reversed or negative, a field unknown.
   void Check(const robot::Robot& robot, bool linear_velocity = true) const;
 };
 
@@ -60,7 +62,11 @@ struct EnvOptions {
 nlohmann::json EnvOptionsToJson(const EnvOptions& options);
 nlohmann::json DomainRandomizationToJson(const DomainRandomization& randomization);
 DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json);
+// FormatError from EnvOptionsFromJson when a value is outside what it can mean.
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
+// FormatError "`source` physics_dt 0 is outside (0, 0.1]" with `hint` when a value of `options`
+// is outside what a simulation of a robot can mean (a checkpoint sidecar's, a deploy config's).
+void CheckEnvOptions(const EnvOptions& options, const std::string& source, const std::string& hint);
 // Policy steps per second (Hz): the physics rate over the physics steps of one control step.
 double ControlRate(const EnvOptions& options);
 
@@ -166,6 +172,11 @@ class Env {
   int delay_ = 0;
   std::deque<Eigen::VectorXd> pending_;
   Eigen::VectorXf observation_noise_;
+  struct NoisySpan {  // a field of the observation under noise: its values [offset, offset + size)
+    int offset, size;
+    double scale;
+  };
+  std::vector<NoisySpan> noisy_spans_;  // from the options and the layout, once
 
   void DrawDynamics();
   void DrawObservationNoise();

@@ -163,6 +163,9 @@ formats::Artifact RecordTrajectories(const RolloutOptions& options, const Rollou
   // Rollouts start as the paper's evaluation does, whatever training did (csi-train
   // --matched_start_probability): a start state independent of the commanded skill.
   env_options.matched_start_probability = 0.0;
+  // and in the nominal world: a policy trained under domain randomisation is judged where the
+  // others are (csi-sim2sim's second simulator is the check of robustness).
+  env_options.randomization = env::DomainRandomization();
   const int batch = std::min(options.batch, options.num_trajectories);
   env::VecEnv envs(robot, world.references, labels, batch, options.threads, env_options, options.seed);
   const int64_t ds = envs.state_size(), no = envs.observation_size();

@@ -38,6 +38,20 @@ void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, con
 
 }  // namespace
 
+std::string JointValuesProblem(const JointConfig& joint) {
+  // Finite and of a size a motor has: kp 1e308 or torque_limit .inf make the simulation's
+  // numbers, not the robot's (torque_limit 0 already means "the URDF's effort").
+  for (auto [key, value] : {std::pair<const char*, double>{"kp", joint.kp}, {"kd", joint.kd}, {"torque_limit", joint.torque_limit}}) {
+    if (!(value >= 0 && value <= kMaxGainOrTorque)) {
+      std::ostringstream text;
+      text << "joint '" << joint.name << "' has " << key << " " << value << ", expected in [0, " << kMaxGainOrTorque << "]";
+      return text.str();
+    }
+  }
+  if (!std::isfinite(joint.default_pos)) return "joint '" + joint.name + "' has a non-finite default";
+  return "";
+}
+
 namespace {
 
 // The walk over the parsed file; the public loader below guards it (core::YamlGuard).
@@ -80,18 +94,7 @@ RobotConfig LoadRobotConfigUnguarded(const std::string& path) {
     joint.default_pos = Get<double>(node, "default", 0.0, path);
     joint.mirror = Get<std::string>(node, "mirror", joint.name, path);
     joint.mirror_sign = Get<int>(node, "mirror_sign", 1, path);
-    // Finite and of a size a motor has: kp 1e308 or torque_limit .inf make the simulation's
-    // numbers, not the robot's (torque_limit 0 already means "the URDF's effort").
-    for (auto [key, value] : {std::pair<const char*, double>{"kp", joint.kp}, {"kd", joint.kd},
-                              {"torque_limit", joint.torque_limit}}) {
-      if (!(value >= 0 && value <= kMaxGainOrTorque)) {
-        std::ostringstream text;
-        text << "joint '" << joint.name << "' has " << key << " " << value << ", expected in [0, " << kMaxGainOrTorque
-             << "]";
-        Bad(path, text.str());
-      }
-    }
-    if (!std::isfinite(joint.default_pos)) Bad(path, "joint '" + joint.name + "' has a non-finite default");
+    if (std::string problem = JointValuesProblem(joint); !problem.empty()) Bad(path, problem);
     if (joint.mirror_sign != 1 && joint.mirror_sign != -1) {
       Bad(path, "joint '" + joint.name + "' has mirror_sign " + std::to_string(joint.mirror_sign) + ", expected 1 or -1");
     }

@@ -20,6 +20,10 @@ struct JointConfig {
   int mirror_sign = 1;         // q_mirror = mirror_sign * q under the sagittal (x-z plane) reflection
 };
 
+// What makes a joint's gains, torque limit or default no motor's ("joint 'x' has kp nan,
+// expected in [0, 1e+06]"), or "" when they hold: robot yamls and deploy configs are read by it.
+std::string JointValuesProblem(const JointConfig& joint);
+
 struct EndEffectorConfig {
   std::string name;            // "left_foot"
   std::string link;            // URDF link it is fixed to

@@ -233,6 +233,13 @@ TEST(EnvOptionsJson, RoundTripsAndOldHeadersKeepTheDefaults) {
       EXPECT_NE(std::string(e.what()).find("option " + key + " "), std::string::npos) << e.what();
     }
   }
+  // A sidecar's domain randomisation too, as a damaged file (exit 4), not an option (exit 2).
+  for (const nlohmann::json& randomization :
+       {nlohmann::json{{"friction", {-1, 2}}}, nlohmann::json{{"gain_scale", {2, 1}}}, nlohmann::json{{"max_delay_steps", 1e6}},
+        nlohmann::json{{"push_velocity", -1}}, nlohmann::json{{"observation_noise", {{"joint_velocities", -0.5}}}}}) {
+    EXPECT_THROW(EnvOptionsFromJson({{"randomization", randomization}}), core::FormatError) << randomization.dump();
+  }
+  EXPECT_EQ(EnvOptionsFromJson({{"randomization", {{"friction", {0.5, 1.25}}}}}).randomization.friction[1], 1.25);
 }
 
 }  // namespace

@@ -64,6 +64,16 @@ sed 's/^format_version: 1/format_version: 99/' "$tmp/policy.yaml" > "$tmp/v99.ya
 run 4 "a deploy config of another version" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --deploy_config "$tmp/v99.yaml" -o "$tmp/x.npz"
 grep -q "version 99" "$tmp/stderr" || fail "the error does not name the version"
 run 4 "another robot's deploy config" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --robot data/robots/aliengo/aliengo.yaml -o "$tmp/x.npz"
+# Values a deploy config cannot mean, each refused naming the key and the value (a 1e8 PD
+# steps per policy step would hang, a kp of nan would simulate nothing).
+for edit in 's/^\(  pd_steps_per_policy_step:\).*/\1 100000000/' 's/^\(  physics_dt:\).*/\1 0/' 's/^\(  friction:\).*/\1 -1/' \
+            's/^\(  scale:\).*/\1 1e308/' '0,/^\(    kp:\).*/s//\1 .nan/' 's/^\(  physics_dt:\).*/\1 [1, 2]/'; do
+  sed "$edit" "$tmp/policy.yaml" > "$tmp/bad.yaml"
+  cmp -s "$tmp/bad.yaml" "$tmp/policy.yaml" && fail "the edit $edit changed nothing"
+  run 4 "a deploy config edited by $edit" "$tmp/x.npz" -- "$tool" --policy "$tmp/policy.onnx" --deploy_config "$tmp/bad.yaml" -o "$tmp/x.npz"
+  grep -q "bad.yaml" "$tmp/stderr" || fail "the error for $edit does not name the file"
+done
+grep -q "physics_dt" "$tmp/stderr" || fail "the error for a list physics_dt does not name the key"
 head -c 100 "$tmp/policy.onnx" > "$tmp/cut.onnx"
 cp "$tmp/policy.yaml" "$tmp/cut.yaml"
 run 4 "a truncated ONNX" "$tmp/x.npz" -- "$tool" --policy "$tmp/cut.onnx" -o "$tmp/x.npz"

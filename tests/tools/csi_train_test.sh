@@ -79,6 +79,17 @@ run 0 "smoke training: domain randomisation" - -- "$tool" --dataset "$tmp/demo.n
   "$tmp/run_dr/checkpoint_2.pt.json" || fail "the header does not record the randomisation"
 run 0 "resume with domain randomisation" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_dr" --iterations 3 "${dr[@]}" "${small[@]}" --resume
 grep -q "resuming approximately" "$tmp/stderr" && fail "domain randomisation: the resume was not exact"
+# Rollouts run the nominal world: the randomised checkpoint rolls out as it does with its
+# header's randomisation removed.
+cp "$tmp/run_dr/checkpoint_3.pt" "$tmp/nominal.pt"
+/usr/bin/python3 -c "import json,sys; h=json.load(open(sys.argv[1])); del h['env']['randomization']; json.dump(h, open(sys.argv[2], 'w'))" \
+  "$tmp/run_dr/checkpoint_3.pt.json" "$tmp/nominal.pt.json"
+for ck in run_dr/checkpoint_3 nominal; do
+  "$(dirname "$tool")/csi-rollout" --checkpoint "$tmp/$ck.pt" --dataset "$tmp/demo.npz" -o "$tmp/$(basename $ck)_rollout.npz" --num_trajectories 4 \
+    --steps 30 --log_level quiet >/dev/null 2>"$tmp/stderr" || fail "rollout of $ck: $(cat "$tmp/stderr")"
+done
+/usr/bin/python3 -c "import numpy as np,sys; a,b=np.load(sys.argv[1]),np.load(sys.argv[2]); assert np.array_equal(a['states'], b['states'])" \
+  "$tmp/checkpoint_3_rollout.npz" "$tmp/nominal_rollout.npz" || fail "a rollout of a randomised checkpoint is randomised"
 run 2 "noise on an unknown observation field" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --dr_observation_noise joint_speed=1
 grep -q "'joint_speed'" "$tmp/stderr" || fail "the error does not name the field"
 run 2 "a reversed friction range" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --dr_friction 1.2 0.4
