@@ -180,6 +180,12 @@ def prepare(args, work):
     tool("csi-rollout", "--checkpoint", ckpt, "-o", f"{base}/rollouts.npz", "--num_trajectories", "8", "--steps", "20",
          "--threads", "1")
     tool("csi-match", "--trajectories", f"{base}/rollouts.npz", "--dataset", f"{base}/dataset.npz", "-o", f"{base}/coverage.json")
+    tool("csi-export", "--checkpoint", ckpt, "-o", f"{base}/policy.onnx")
+    # csi-train's options as a --config file reads them: domain randomisation's values (the run's
+    # size stays on the command line, so that an accepted mutant trains one small iteration).
+    open(f"{base}/train.yaml", "w").write("dr_friction: [0.5, 1.25]\ndr_gain_scale: [0.9, 1.1]\ndr_motor_strength: [0.9, 1.1]\n"
+                                          "dr_max_delay_steps: 2\ndr_push_interval_s: 0.1\ndr_push_velocity: 0.5\n"
+                                          "dr_observation_noise: [joint_velocities=1.5, projected_gravity=0.05]\n")
     open(f"{base}/render.yaml", "w").write("size: 64x48\nfps: 10\nstart: 0.1\nend: 0.5\nazimuth_deg: 30\nelevation_deg: 15\n"
                                            "distance: 2.5\nsheet_frames: 2\nsheet_columns: 2\n")
     open(f"{base}/script.tsv", "w").write("0\twalk forward\n0.2\tstand still\n")
@@ -213,6 +219,12 @@ def prepare(args, work):
         Kind("checkpoint_pt", ckpt, mutate_binary, [q("csi-inspect", "--validate", "{input}"),
                                                      q("csi-export", "--checkpoint", "{input}", "-o", "{out}.onnx")],
              setup=lambda path: shutil.copy(ckpt + ".json", path + ".json")),
+        Kind("deploy_config", f"{base}/policy.yaml", mutate_text,
+             [q("csi-sim2sim", "--policy", f"{base}/policy.onnx", "--deploy_config", "{input}", "--num_trajectories", "2", "--steps", "5",
+                "--threads", "1", "-o", "{out}.npz")]),
+        Kind("train_options", f"{base}/train.yaml", mutate_text,
+             [q("csi-train", "--config", "{input}", "--dataset", f"{base}/dataset.npz", "-o", "{out}_run", "--iterations", "1",
+                "--num_envs", "4", "--horizon", "8", "--minibatch_size", "32", "--discriminator_batch", "32", "--threads", "1")]),
         Kind("metrics_json", f"{base}/coverage.json", mutate_json, [q("csi-check", "{input}", "-o", "{out}.json")]),
         Kind("command_script", f"{base}/script.tsv", mutate_text,
              [q("csi-command", "--checkpoint", ckpt, "--script", "{input}", "-o", "{out}.npz", "--hold", "0.2", "--threads", "1")]),
