@@ -54,6 +54,7 @@ void Options::Register(CLI::App& app) {
   app.add_option("--deploy_config", config, "deploy config .yaml to write (default: the output with .yaml)");
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml of the checkpoint's robot)");
   app.add_option("--dataset", dataset, "dataset for the skills' captions (default: the checkpoint's)");
+  app.add_option("--slim_checkpoint", slim_checkpoint, "also write the checkpoint without its optimiser states here (.pt; a shipped model's)");
 }
 
 void Options::Check() const {
@@ -67,6 +68,12 @@ void Options::Check() const {
   }
   if (!config.empty() && !EndsWith(config, ".yaml")) throw core::UsageError("--deploy_config '" + config + "' must end in .yaml");
   if (ConfigPath() == output) throw core::UsageError("--deploy_config must differ from the output");
+  if (!slim_checkpoint.empty()) {
+    if (!EndsWith(slim_checkpoint, ".pt")) throw core::UsageError("--slim_checkpoint '" + slim_checkpoint + "' must end in .pt");
+    if (slim_checkpoint == output || slim_checkpoint == checkpoint) {
+      throw core::UsageError("--slim_checkpoint '" + slim_checkpoint + "' must differ from the output and the checkpoint");
+    }
+  }
 }
 
 std::string Options::ConfigPath() const {
@@ -107,6 +114,16 @@ void Run(const Options& options) {
     WriteOnnx(policy, {{"csi_deploy_config", yaml}}, core::kVersion, options.output);
   } else {
     WriteTorchScript(policy, {{"policy.yaml", yaml}}, options.output);
+  }
+  if (!options.slim_checkpoint.empty()) {
+    try {
+      policy::Checkpoint slim = checkpoint;  // LoadCheckpoint gives no optimisers: SaveCheckpoint writes none
+      slim.header["slim"] = true;
+      policy::SaveCheckpoint(options.slim_checkpoint, slim);
+    } catch (...) {
+      std::filesystem::remove(options.output);  // nothing of a failed export stays
+      throw;
+    }
   }
   config_file.Commit();
   core::LogInfo(options.output + " (" + options.format + ", " + std::to_string(policy.observation_size) +

@@ -15,6 +15,9 @@ struct Options {
   std::string config;      // deploy config; default: the output with .yaml
   std::string robot;       // default: data/robots/NAME/NAME.yaml of the checkpoint's robot
   std::string dataset;     // the skills' captions; default: the checkpoint's dataset
+  // Also the checkpoint without its optimiser states (what csi-rollout, csi-command, csi-export
+  // and csi-train --init read; a third of the size): a shipped model's model.pt.
+  std::string slim_checkpoint;
 
   void Register(CLI::App& app);
   void Check() const;

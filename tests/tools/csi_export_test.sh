@@ -47,6 +47,19 @@ assert action.shape == (1, nq) and targets.shape == (1, nq), (action.shape, targ
 print("torch.jit.load: ok")
 PY
 
+# A slim checkpoint (a shipped model's model.pt): no optimiser states, a third of the size, and
+# csi-rollout rolls it out exactly as the full one.
+mkdir -p "$tmp/slim"
+run 0 "export with a slim checkpoint" - -- "$tool" --checkpoint "$ckpt" -o "$tmp/slim/policy.onnx" --slim_checkpoint "$tmp/slim/model.pt"
+[ "$(stat -c %s "$tmp/slim/model.pt")" -lt "$(( $(stat -c %s "$ckpt") / 2 ))" ] || fail "the slim checkpoint is not smaller"
+grep -q '"slim": *true' "$tmp/slim/model.pt.json" || fail "the slim checkpoint's header does not say so"
+for c in "$ckpt" "$tmp/slim/model.pt"; do
+  "$bin/csi-rollout" --checkpoint "$c" --dataset "$tmp/demo.npz" -o "$tmp/slim/$(basename "$c" .pt).npz" --num_trajectories 2 \
+    --steps 10 --log_level quiet >/dev/null || fail "rollout of $c"
+done
+"$python" -c "import numpy as np, sys; assert np.array_equal(np.load(sys.argv[1])['states'], np.load(sys.argv[2])['states'])" \
+  "$tmp/slim/checkpoint_2.npz" "$tmp/slim/model.npz" || fail "the slim checkpoint rolls out otherwise"
+run 2 "a slim checkpoint onto the checkpoint" "$tmp/s.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/s.onnx" --slim_checkpoint "$ckpt"
 run 0 "inspect the onnx" - -- "$bin/csi-inspect" "$tmp/policy.onnx"
 for want in "opset 10" "observation" "joint_targets" "policy_rate_hz"; do
   grep -q "$want" "$tmp/stdout" || fail "csi-inspect policy.onnx does not print '$want'"
