@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <charconv>
 #include <functional>
+#include <mutex>
 #include <cmath>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/log.h"
 
 namespace csi::sim {
 namespace {
@@ -49,6 +51,11 @@ int RigidGroup(const robot::RobotModel& model, int link) {
   }
   return link;
 }
+
+// MuJoCo's own warning handler prints to stdout and appends to MUJOCO_LOG.TXT in the working
+// directory: a user's directory would gain a file. An unstable step is reported by Step (a blow-up,
+// as in Bullet), so the warning itself goes to the debug log.
+void LogMujocoWarning(const char* text) { core::LogDebug("MuJoCo: ", text); }
 
 }  // namespace
 
@@ -139,6 +146,8 @@ struct MujocoSimulation::Impl {
 
 MujocoSimulation::MujocoSimulation(const robot::Robot& robot, const SimOptions& options)
     : robot_(robot), options_(options), impl_(std::make_unique<Impl>()) {
+  static std::once_flag handler;
+  std::call_once(handler, [] { mju_user_warning = LogMujocoWarning; });
   Impl& s = *impl_;
   const std::string xml = MujocoXml(robot, options);
   // MuJoCo 2.2.2 parses from files only (its virtual file system wants a model name that ends in
@@ -235,9 +244,20 @@ RobotState MujocoSimulation::GetState() const {
   return state;
 }
 
+namespace {
+
+// MuJoCo's count of the steps it found diverging: on a bad qpos, qvel or qacc mj_step warns and
+// resets the data to the model's pose, which would otherwise read as a robot teleported home.
+int DivergedSteps(const mjData* data) {
+  return data->warning[mjWARN_BADQPOS].number + data->warning[mjWARN_BADQVEL].number + data->warning[mjWARN_BADQACC].number;
+}
+
+}  // namespace
+
 bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
   Impl& s = *impl_;
   const int nq = robot_.model.nq();
+  const int diverged = DivergedSteps(s.data);
   for (int k = 0; k < options_.physics_steps_per_control; ++k) {
     // The PD law at the physics rate, as in the Bullet world: tau = kp (a - q) - kd qd, clamped.
     for (int q = 0; q < nq; ++q) {
@@ -248,6 +268,7 @@ bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
     }
     mj_step(s.model, s.data);
   }
+  if (DivergedSteps(s.data) != diverged) return false;
   for (int i = 0; i < s.model->nv; ++i) {
     if (!std::isfinite(s.data->qvel[i])) return false;
   }

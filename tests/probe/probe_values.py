@@ -326,6 +326,9 @@ def main():
             return 2
         kinds = [k for k in kinds if k.name in wanted]
     rng = random.Random(args.seed)
+    # A tool writes nothing but its outputs: a new file in the working directory (MuJoCo's
+    # MUJOCO_LOG.TXT was one) is a finding.
+    cwd_before = set(os.listdir(args.src))
     counts = {k.name: {"mutants": 0, "runs": 0, "accepted": 0, "refused": {}, "findings": 0} for k in kinds}
     findings = []
     started = time.time()
@@ -361,6 +364,12 @@ def main():
                 timed_out, result = True, e
             counts[kind.name]["runs"] += 1
             verdict = judge(tool, command, result, timed_out, outputs)
+            stray = sorted(set(os.listdir(args.src)) - cwd_before)
+            if stray and not verdict:
+                verdict = "stray file in the working directory: " + ", ".join(stray)
+                for name in stray:
+                    stray_path = os.path.join(args.src, name)
+                    (shutil.rmtree if os.path.isdir(stray_path) else os.remove)(path)
             if verdict:
                 counts[kind.name]["findings"] += 1
                 kept = os.path.join(work, "findings", f"{len(findings):04d}_{kind.name}{kind.suffix}")

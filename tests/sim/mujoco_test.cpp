@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 
 #include "core/error.h"
@@ -94,6 +97,31 @@ TEST(Mujoco, ALimpRobotFalls) {
   limp.gain_scale = 0;
   MujocoSimulation sim(robot, limp);
   EXPECT_LT(Stand(sim, robot, limp).first, 0.6 * robot.config.base_height);
+}
+
+// An unstable state is a blow-up Step reports; MuJoCo's warning about it leaves no
+// MUJOCO_LOG.TXT in the working directory (its default handler appends one there).
+TEST(Mujoco, AnUnstableStepBlowsUpAndWritesNoLogFile) {
+  const robot::Robot robot = Load("aliengo");
+  const std::filesystem::path before = std::filesystem::current_path();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("csi_mujoco_log_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::current_path(dir);
+  {
+    MujocoSimulation sim(robot, SimOptions());
+    RobotState wild;
+    wild.world_from_root.translation().z() = robot.config.base_height;
+    wild.q = robot.DefaultPose();
+    wild.qd = Eigen::VectorXd::Constant(robot.model.nq(), 1e200);
+    sim.SetState(wild);
+    bool stable = true;
+    for (int k = 0; k < 5 && stable; ++k) stable = sim.Step(robot.DefaultPose());
+    EXPECT_FALSE(stable);
+  }
+  const bool log_file = std::filesystem::exists(dir / "MUJOCO_LOG.TXT");
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(log_file);
 }
 
 TEST(Mujoco, AnUnknownSimulatorIsAUsageError) {
