@@ -117,3 +117,4 @@ include pipelines/experiments.mk
 include pipelines/comparisons.mk
 include pipelines/locomotion.mk
 include pipelines/sim2sim.mk
+include pipelines/models.mk

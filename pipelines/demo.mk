@@ -8,6 +8,9 @@
 #      -> report                                           -> $(OUT)/demo/check_h1/
 #   6. the trained policy exported (csi-export), and driven from the ONNX and its deploy config
 #      alone against the checkpoint, every skill 200 steps -> $(OUT)/demo/check_h1/export/
+#   7. the shipped locomotion controllers (models/, docs/models.md), no training: each driven by
+#      free text through csi-command (data/language/NAME_commands.txt), switching skills, and
+#      rendered; both go into the report   -> $(OUT)/demo/models/<model>/commanded.{npz,mp4}
 # SCALE=smoke (CI) trains for seconds; otherwise training takes about 12 minutes on 2 cores.
 # Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's exit code.
@@ -41,6 +44,7 @@ demo_check_TRAJ := 60
 demo_check_STEPS := 200
 demo_check_APD := --samplings 10 --sample_size 30
 endif
+# pipelines/models.mk adds step 7's rollouts to both (after the models are declared).
 demo_check_REPORT_EXTRA_FILES := $(demo_check_DIR)/commanded.npz
 demo_check_REPORT_EXTRA := --extra "Language-directed rollout (data/language/demo_commands.txt)=$(demo_check_DIR)/commanded.npz"
 demo: build
@@ -54,6 +58,8 @@ demo: build
 	@echo "demo: metrics $(demo_check_DIR)/report.json, report $(demo_check_DIR)/report.md"
 	@echo "demo: exported policy $(demo_check_DIR)/export/policy.onnx with its deploy config policy.yaml;"
 	@echo "      onnx-drive against the checkpoint: $(demo_check_DIR)/export/drive.json"
+	@$(foreach m,$(DEMO_MODELS_READY),echo "demo: shipped $(m) driven by text: $(DEMO_DIR)/models/$(m)/commanded.mp4";)
+	@$(foreach m,$(DEMO_MODELS_MISSING),echo "demo: left out models/$(m): its sources $(SHARED_DATA)/$($(m)_DEMO_SOURCES) are missing (SHARED_DATA=DIR)";)
 
 # The learning check (tests/tools/learning_check_test.sh): the demo task's coverage and transitions.
 # help: demo             the whole method on shipped data: retarget, label, train, roll out, match, render, report (out/demo/)

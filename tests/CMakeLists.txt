@@ -65,7 +65,7 @@ csi_test(rl training_log SOURCES rl/training_log_test.cpp LIBS csi_rl)
 csi_test(rl schedules SOURCES rl/schedules_test.cpp LIBS csi_rl csi_env csi_skills)
 csi_test(rl resume SOURCES rl/resume_test.cpp LIBS csi_rl csi_env csi_skills)
 add_test(NAME tools/csi-train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_train_test.sh
-  $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label>)
+  $<TARGET_FILE:csi-train> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csi-label> ${PYTHON3})
 if(CSI_HAVE_MUJOCO)
   csi_test(sim mujoco SOURCES sim/mujoco_test.cpp LIBS csi_sim)
 endif()
@@ -104,6 +104,8 @@ csi_test(rl discriminator_windows SOURCES rl/discriminator_windows_test.cpp LIBS
 # csi-export: the exported graphs against csi's own policy (OpenCV DNN, torch::jit), and the tool.
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
 csi_test(deploy export SOURCES deploy/export_test.cpp LIBS csi_deploy csi_robot yaml-cpp ${OpenCV_LIBS})
+# Every shipped controller under models/: its ONNX against its slim checkpoint along a rollout.
+csi_test(deploy shipped_models SOURCES deploy/shipped_models_test.cpp LIBS csi_policy csi_env csi_robot ${OpenCV_LIBS})
 add_test(NAME tools/csi-export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_export_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 add_test(NAME tools/csi-sim2sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_sim2sim_test.sh

@@ -115,6 +115,7 @@ nlohmann::json DeployConfig(const DeployConfigInputs& in) {
            {"description", "PD position targets = default_position + action.scale * action, joint order"}}}}}},
       {"robot",
        {{"name", robot.config.name},
+        {"config", in.robot_config},
         {"urdf", robot.config.urdf},
         {"floating_base", robot.config.floating_base},
         {"base_height", robot.config.base_height}}},

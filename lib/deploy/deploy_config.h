@@ -21,6 +21,7 @@ struct DeployConfigInputs {
   const nlohmann::json* checkpoint_header = nullptr;  // the checkpoint's sidecar
   std::string checkpoint_path;
   const robot::Robot* robot = nullptr;
+  std::string robot_config;         // its yaml (robot::PortableRobotPath): robot.config
   const ExportedPolicy* policy = nullptr;
   std::vector<DeploySkill> skills;  // in label order; captions may be empty
   std::string policy_file;          // the graph's file name, as the config refers to it

@@ -11,6 +11,7 @@
 #include "deploy/torchscript_writer.h"
 #include "formats/artifact.h"
 #include "policy/checkpoint.h"
+#include "robot/robot_paths.h"
 #include "features/features.h"
 
 namespace csi::deploy {
@@ -55,6 +56,8 @@ void Options::Register(CLI::App& app) {
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml of the checkpoint's robot)");
   app.add_option("--dataset", dataset, "dataset for the skills' captions (default: the checkpoint's)");
   app.add_option("--slim_checkpoint", slim_checkpoint, "also write the checkpoint without its optimiser states here (.pt; a shipped model's)");
+  app.add_option("--retrain", retrain,
+                 "with --slim_checkpoint: the command that retrains it, named when a later csi cannot read it");
 }
 
 void Options::Check() const {
@@ -68,6 +71,7 @@ void Options::Check() const {
   }
   if (!config.empty() && !EndsWith(config, ".yaml")) throw core::UsageError("--deploy_config '" + config + "' must end in .yaml");
   if (ConfigPath() == output) throw core::UsageError("--deploy_config must differ from the output");
+  if (!retrain.empty() && slim_checkpoint.empty()) throw core::UsageError("--retrain needs --slim_checkpoint", "it is recorded there");
   if (!slim_checkpoint.empty()) {
     if (!EndsWith(slim_checkpoint, ".pt")) throw core::UsageError("--slim_checkpoint '" + slim_checkpoint + "' must end in .pt");
     if (slim_checkpoint == output || slim_checkpoint == checkpoint) {
@@ -86,7 +90,8 @@ void Run(const Options& options) {
   const policy::Checkpoint checkpoint = policy::LoadCheckpoint(options.checkpoint);
   const nlohmann::json& header = checkpoint.header;
   const std::string robot_name = header.value("robot", std::string());
-  const std::string robot_path = options.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.robot;
+  const std::string robot_path =
+      options.robot.empty() ? robot::RecordedRobotPath(robot_name, header.value("robot_config", std::string())) : options.robot;
   const robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   if (robot.config.name != robot_name) {
     throw core::UsageError("robot '" + robot_path + "' is " + robot.config.name + ", the checkpoint was trained on " + robot_name,
@@ -101,6 +106,7 @@ void Run(const Options& options) {
   inputs.checkpoint_header = &header;
   inputs.checkpoint_path = options.checkpoint;
   inputs.robot = &robot;
+  inputs.robot_config = robot::PortableRobotPath(robot_path);
   inputs.policy = &policy;
   inputs.skills = Skills(header, dataset);
   inputs.policy_file = std::filesystem::path(options.output).filename().string();
@@ -119,6 +125,8 @@ void Run(const Options& options) {
     try {
       policy::Checkpoint slim = checkpoint;  // LoadCheckpoint gives no optimisers: SaveCheckpoint writes none
       slim.header["slim"] = true;
+      slim.header["robot_config"] = inputs.robot_config;  // the robot exported for (--robot), also for older checkpoints
+      if (!options.retrain.empty()) slim.header["retrain"] = options.retrain;
       policy::SaveCheckpoint(options.slim_checkpoint, slim);
     } catch (...) {
       std::filesystem::remove(options.output);  // nothing of a failed export stays

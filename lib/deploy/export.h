@@ -18,6 +18,7 @@ struct Options {
   // Also the checkpoint without its optimiser states (what csi-rollout, csi-command, csi-export
   // and csi-train --init read; a third of the size): a shipped model's model.pt.
   std::string slim_checkpoint;
+  std::string retrain;  // recorded in the slim checkpoint's header (formats::CheckCheckpointVersion)
 
   void Register(CLI::App& app);
   void Check() const;

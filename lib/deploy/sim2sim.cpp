@@ -12,6 +12,7 @@
 #include "features/features.h"
 #include "policy/record_trajectories.h"
 #include "robot/robot_config.h"
+#include "robot/robot_paths.h"
 
 namespace csi::deploy {
 
@@ -86,7 +87,11 @@ formats::Artifact Sim2SimWith(const Sim2SimOptions& options, const std::string& 
   }
 
   const std::string robot_name = Read<std::string>(Key(config, "robot", config_path), "name", config_path);
-  robot::Robot robot = robot::LoadRobot(options.rollout.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.rollout.robot, {}, false);
+  const YAML::Node recorded = Key(config, "robot", config_path)["config"];  // absent from configs before it
+  const std::string robot_path = options.rollout.robot.empty()
+                                     ? robot::RecordedRobotPath(robot_name, recorded && recorded.IsScalar() ? recorded.as<std::string>() : "")
+                                     : options.rollout.robot;
+  robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   ApplyJoints(Key(config, "joints", config_path), config_path, &robot);
   // The layout the graph expects: the estimator-free one lacks root_linear_velocity.
   const YAML::Node observation = Key(config, "observation", config_path);
@@ -131,6 +136,7 @@ formats::Artifact Sim2SimWith(const Sim2SimOptions& options, const std::string& 
     if (l < 0 || l >= labels) throw core::UsageError("--labels " + std::to_string(l) + " is not a skill index (0.." + std::to_string(labels - 1) + ")");
   }
   world.policy_path = options.policy;
+  world.robot_config = robot::PortableRobotPath(robot_path);
   world.dataset_path = dataset_path;
 
   cv::dnn::Net net;

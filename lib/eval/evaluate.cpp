@@ -11,6 +11,7 @@
 #include "core/options.h"
 #include "eval/matching.h"
 #include "features/reference.h"
+#include "robot/robot_paths.h"
 
 namespace csi::eval {
 namespace {
@@ -341,8 +342,8 @@ void RunMatch(const MatchOptions& options) {
   formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
   std::string robot = options.robot;
   if (robot.empty()) {
-    std::string name = dataset.meta().value("robot", std::string());
-    robot = robot::ShippedRobotPath(name);
+    // The robot the rollouts ran (the mounted H1 of a fixed-base policy), else the dataset's.
+    robot = robot::RecordedRobotPath(dataset.meta().value("robot", std::string()), trajectories.meta().value("robot_config", std::string()));
   }
   nlohmann::json metrics = MatchMetrics(trajectories, dataset, robot, {ParseDistance(options.distance), options.motion});
   core::LogInfo("coverage entropy ", metrics["coverage"]["normalized_entropy"].get<double>(), ", accuracy ",

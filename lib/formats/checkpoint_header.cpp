@@ -12,7 +12,7 @@ namespace {
 std::vector<HeaderKey> MakeKeys() {
   return {
       {"format", "string", true, "`checkpoint`"},
-      {"format_version", "integer", true, "layout version; newer than the reader: refused"},
+      {"format_version", "integer", true, "layout version; outside what the reader reads: refused, naming `retrain`"},
       {"producer", "object", false, "`tool`, `version`, `git_commit`, `options` of the csi-train that wrote it"},
       {"method", "string", true, "`csi`, `baseline-i`, `baseline-ii`, `camp` or `calm`"},
       {"robot", "string", true, "the robot's name (its shipped yaml unless the run named one)"},
@@ -28,6 +28,10 @@ std::vector<HeaderKey> MakeKeys() {
       {"env", "object", false, "the environment options trained in (defaults when absent)"},
       {"latent_size", "integer", false, "CALM: the latent's size (required for calm)"},
       {"window", "integer", false, "CALM: states per encoder window (required for calm)"},
+      {"robot_config", "string", false, "the robot yaml trained on (relative to the source tree inside it)"},
+      {"slim", "boolean", false, "written without the optimiser states (csi-export --slim_checkpoint)"},
+      {"retrain", "string", false, "the command that retrains it (a shipped model's make target)"},
+      {"init", "object", false, "csi-train --init: the `checkpoint`, `label_names` and `env_steps` it began from"},
   };
 }
 
@@ -52,7 +56,30 @@ void RequirePositive(const nlohmann::json& header, const char* key, const std::s
   }
 }
 
+// How to get a checkpoint this build reads: the command recorded with it (a shipped model's make
+// target), else csi-train again with the options its producer record holds.
+std::string RetrainHint(const nlohmann::json& header) {
+  if (header.contains("retrain") && header["retrain"].is_string()) return "retrain it: " + header["retrain"].get<std::string>();
+  return "retrain it with csi-train and the options of its sidecar's producer record";
+}
+
 }  // namespace
+
+void CheckCheckpointVersion(const nlohmann::json& header, const std::string& where) {
+  const int version = header["format_version"].get<int>();
+  if (version >= kOldestCheckpointVersion && version <= kCheckpointVersion) return;
+  const std::string range = kOldestCheckpointVersion == kCheckpointVersion
+                                ? std::to_string(kCheckpointVersion)
+                                : std::to_string(kOldestCheckpointVersion) + " to " + std::to_string(kCheckpointVersion);
+  if (version > kCheckpointVersion) {
+    throw core::FormatError(where + ": checkpoint format_version " + std::to_string(version) +
+                                " is newer than this build reads (" + range + ")",
+                            "update csi, or " + RetrainHint(header) + " with this one");
+  }
+  throw core::FormatError(where + ": checkpoint format_version " + std::to_string(version) +
+                              " is older than this build reads (" + range + ")",
+                          RetrainHint(header));
+}
 
 const std::vector<HeaderKey>& CheckpointHeaderKeys() {
   static const std::vector<HeaderKey> keys = MakeKeys();
@@ -73,13 +100,7 @@ void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& w
       Refuse(where, key.name + " " + header[key.name].dump().substr(0, 60) + " is not " + Article(key.type) + key.type);
     }
   }
-  const int version = header["format_version"].get<int>();
-  if (version > kCheckpointVersion) {
-    throw core::FormatError(where + ": checkpoint format_version " + std::to_string(version) +
-                                " is newer than this build reads (" + std::to_string(kCheckpointVersion) + ")",
-                            "update csi");
-  }
-  if (version < 1) Refuse(where, "format_version " + std::to_string(version) + " is not a version");
+  CheckCheckpointVersion(header, where);
   for (const char* key : {"observation_size", "action_size", "latent_size", "window"}) RequirePositive(header, key, where);
   for (const char* key : {"iteration", "env_steps"}) {
     if (header[key].get<int64_t>() < 0) Refuse(where, std::string(key) + " " + header[key].dump() + " is negative");

@@ -15,6 +15,9 @@ namespace csi::formats {
 
 inline constexpr const char* kCheckpointFormat = "checkpoint";
 inline constexpr int kCheckpointVersion = 1;  // the newest this build reads and writes
+// The oldest this build reads: a change to the layout that old readers cannot follow raises
+// kCheckpointVersion, and one that this reader no longer follows raises this too.
+inline constexpr int kOldestCheckpointVersion = 1;
 inline constexpr const char* kTrainStateFormat = "train_state";
 inline constexpr int kTrainStateVersion = 1;
 
@@ -26,8 +29,13 @@ struct HeaderKey {
 };
 const std::vector<HeaderKey>& CheckpointHeaderKeys();
 
+// FormatError (exit 4) naming both versions and the command that retrains the checkpoint (its
+// `retrain` key, else csi-train with its producer's options) unless its format_version is within
+// [kOldestCheckpointVersion, kCheckpointVersion].
+void CheckCheckpointVersion(const nlohmann::json& header, const std::string& where);
+
 // FormatError (exit 4) naming `where`, the key and the value it holds: not an object, another
-// format, a version newer than kCheckpointVersion (hint: update csi), a required key missing or
+// format, a version outside what this build reads (CheckCheckpointVersion), a required key missing or
 // of the wrong type, sizes not positive, labels empty, a state layout whose segments do not
 // follow each other, CALM's latent_size / window missing.
 void ValidateCheckpointHeader(const nlohmann::json& header, const std::string& where);

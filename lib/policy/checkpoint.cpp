@@ -1,6 +1,7 @@
 #include "policy/checkpoint.h"
 
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -170,7 +171,52 @@ void CopyParameters(const torch::nn::Module& from, torch::nn::Module& to) {
   for (auto& b : to.named_buffers()) b.value().copy_(buffers[b.key()]);
 }
 
+std::string ShapeOf(const torch::Tensor& t) {
+  std::string shape = "[";
+  for (int64_t d = 0; d < t.dim(); ++d) shape += (d ? ", " : "") + std::to_string(t.size(d));
+  return shape + "]";
+}
+
+// `from`'s parameters into `to`'s, whose labels are `from`'s and possibly more: a tensor of
+// `label_inputs` (a first layer whose last inputs are the one-hot label) gets its other columns
+// and each old label j's column at new_index[j], and keeps its fresh initialisation in the new
+// labels' columns; every other tensor is copied as it is.
+void CopyParametersGrowingLabels(const torch::nn::Module& from, torch::nn::Module& to,
+                                 const std::set<std::string>& label_inputs, const std::vector<int64_t>& new_index,
+                                 int64_t labels) {
+  torch::NoGradGuard no_grad;
+  const int64_t from_labels = static_cast<int64_t>(new_index.size());
+  auto source = from.named_parameters();
+  for (auto& p : to.named_parameters()) {
+    const torch::Tensor& old = source[p.key()];
+    torch::Tensor& now = p.value();
+    if (label_inputs.count(p.key()) && old.dim() == 2 && now.dim() == 2 && old.size(0) == now.size(0) &&
+        now.size(1) - old.size(1) == labels - from_labels) {
+      const int64_t kept = old.size(1) - from_labels;  // the inputs before the labels
+      now.slice(1, 0, kept).copy_(old.slice(1, 0, kept));
+      for (int64_t j = 0; j < from_labels; ++j) now.select(1, kept + new_index[j]).copy_(old.select(1, kept + j));
+    } else if (!label_inputs.count(p.key()) && old.sizes() == now.sizes()) {
+      now.copy_(old);
+    } else {
+      throw core::FormatError("cannot carry " + p.key() + " " + ShapeOf(old) + " into " + ShapeOf(now),
+                              "the model's networks differ from this run's by more than its skills");
+    }
+  }
+  auto buffers = from.named_buffers();
+  for (auto& b : to.named_buffers()) b.value().copy_(buffers[b.key()]);
+}
+
 }  // namespace
+
+void InitialiseFrom(const Checkpoint& from, const std::vector<int64_t>& new_index, int64_t labels, ActorCritic& model,
+                    Mlp& discriminator) {
+  // The layers that see the label (networks.h): CSI's encoder, or CAMP's policy and value, and
+  // the discriminator's input (window, label).
+  const std::set<std::string> model_inputs = model->one_hot ? std::set<std::string>{"policy.mlp.layers.0.weight", "value.layers.0.weight"}
+                                                            : std::set<std::string>{"encoder.layers.0.weight"};
+  CopyParametersGrowingLabels(*from.model, *model, model_inputs, new_index, labels);
+  CopyParametersGrowingLabels(*from.discriminator, *discriminator, {"layers.0.weight"}, new_index, labels);
+}
 
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
                           torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,

@@ -40,6 +40,12 @@ void CheckObservationSize(const nlohmann::json& header, int64_t observation_size
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,
                           torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,
                           MotionEncoder* encoder = nullptr);
+// Fine-tuning (csi-train --init): a loaded checkpoint's weights into networks whose skills are
+// its skills and possibly more; its label j is label new_index[j] of the `labels` now. The new
+// labels' input columns keep the networks' fresh initialisation. FormatError when a tensor
+// differs by more than the labels. Not for CALM (no labels).
+void InitialiseFrom(const Checkpoint& from, const std::vector<int64_t>& new_index, int64_t labels, ActorCritic& model,
+                    Mlp& discriminator);
 // Policy and value, discriminator, and CALM's motion encoder (null for the other methods).
 struct Networks {
   ActorCritic model{nullptr};

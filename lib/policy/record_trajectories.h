@@ -25,6 +25,7 @@ struct RolloutWorld {
   env::EnvOptions env;
   nlohmann::json label_names;   // the policy's skills, in label order
   std::string policy_path;      // recorded as meta.checkpoint and as an input
+  std::string robot_config;     // the robot yaml (robot::PortableRobotPath), meta.robot_config
   std::string dataset_path;
 };
 // The controller of a batch at step t of its trajectories (t = 0: a new batch begins): raw

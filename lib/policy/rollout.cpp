@@ -11,6 +11,7 @@
 #include "policy/checkpoint.h"
 #include "policy/motion_encoder.h"
 #include "policy/record_trajectories.h"
+#include "robot/robot_paths.h"
 
 namespace csi::policy {
 
@@ -105,7 +106,8 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   Checkpoint checkpoint = LoadCheckpoint(options.checkpoint);
   const nlohmann::json& header = checkpoint.header;
   const std::string robot_name = header.value("robot", std::string());
-  const std::string robot_path = options.robot.empty() ? robot::ShippedRobotPath(robot_name) : options.robot;
+  const std::string robot_path =
+      options.robot.empty() ? robot::RecordedRobotPath(robot_name, header.value("robot_config", std::string())) : options.robot;
   robot::Robot robot = robot::LoadRobot(robot_path, {}, false);
   const std::string dataset_path = options.dataset.empty() ? header.value("dataset", std::string()) : options.dataset;
   formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
@@ -126,6 +128,7 @@ formats::Artifact Rollout(const RolloutOptions& options, const LabelSchedule& sc
   CheckObservationSize(header, features::ObservationSize(robot, world.env.policy_linear_velocity), options.checkpoint);
   world.label_names = header["label_names"];
   world.policy_path = options.checkpoint;
+  world.robot_config = robot::PortableRobotPath(robot_path);
   world.dataset_path = dataset_path;
   torch::manual_seed(options.seed);
   const int batch = std::min(options.batch, options.num_trajectories);
@@ -227,6 +230,7 @@ formats::Artifact RecordTrajectories(const RolloutOptions& options, const Rollou
   }
   formats::Artifact out("trajectories");
   out.meta()["robot"] = robot.config.name;
+  if (!world.robot_config.empty()) out.meta()["robot_config"] = world.robot_config;
   out.meta()["fps"] = env::ControlRate(env_options);
   out.meta()["state_layout"] = features::StateLayout(robot);
   out.meta()["label_names"] = world.label_names;

@@ -13,6 +13,7 @@
 #include "motion/retarget_clip.h"
 #include "motion/robot_motion.h"
 #include "motion/skeleton_map.h"
+#include "robot/robot_paths.h"
 
 namespace csi::render {
 namespace fs = std::filesystem;
@@ -22,7 +23,7 @@ std::shared_ptr<const robot::Robot> RobotFor(const formats::Artifact& artifact, 
   std::string path = options.robot;
   std::string name = artifact.meta().value("robot", std::string());
   if (path.empty()) {
-    path = robot::ShippedRobotPath(name);
+    path = robot::RecordedRobotPath(name, artifact.meta().value("robot_config", std::string()));
     if (!core::FileExists(path)) {
       throw core::UsageError("'" + artifact.source() + "' is for robot '" + name + "'; pass its yaml with --robot",
                              "looked for " + path);

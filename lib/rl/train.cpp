@@ -124,6 +124,9 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--eval_steps", eval_steps, "steps of each evaluation rollout");
   app.add_option("--device", device, "cpu or cuda");
   app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
+  app.add_option("--init", init,
+                 "start from this checkpoint's weights and normalisers (a shipped model's model.pt: fine-tuning); "
+                 "the dataset may add skills, whose label inputs start fresh");
 }
 
 TrainOptions TrainOptions::WithMethodDefaults(nlohmann::json* replaced) const {
@@ -189,6 +192,9 @@ void TrainOptions::Check() const {
   Require(style_termination_steps >= 0 && style_termination_steps <= 100000, "style_termination_steps",
           style_termination_steps, "must be in [0, 100000] (0: no early termination)");
   Require(std::isfinite(style_termination_reward), "style_termination_reward", style_termination_reward, "must be finite");
+  if (!init.empty() && method == "calm") {
+    throw core::UsageError("--init '" + init + "' with --method calm", "CALM's latents have no labels to carry over; train it afresh");
+  }
   if (style_termination_steps > 0 && method == "calm") {
     throw core::UsageError("--style_termination_steps " + std::to_string(style_termination_steps) + " with --method calm",
                            "the early termination reads the label-conditioned style reward; CALM has latents");

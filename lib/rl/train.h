@@ -120,6 +120,12 @@ struct TrainOptions {
   // result equals an unbroken run's. Without a fitting training state (lost, or another
   // --num_envs) the environments restart and the replay starts empty: close, not identical.
   bool resume = false;
+  // Fine-tuning (rl/trainer.cpp InitialiseFrom): a new run starts from this checkpoint's weights
+  // and normalisers (a shipped models/NAME/model.pt) instead of fresh networks. The dataset may
+  // add skills (matched by name; the label encoder's and the discriminator's label inputs grow,
+  // the new skills' columns freshly initialised); Adam's moments, the replay buffer and the
+  // counters start afresh. With --resume the run's own checkpoint decides instead.
+  std::string init;
 
   void Register(CLI::App& app);
   void Check() const;

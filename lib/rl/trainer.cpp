@@ -37,6 +37,7 @@
 #include "rl/training_eval.h"
 #include "rl/training_health.h"
 #include "rl/training_log.h"
+#include "robot/robot_paths.h"
 
 namespace csi::rl {
 namespace fs = std::filesystem;
@@ -257,6 +258,7 @@ class Trainer {
 
   // The run directory.
   void Resume();
+  void InitialiseFromModel();
   void OpenRunDirectory();
   TrainState CaptureState(int done);
   std::string Mismatch(const TrainState& st) const;
@@ -377,7 +379,11 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
   }
   state_norm_.Update(reference_.windows.slice(1, 0, ds_));
   SeedHistories(std::vector<uint8_t>(n_, 1));  // the first episodes (an exact resume restores its own)
-  if (options_.resume) Resume();
+  if (options_.resume) {
+    Resume();
+  } else if (!options_.init.empty()) {
+    InitialiseFromModel();
+  }
   // Every rank starts from rank 0's parameters (a resumed run's are equal anyway).
   std::vector<torch::Tensor> shared = nets_.model->parameters();
   for (const auto& p : disc_.parameters()) shared.push_back(p);
@@ -406,7 +412,41 @@ void Trainer::Resume() {
   obs_norm_ = saved.observations;
   state_norm_ = saved.states;
   env_steps_ = h.value("env_steps", 0L);
+  if (h.contains("init")) sizes_["init"] = h["init"];  // a fine-tuning run stays one
   core::LogInfo("resuming ", options_.run_dir, " after iteration ", resume_from_.second, " (", env_steps_, " env steps)");
+}
+
+// --init: the model's weights and normalisers, its skills found by name among this run's (a
+// fine-tuning run may add skills). What it must share with this run: method, robot, action and
+// observation sizes, discriminator window.
+void Trainer::InitialiseFromModel() {
+  const std::string& path = options_.init;
+  policy::Checkpoint saved = policy::LoadCheckpoint(path);
+  const nlohmann::json& h = saved.header;
+  policy::CheckObservationSize(h, no_, path);
+  const std::vector<std::string> model_labels = h["label_names"].get<std::vector<std::string>>();
+  const std::vector<std::string>& labels = refs_.label_names();
+  const std::string hint = "--init starts from a model of this run's method, robot and --discriminator_states whose skills the dataset keeps";
+  auto refuse = [&](const std::string& what) { throw core::UsageError("--init " + path + ": " + what, hint); };
+  if (h.value("method", std::string()) != options_.method) refuse("a " + h.value("method", std::string("?")) + " model, this run trains " + options_.method);
+  if (h.value("robot", std::string()) != robot_.config.name) refuse("a model of " + h.value("robot", std::string("?")) + ", this run trains " + robot_.config.name);
+  if (h["action_size"] != na_) refuse("the model drives " + h["action_size"].dump() + " joints, this robot " + std::to_string(na_));
+  if (h.value("discriminator_states", 2) != window_states_) {
+    refuse("the model's discriminator sees " + std::to_string(h.value("discriminator_states", 2)) + "-state windows, this run " +
+           std::to_string(window_states_));
+  }
+  std::vector<int64_t> new_index;
+  for (const std::string& name : model_labels) {
+    const auto at = std::find(labels.begin(), labels.end(), name);
+    if (at == labels.end()) refuse("its skill '" + name + "' is not in the dataset's " + nlohmann::json(labels).dump());
+    new_index.push_back(at - labels.begin());
+  }
+  policy::InitialiseFrom(saved, new_index, labels_, nets_.model, nets_.discriminator);
+  obs_norm_ = saved.observations;
+  state_norm_ = saved.states;
+  sizes_["init"] = {{"checkpoint", path}, {"label_names", model_labels}, {"env_steps", h.value("env_steps", 0L)}};
+  core::LogInfo("starting from ", path, " (", model_labels.size(), " skills, ", h.value("env_steps", 0L), " env steps); ",
+                labels_ - static_cast<int64_t>(model_labels.size()), " new skill(s)");
 }
 
 // Rank 0's part: config.json (config_resume_N.json), log.csv and the evaluation's eval.csv.
@@ -525,7 +565,7 @@ void Trainer::WriteCheckpoint(int done) {
     c.header = sizes_;
     c.header.update({{"format", formats::kCheckpointFormat}, {"format_version", formats::kCheckpointVersion}, {"producer", core::Invocation()},
                      {"iteration", done}, {"env_steps", env_steps_}, {"robot", robot_.config.name},
-                     {"dataset", options_.dataset}});
+                     {"robot_config", robot::PortableRobotPath(robot_path_)}, {"dataset", options_.dataset}});
     policy::SaveCheckpoint(options_.run_dir + "/checkpoint_" + std::to_string(done) + ".pt", c);
   }
   ranks_.Barrier();

@@ -1,4 +1,5 @@
 #include "robot/robot_config.h"
+#include "robot/robot_paths.h"
 
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/log.h"
 #include "core/yaml_util.h"
 #include "robot/kinematics.h"
 #include "robot/urdf_loader.h"
@@ -139,6 +141,26 @@ std::string ShippedRobotPath(const std::string& name) {
   // source tree. Neither there: the relative path, so that the error names what was looked for.
   const std::string in_source = std::string(CSI_SOURCE_DIR) + "/" + relative;
   return core::FileExists(in_source) ? in_source : relative;
+}
+
+std::string PortableRobotPath(const std::string& path) {
+  std::error_code error;
+  const fs::path absolute = fs::weakly_canonical(fs::absolute(path), error);
+  const fs::path source = fs::weakly_canonical(fs::path(CSI_SOURCE_DIR), error);
+  if (error) return path;
+  const fs::path relative = absolute.lexically_relative(source);
+  const bool inside = !relative.empty() && *relative.begin() != ".." && relative.is_relative();
+  return inside ? relative.string() : absolute.string();
+}
+
+std::string RecordedRobotPath(const std::string& name, const std::string& recorded) {
+  if (!recorded.empty()) {
+    if (core::FileExists(recorded)) return recorded;
+    const std::string in_source = std::string(CSI_SOURCE_DIR) + "/" + recorded;
+    if (fs::path(recorded).is_relative() && core::FileExists(in_source)) return in_source;
+    core::LogWarning("the recorded robot yaml '" + recorded + "' is missing: robot '" + name + "' from data/robots (--robot to choose)");
+  }
+  return ShippedRobotPath(name);
 }
 
 double Robot::TorqueLimit(int q) const {

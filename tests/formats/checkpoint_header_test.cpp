@@ -64,7 +64,7 @@ TEST(CheckpointHeader, EachDamageIsRefusedNamingTheKeyAndValue) {
       {[](nlohmann::json& h) { h["state_layout"][0]["size"] = -1; }, "state_layout segment"},
       {[](nlohmann::json& h) { h["state_layout"] = nlohmann::json::array(); }, "state_layout is empty"},
       {[](nlohmann::json& h) { h["method"] = "calm"; }, "a calm checkpoint without latent_size"},
-      {[](nlohmann::json& h) { h["format_version"] = 0; }, "format_version 0 is not a version"},
+      {[](nlohmann::json& h) { h["format_version"] = 0; }, "format_version 0 is older than this build reads (1)"},
       {[](nlohmann::json& h) { h["format_version"] = 2; }, "format_version 2 is newer than this build reads (1)"},
   };
   for (const auto& [damage, message] : damages) {
@@ -73,6 +73,32 @@ TEST(CheckpointHeader, EachDamageIsRefusedNamingTheKeyAndValue) {
     const std::string refusal = Refusal(header);
     EXPECT_NE(refusal.find("run/checkpoint_50.pt.json: "), std::string::npos) << refusal;
     EXPECT_NE(refusal.find(message), std::string::npos) << "wanted '" << message << "', got '" << refusal << "'";
+  }
+}
+
+// The compatibility rule: a version this build does not read names both versions and the command
+// that retrains the checkpoint, its recorded `retrain` when it has one.
+TEST(CheckpointHeader, AVersionOutsideTheReadOnesNamesBothAndTheRetrainCommand) {
+  for (const int version : {kOldestCheckpointVersion - 1, kCheckpointVersion + 1}) {
+    nlohmann::json header = Good();
+    header["format_version"] = version;
+    header["retrain"] = "make models-aliengo_gaits";
+    try {
+      ValidateCheckpointHeader(header, "models/aliengo_gaits/model.pt.json");
+      ADD_FAILURE() << "version " << version << " passed";
+    } catch (const core::FormatError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("format_version " + std::to_string(version)), std::string::npos) << what;
+      EXPECT_NE(what.find("(" + std::to_string(kCheckpointVersion) + ")"), std::string::npos) << what;
+      EXPECT_NE(e.hint().find("make models-aliengo_gaits"), std::string::npos) << e.hint();
+    }
+    header.erase("retrain");
+    try {
+      ValidateCheckpointHeader(header, "run/checkpoint_50.pt.json");
+      ADD_FAILURE() << "version " << version << " passed";
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(e.hint().find("producer"), std::string::npos) << e.hint();
+    }
   }
 }
 

@@ -148,6 +148,36 @@ TEST(Checkpoint, NonFiniteTensorsAndTruncatedArchivesAreRefusedByName) {
 
 // A checkpoint whose policy observes another number of values (one written before the
 // observation gained the root angular velocity, or one of another robot) is refused by name.
+// Fine-tuning (csi-train --init) onto more skills, in another order: each old skill's policy
+// action, value and discriminator logit are the model's, for CSI (the encoder sees the label) and
+// CAMP (policy, value and discriminator see it); a network that differs by more is refused.
+TEST(Checkpoint, InitialiseFromCarriesEachSkillToItsNewIndex) {
+  for (const bool one_hot : {false, true}) {
+    torch::manual_seed(5);
+    Checkpoint model;
+    model.model = ActorCritic(kObservations, kLabels, kActions, one_hot);
+    model.discriminator = Mlp(2 * kState + kLabels, std::vector<int64_t>{512, 256}, 1);
+    constexpr int64_t kGrown = 3;
+    const std::vector<int64_t> new_index = {2, 0};  // old "a" is new label 2, old "b" new label 0
+    ActorCritic grown(kObservations, kGrown, kActions, one_hot);
+    Mlp discriminator(2 * kState + kGrown, std::vector<int64_t>{512, 256}, 1);
+    InitialiseFrom(model, new_index, kGrown, grown, discriminator);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor x = torch::randn({5, kObservations}), window = torch::randn({5, 2 * kState});
+    for (int64_t j = 0; j < kLabels; ++j) {
+      const torch::Tensor old_c = torch::one_hot(torch::full({5}, j, torch::kLong), kLabels).to(torch::kFloat);
+      const torch::Tensor new_c = torch::one_hot(torch::full({5}, new_index[j], torch::kLong), kGrown).to(torch::kFloat);
+      EXPECT_TRUE(torch::allclose(model.model->Mean(x, old_c), grown->Mean(x, new_c))) << "one_hot " << one_hot << " skill " << j;
+      EXPECT_TRUE(torch::allclose(model.model->Value(x, old_c), grown->Value(x, new_c))) << "one_hot " << one_hot;
+      EXPECT_TRUE(torch::allclose(model.discriminator->forward(torch::cat({window, old_c}, -1)),
+                                  discriminator->forward(torch::cat({window, new_c}, -1))));
+    }
+    EXPECT_TRUE(torch::equal(model.model->policy->log_std, grown->policy->log_std));
+    ActorCritic other(kObservations + 1, kGrown, kActions, one_hot);
+    EXPECT_THROW(InitialiseFrom(model, new_index, kGrown, other, discriminator), core::FormatError);
+  }
+}
+
 TEST(CheckpointHeader, ObservationSizeOfAnotherBuildIsRefusedWithTheSizes) {
   const nlohmann::json header = {{"robot", "bruce"}, {"observation_size", 54}};
   EXPECT_NO_THROW(CheckObservationSize(header, 54, "c.pt"));

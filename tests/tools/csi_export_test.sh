@@ -59,6 +59,19 @@ for c in "$ckpt" "$tmp/slim/model.pt"; do
 done
 "$python" -c "import numpy as np, sys; assert np.array_equal(np.load(sys.argv[1])['states'], np.load(sys.argv[2])['states'])" \
   "$tmp/slim/checkpoint_2.npz" "$tmp/slim/model.npz" || fail "the slim checkpoint rolls out otherwise"
+# The compatibility rule: a model of a format version this build does not read is refused (exit 4)
+# naming both versions and the command recorded to retrain it.
+run 0 "a slim checkpoint with its retrain command" - -- "$tool" --checkpoint "$ckpt" -o "$tmp/slim/r.onnx" \
+  --slim_checkpoint "$tmp/slim/old.pt" --retrain "make models-demo"
+"$python" -c "import json, sys; p = sys.argv[1]; h = json.load(open(p)); h['format_version'] = 0; json.dump(h, open(p, 'w'))" \
+  "$tmp/slim/old.pt.json"
+tool_name=csi-rollout
+run 4 "a model of an older format version" "$tmp/slim/old.npz" -- "$bin/csi-rollout" --checkpoint "$tmp/slim/old.pt" \
+  --dataset "$tmp/demo.npz" -o "$tmp/slim/old.npz" --num_trajectories 1 --steps 2
+tool_name=csi-export
+grep -q "format_version 0 is older than this build reads (1)" "$tmp/stderr" || fail "the refusal does not name both versions"
+grep -q "make models-demo" "$tmp/stderr" || fail "the refusal does not name the retrain command"
+run 2 "--retrain without --slim_checkpoint" "$tmp/r2.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/r2.onnx" --retrain "make x"
 run 2 "a slim checkpoint onto the checkpoint" "$tmp/s.onnx" -- "$tool" --checkpoint "$ckpt" -o "$tmp/s.onnx" --slim_checkpoint "$ckpt"
 run 0 "inspect the onnx" - -- "$bin/csi-inspect" "$tmp/policy.onnx"
 for want in "opset 10" "observation" "joint_targets" "policy_rate_hz"; do

@@ -4,6 +4,7 @@ set -u
 tool=$1
 src=$2
 label=$3
+python=${4:-python3}
 source "$(dirname "$0")/common.sh" csi-train
 cd "$src" || exit 1
 "$label" data/skills/demo_bruce.yaml -o "$tmp/demo.npz" --log_level quiet >/dev/null || fail "csi-label"
@@ -118,6 +119,33 @@ run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --datase
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
+# Fine-tuning (--init): a model of three skills goes on with a fourth added (its skills found by
+# name); the header records where it began. A model that does not fit is a usage error.
+sed -e '/label: Turn Left in Place/d' -e '/name: turn,/d' -e "s#\.\./#$src/data/#g" data/skills/demo_bruce.yaml > "$tmp/three.yaml"
+"$label" "$tmp/three.yaml" -o "$tmp/three.npz" --log_level quiet >/dev/null || fail "csi-label three skills"
+run 0 "a model of three skills" - -- "$tool" --dataset "$tmp/three.npz" -o "$tmp/run_three" --iterations 2 "${small[@]}"
+run 0 "fine-tune it with a fourth skill" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_four" --iterations 1 \
+  --init "$tmp/run_three/checkpoint_2.pt" "${small[@]}"
+"$python" - "$tmp/run_four/checkpoint_1.pt.json" <<'PY' || fail "--init: the header does not record the model it began from"
+import json, sys
+h = json.load(open(sys.argv[1]))
+assert len(h["label_names"]) == 4 and len(h["init"]["label_names"]) == 3, h["label_names"]
+assert h["init"]["checkpoint"].endswith("run_three/checkpoint_2.pt") and h["init"]["env_steps"] > 0, h["init"]
+assert h["env_steps"] < h["init"]["env_steps"], "the fine-tuning run's own steps count from zero"
+PY
+run 0 "resume the fine-tuning run" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_four" --iterations 2 \
+  --init "$tmp/run_three/checkpoint_2.pt" "${small[@]}" --resume
+grep -q '"init"' "$tmp/run_four/checkpoint_2.pt.json" || fail "--init: a resumed fine-tuning run forgot where it began"
+run 2 "--init a model whose skill the dataset lacks" "$tmp/run_bad" -- "$tool" --dataset "$tmp/three.npz" -o "$tmp/run_bad" \
+  --init "$tmp/run_csi/checkpoint_2.pt" "${small[@]}"
+grep -q "Turn Left in Place" "$tmp/stderr" || fail "--init: the missing skill is not named: $(cat "$tmp/stderr")"
+run 2 "--init a model of other windows" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" \
+  --init "$tmp/run_window/checkpoint_2.pt" "${small[@]}"
+run 2 "--init another method's model" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" \
+  --init "$tmp/run_camp/checkpoint_2.pt" "${small[@]}"
+run 2 "--init for CALM" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --method calm \
+  --init "$tmp/run_csi/checkpoint_2.pt" "${small[@]}"
+run 3 "--init a missing model" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --init "$tmp/none.pt" "${small[@]}"
 # An option out of its range: exit 2, the error names the option and the value it got.
 for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--max_episode_steps -1"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad

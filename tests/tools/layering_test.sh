@@ -15,15 +15,18 @@ allowed() {
     features) echo "core formats math robot" ;;
     motion) echo "core formats math mocap robot" ;;
     env) echo "core features sim" ;;
-    policy) echo "core env features formats" ;;
+    # robot/robot_paths.h (where a record's robot yaml lies) is read by the stages that load a
+    # recorded robot: a model module, below them.
+    policy) echo "core env features formats robot" ;;
     # Stages. rl measures as csi-match does (eval), command selects with lib/language, inspect
     # summarises .onnx files with lib/deploy's reader: the three stage-to-stage edges. deploy's
     # csi-sim2sim steps an exported policy in lib/env's worlds, as csi-rollout (policy) does.
-    rl) echo "core env eval features formats policy" ;;
+    rl) echo "core env eval features formats policy robot" ;;
     command) echo "core env formats language policy" ;;
     inspect) echo "core deploy formats mocap motion robot" ;;
     deploy) echo "core env features formats policy robot" ;;
-    eval|report) echo "charts core features formats" ;;
+    eval) echo "charts core features formats robot" ;;
+    report) echo "charts core features formats" ;;
     render) echo "charts core features formats math mocap motion robot" ;;
     retarget|skills) echo "core formats mocap motion robot" ;;
     language) echo "core formats" ;;

@@ -43,6 +43,14 @@ grep -qF "| skill | forward | lateral | yaw rate | drift | falls | margin | pass
   fail "demo report's motion table lacks the margin"
 grep -q "The paper's claims against these numbers" "$d/report.md" && grep -q '"verdict"' "$d/report.json" ||
   fail "demo report does not judge the paper's claims"
+# Step 7: the shipped AlienGo gaits driven by text, with no training (its sources in SHARED_DATA).
+if [ -d "$src/../shared/data/reference/amp_for_hardware_aliengo" ]; then
+  [ -s "$tmp/out/demo/models/aliengo_gaits/commanded.mp4" ] || fail "demo did not drive the shipped AlienGo gaits"
+  grep -q "## AlienGo gaits driven by text" "$d/report.md" && grep -q "| walk backwards | Trot Backward |" "$d/report.md" ||
+    fail "demo report lacks the shipped AlienGo's commands"
+else
+  echo "skip: the shipped AlienGo in the demo (no ../shared/data/reference/amp_for_hardware_aliengo)"
+fi
 "${mk[@]}" -q demo-artifacts SCALE=smoke ||
   fail "a second make demo-artifacts would do something: $("${mk[@]}" -n -d demo-artifacts SCALE=smoke 2>&1 |
     grep -E "newer than|does not exist|Must remake" | head -5)"
