@@ -7,9 +7,9 @@
 # A model NAME is declared by NAME_TASK (the task of pipelines/task.mk whose csi run it ships:
 # its config, seed, dataset, robot and rollout protocol), NAME_MANIFEST (the dataset's manifest)
 # and NAME_TITLE; model_rules writes its rules.
-MODELS := aliengo_gaits
+MODELS := aliengo_gaits h1_arms
 # Recipes whose models are not under models/ yet (make models-NAME builds one; make models too).
-MODELS_PLANNED := h1_arms
+MODELS_PLANNED :=
 MODELS_DIR := $(if $(filter smoke,$(SCALE)),$(OUT)/models,models)
 MODELS_CHECK_DIR := $(OUT)/models-check
 
@@ -111,8 +111,11 @@ finetune_aliengo_ITERATIONS := $(SMOKE_ITERATIONS)
 finetune_aliengo_TRAIN := $(loco_aliengo_TRAIN) $(finetune_aliengo_INIT)
 else
 finetune_aliengo_ITERATIONS := $(FINETUNE_ITERATIONS)
+# The penalties at full weight from the start (the model already moves), and the action noise
+# floored at 0.15: the model's has shrunk to 0.06, at which the adaptive rate's KL target holds
+# the learning rate at its floor and the new skill does not move (docs/notebook, 2026-12-25).
 finetune_aliengo_TRAIN := --config $(model_aliengo_CONFIG) --seed $(FINETUNE_SEED) --threads 1 $(finetune_aliengo_INIT) \
-  --penalty_ramp_start 0 --penalty_ramp_iterations 0
+  --penalty_ramp_start 0 --penalty_ramp_iterations 0 --action_std_floor 0.15
 endif
 $(eval $(call task_rules,finetune_aliengo))
 $(finetune_aliengo_DATASET): data/skills/finetune_aliengo.yaml $(BIN)/csi-label

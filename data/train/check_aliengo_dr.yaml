@@ -25,6 +25,8 @@ w_skill_velocity: 0.25         # [ours] a quarter of w_style, as check_aliengo_s
 dr_friction: [0.5, 1.25]       # [legged_gym] friction_range
 dr_gain_scale: [0.9, 1.1]      # [ours] +-10 % on kp and kd (human2humanoid randomises gains by +-25 %)
 dr_motor_strength: [0.9, 1.1]  # [legged_gym] (rsl's motor strength range)
+dr_mass_scale: [0.9, 1.1]      # [ours] every link +-10 % (legged_gym adds -1..1 kg to the base: +-5 % of AlienGo's 20 kg)
+dr_com_offset: 0.03            # [ours] the root's centre of mass within +-3 cm per axis
 dr_max_delay_steps: 1          # [ours] up to one 20 ms control step, human2humanoid's 0-20 ms
 dr_push_interval_s: 5          # [ours] legged_gym's 15 s, more often for our 6 s episodes
 dr_push_velocity: 1.0          # [legged_gym] max_push_vel_xy

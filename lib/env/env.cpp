@@ -29,7 +29,7 @@ Env::Env(const robot::Robot& robot, const features::ReferenceMotions* references
 
 bool DomainRandomization::Any() const {
   return friction[1] > 0 || gain_scale != std::array<double, 2>{1, 1} || motor_strength != std::array<double, 2>{1, 1} ||
-         max_delay_steps > 0 || (push_interval_s > 0 && push_velocity > 0) || !observation_noise.empty();
+         mass_scale != std::array<double, 2>{1, 1} || com_offset > 0 || max_delay_steps > 0 || (push_interval_s > 0 && push_velocity > 0) || !observation_noise.empty();
 }
 
 std::string DomainRandomization::RangeProblem() const {
@@ -40,9 +40,12 @@ std::string DomainRandomization::RangeProblem() const {
     return text.str();
   };
   for (const std::string& problem :
-       {range("dr_friction", friction, 0.0), range("dr_gain_scale", gain_scale, 1e-6), range("dr_motor_strength", motor_strength, 1e-6)}) {
+       {range("dr_friction", friction, 0.0), range("dr_gain_scale", gain_scale, 1e-6), range("dr_motor_strength", motor_strength, 1e-6),
+        range("dr_mass_scale", mass_scale, 0.1)}) {
     if (!problem.empty()) return problem;
   }
+  if (!(com_offset >= 0 && com_offset <= 0.5)) return "dr_com_offset " + std::to_string(com_offset) + " is not in [0, 0.5] m";
+  if (mass_scale[1] > 10) return "dr_mass_scale " + std::to_string(mass_scale[1]) + " is over 10 (a robot ten times its weight)";
   if (max_delay_steps < 0 || max_delay_steps > 100) return "dr_max_delay_steps " + std::to_string(max_delay_steps) + " is not in [0, 100] control steps";
   if (!(push_interval_s >= 0 && push_velocity >= 0 && std::isfinite(push_interval_s) && std::isfinite(push_velocity))) {
     return "dr_push_interval_s and dr_push_velocity must be finite and >= 0";
@@ -72,6 +75,8 @@ nlohmann::json DomainRandomizationToJson(const DomainRandomization& r) {
   return {{"friction", r.friction},
           {"gain_scale", r.gain_scale},
           {"motor_strength", r.motor_strength},
+          {"mass_scale", r.mass_scale},
+          {"com_offset", r.com_offset},
           {"max_delay_steps", r.max_delay_steps},
           {"push_interval_s", r.push_interval_s},
           {"push_velocity", r.push_velocity},
@@ -84,6 +89,8 @@ DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json) {
   r.friction = json.value("friction", r.friction);
   r.gain_scale = json.value("gain_scale", r.gain_scale);
   r.motor_strength = json.value("motor_strength", r.motor_strength);
+  r.mass_scale = json.value("mass_scale", r.mass_scale);
+  r.com_offset = json.value("com_offset", r.com_offset);
   r.max_delay_steps = json.value("max_delay_steps", r.max_delay_steps);
   r.push_interval_s = json.value("push_interval_s", r.push_interval_s);
   r.push_velocity = json.value("push_velocity", r.push_velocity);
@@ -317,6 +324,10 @@ void Env::DrawDynamics() {
   strength_ = draw(r.motor_strength);
   delay_ = std::uniform_int_distribution<int>(0, r.max_delay_steps)(randomization_rng_);
   sim_->SetDynamics(friction_, gain_, strength_);
+  // Drawn only when asked for, so that the other draws of a run without them stay as they were.
+  mass_ = r.mass_scale != std::array<double, 2>{1, 1} ? draw(r.mass_scale) : 1.0;
+  for (int k = 0; k < 3; ++k) com_[k] = r.com_offset > 0 ? draw({-r.com_offset, r.com_offset}) : 0.0;
+  if (r.mass_scale != std::array<double, 2>{1, 1} || r.com_offset > 0) sim_->SetMassProperties(mass_, com_);
   // The delay's queue starts holding "no action" (the default pose), as a robot's bus does.
   pending_.assign(delay_, Eigen::VectorXd::Zero(robot_.model.nq()));
 }
@@ -352,6 +363,8 @@ EnvSnapshot Env::Snapshot() const {
     s.randomization = nlohmann::json{{"friction", friction_},
                                      {"gain", gain_},
                                      {"strength", strength_},
+                                     {"mass", mass_},
+                                     {"com", std::vector<double>(com_.data(), com_.data() + 3)},
                                      {"delay", delay_},
                                      {"pending", pending},
                                      {"noise", std::vector<float>(observation_noise_.data(), observation_noise_.data() + observation_noise_.size())},
@@ -388,6 +401,11 @@ void Env::Restore(const EnvSnapshot& s) {
       const nlohmann::json r = core::ParseJson(s.randomization, "environment snapshot's randomisation");
       friction_ = r.at("friction"), gain_ = r.at("gain"), strength_ = r.at("strength"), delay_ = r.at("delay");
       sim_->SetDynamics(friction_, gain_, strength_);
+      mass_ = r.value("mass", 1.0);  // snapshots before mass randomisation: the URDF's
+      const std::vector<double> com = r.value("com", std::vector<double>{0, 0, 0});
+      if (com.size() != 3) throw core::FormatError("environment snapshot: a centre-of-mass offset of " + std::to_string(com.size()) + " values");
+      com_ = Eigen::Vector3d(com[0], com[1], com[2]);
+      if (mass_ != 1.0 || !com_.isZero()) sim_->SetMassProperties(mass_, com_);
       pending_.clear();
       for (const auto& a : r.at("pending")) {
         const std::vector<double> v = a;

@@ -24,6 +24,8 @@ struct DomainRandomization {
   std::array<double, 2> friction = {0, 0};        // ground and robot friction in [lo, hi]; {0, 0}: sim.friction
   std::array<double, 2> gain_scale = {1, 1};      // kp and kd times a factor in [lo, hi]
   std::array<double, 2> motor_strength = {1, 1};  // applied torques times a factor in [lo, hi]
+  std::array<double, 2> mass_scale = {1, 1};      // every link's mass and inertia times a factor in [lo, hi]
+  double com_offset = 0;                          // the root's centre of mass moved by up to this, m, per axis
   int max_delay_steps = 0;                        // the policy's action reaches the PD loop 0..N control steps late
   double push_interval_s = 0;                     // every this many seconds (0: never) a push changes
   double push_velocity = 0;                       // the root's horizontal velocity by up to this, m/s, per axis
@@ -168,7 +170,8 @@ class Env {
   // Domain randomisation: its random stream, the episode's draws, the actions waiting out the
   // delay (oldest first), the policy observation's noise of this step.
   std::mt19937_64 randomization_rng_;
-  double friction_ = 0, gain_ = 1, strength_ = 1;
+  double friction_ = 0, gain_ = 1, strength_ = 1, mass_ = 1;
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
   int delay_ = 0;
   std::deque<Eigen::VectorXd> pending_;
   Eigen::VectorXf observation_noise_;

@@ -31,7 +31,7 @@ std::vector<HeaderKey> MakeKeys() {
       {"robot_config", "string", false, "the robot yaml trained on (relative to the source tree inside it)"},
       {"slim", "boolean", false, "written without the optimiser states (csi-export --slim_checkpoint)"},
       {"retrain", "string", false, "the command that retrains it (a shipped model's make target)"},
-      {"init", "object", false, "csi-train --init: the `checkpoint`, `label_names` and `env_steps` it began from"},
+      {"init", "object", false, "csi-train --init: the `checkpoint`, `label_names`, `env_steps` it began from, `new_skills` and `started_as`"},
   };
 }
 

@@ -179,11 +179,12 @@ std::string ShapeOf(const torch::Tensor& t) {
 
 // `from`'s parameters into `to`'s, whose labels are `from`'s and possibly more: a tensor of
 // `label_inputs` (a first layer whose last inputs are the one-hot label) gets its other columns
-// and each old label j's column at new_index[j], and keeps its fresh initialisation in the new
-// labels' columns; every other tensor is copied as it is.
+// and each old label j's column at new_index[j]; a new label k gets old label start_as[k]'s
+// column, or keeps its fresh initialisation where that is -1 (or start_as is short); every
+// other tensor is copied as it is.
 void CopyParametersGrowingLabels(const torch::nn::Module& from, torch::nn::Module& to,
                                  const std::set<std::string>& label_inputs, const std::vector<int64_t>& new_index,
-                                 int64_t labels) {
+                                 int64_t labels, const std::vector<int64_t>& start_as) {
   torch::NoGradGuard no_grad;
   const int64_t from_labels = static_cast<int64_t>(new_index.size());
   auto source = from.named_parameters();
@@ -195,6 +196,9 @@ void CopyParametersGrowingLabels(const torch::nn::Module& from, torch::nn::Modul
       const int64_t kept = old.size(1) - from_labels;  // the inputs before the labels
       now.slice(1, 0, kept).copy_(old.slice(1, 0, kept));
       for (int64_t j = 0; j < from_labels; ++j) now.select(1, kept + new_index[j]).copy_(old.select(1, kept + j));
+      for (size_t k = 0; k < start_as.size(); ++k) {
+        if (start_as[k] >= 0) now.select(1, kept + static_cast<int64_t>(k)).copy_(old.select(1, kept + start_as[k]));
+      }
     } else if (!label_inputs.count(p.key()) && old.sizes() == now.sizes()) {
       now.copy_(old);
     } else {
@@ -209,13 +213,13 @@ void CopyParametersGrowingLabels(const torch::nn::Module& from, torch::nn::Modul
 }  // namespace
 
 void InitialiseFrom(const Checkpoint& from, const std::vector<int64_t>& new_index, int64_t labels, ActorCritic& model,
-                    Mlp& discriminator) {
+                    Mlp& discriminator, const std::vector<int64_t>& start_as) {
   // The layers that see the label (networks.h): CSI's encoder, or CAMP's policy and value, and
   // the discriminator's input (window, label).
   const std::set<std::string> model_inputs = model->one_hot ? std::set<std::string>{"policy.mlp.layers.0.weight", "value.layers.0.weight"}
                                                             : std::set<std::string>{"encoder.layers.0.weight"};
-  CopyParametersGrowingLabels(*from.model, *model, model_inputs, new_index, labels);
-  CopyParametersGrowingLabels(*from.discriminator, *discriminator, {"layers.0.weight"}, new_index, labels);
+  CopyParametersGrowingLabels(*from.model, *model, model_inputs, new_index, labels, start_as);
+  CopyParametersGrowingLabels(*from.discriminator, *discriminator, {"layers.0.weight"}, new_index, labels, start_as);
 }
 
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,

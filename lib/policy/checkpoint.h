@@ -41,11 +41,12 @@ bool RestoreTrainingState(const std::string& path, const Checkpoint& from, Actor
                           torch::optim::Adam& policy_optimizer, torch::optim::Adam& discriminator_optimizer,
                           MotionEncoder* encoder = nullptr);
 // Fine-tuning (csi-train --init): a loaded checkpoint's weights into networks whose skills are
-// its skills and possibly more; its label j is label new_index[j] of the `labels` now. The new
-// labels' input columns keep the networks' fresh initialisation. FormatError when a tensor
-// differs by more than the labels. Not for CALM (no labels).
+// its skills and possibly more; its label j is label new_index[j] of the `labels` now. A new
+// label k starts as the checkpoint's label start_as[k] (its input columns copied: the policy
+// first moves as that skill does), or, where that is -1, with the networks' fresh columns.
+// FormatError when a tensor differs by more than the labels. Not for CALM (no labels).
 void InitialiseFrom(const Checkpoint& from, const std::vector<int64_t>& new_index, int64_t labels, ActorCritic& model,
-                    Mlp& discriminator);
+                    Mlp& discriminator, const std::vector<int64_t>& start_as = {});
 // Policy and value, discriminator, and CALM's motion encoder (null for the other methods).
 struct Networks {
   ActorCritic model{nullptr};

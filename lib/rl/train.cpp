@@ -112,6 +112,10 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_option("--dr_gain_scale", dr_gain_scale, "domain randomisation: PD gains times a factor in LO HI per episode")->expected(2);
   app.add_option("--dr_motor_strength", dr_motor_strength, "domain randomisation: applied torques times a factor in LO HI per episode")
       ->expected(2);
+  app.add_option("--dr_mass_scale", dr_mass_scale, "domain randomisation: every link's mass and inertia times a factor in LO HI per episode")
+      ->expected(2);
+  app.add_option("--dr_com_offset", dr_com_offset,
+                 "domain randomisation: the root's centre of mass moved by up to this many m per axis, per episode");
   app.add_option("--dr_max_delay_steps", dr_max_delay_steps,
                  "domain randomisation: the action reaches the PD loop 0..N control steps late (drawn per episode)");
   app.add_option("--dr_push_interval_s", dr_push_interval_s, "domain randomisation: a push every this many seconds (0: none)");
@@ -126,7 +130,10 @@ void TrainOptions::Register(CLI::App& app) {
   app.add_flag("--resume", resume, "continue the run in --run_dir from its latest checkpoint up to --iterations");
   app.add_option("--init", init,
                  "start from this checkpoint's weights and normalisers (a shipped model's model.pt: fine-tuning); "
-                 "the dataset may add skills, whose label inputs start fresh");
+                 "the dataset may add skills");
+  app.add_option("--init_new_skills", init_new_skills,
+                 "with --init, a skill the model lacks starts as: nearest (the model's skill whose clips' root rates are "
+                 "closest) or fresh");
 }
 
 TrainOptions TrainOptions::WithMethodDefaults(nlohmann::json* replaced) const {
@@ -192,6 +199,10 @@ void TrainOptions::Check() const {
   Require(style_termination_steps >= 0 && style_termination_steps <= 100000, "style_termination_steps",
           style_termination_steps, "must be in [0, 100000] (0: no early termination)");
   Require(std::isfinite(style_termination_reward), "style_termination_reward", style_termination_reward, "must be finite");
+  if (init_new_skills != "nearest" && init_new_skills != "fresh") {
+    throw core::UsageError("--init_new_skills '" + init_new_skills + "' is neither nearest nor fresh",
+                           "nearest starts a new skill as the model's most similar one, fresh from scratch");
+  }
   if (!init.empty() && method == "calm") {
     throw core::UsageError("--init '" + init + "' with --method calm", "CALM's latents have no labels to carry over; train it afresh");
   }

@@ -102,9 +102,11 @@ struct TrainOptions {
   // draw, where a skill of one clip out of N starts in its own motion 1/N of the time).
   double matched_start_probability = 0.0;
   // Domain randomisation (env::DomainRandomization; all off by default, the paper has none):
-  // ranges [lo, hi] of friction (empty: none), gain scale and motor strength, the most control
-  // steps of action delay, pushes (interval s, velocity m/s), FIELD=SCALE observation noise.
-  std::vector<double> dr_friction, dr_gain_scale, dr_motor_strength;
+  // ranges [lo, hi] of friction (empty: none), gain scale, motor strength and link masses, the
+  // root's centre-of-mass offset (m per axis), the most control steps of action delay, pushes
+  // (interval s, velocity m/s), FIELD=SCALE observation noise.
+  std::vector<double> dr_friction, dr_gain_scale, dr_motor_strength, dr_mass_scale;
+  double dr_com_offset = 0;
   int dr_max_delay_steps = 0;
   double dr_push_interval_s = 0, dr_push_velocity = 0;
   std::vector<std::string> dr_observation_noise;
@@ -123,9 +125,13 @@ struct TrainOptions {
   // Fine-tuning (rl/trainer.cpp InitialiseFrom): a new run starts from this checkpoint's weights
   // and normalisers (a shipped models/NAME/model.pt) instead of fresh networks. The dataset may
   // add skills (matched by name; the label encoder's and the discriminator's label inputs grow,
-  // the new skills' columns freshly initialised); Adam's moments, the replay buffer and the
+  // the new skills' columns as init_new_skills says); Adam's moments, the replay buffer and the
   // counters start afresh. With --resume the run's own checkpoint decides instead.
   std::string init;
+  // How a skill the model lacks starts: "nearest", as the model's skill whose reference clips'
+  // mean root rates (forward, lateral, yaw) are closest to its clips' (its label columns copied),
+  // or "fresh" (the networks' own initialisation).
+  std::string init_new_skills = "nearest";
 
   void Register(CLI::App& app);
   void Check() const;

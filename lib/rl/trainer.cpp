@@ -123,6 +123,8 @@ EnvOptions EnvOptionsFrom(const TrainOptions& options) {
   if (!options.dr_friction.empty()) dr.friction = {options.dr_friction[0], options.dr_friction[1]};
   if (!options.dr_gain_scale.empty()) dr.gain_scale = {options.dr_gain_scale[0], options.dr_gain_scale[1]};
   if (!options.dr_motor_strength.empty()) dr.motor_strength = {options.dr_motor_strength[0], options.dr_motor_strength[1]};
+  if (!options.dr_mass_scale.empty()) dr.mass_scale = {options.dr_mass_scale[0], options.dr_mass_scale[1]};
+  dr.com_offset = options.dr_com_offset;
   dr.max_delay_steps = options.dr_max_delay_steps;
   dr.push_interval_s = options.dr_push_interval_s;
   dr.push_velocity = options.dr_push_velocity;
@@ -441,12 +443,26 @@ void Trainer::InitialiseFromModel() {
     if (at == labels.end()) refuse("its skill '" + name + "' is not in the dataset's " + nlohmann::json(labels).dump());
     new_index.push_back(at - labels.begin());
   }
-  policy::InitialiseFrom(saved, new_index, labels_, nets_.model, nets_.discriminator);
+  // --init_new_skills nearest: each new skill starts as the model's skill whose clips move most
+  // like its clips (mean forward, lateral and yaw rates of the references, this dataset's).
+  std::vector<int64_t> start_as(labels_, -1);
+  nlohmann::json started = nlohmann::json::object();
+  for (int64_t k = 0; k < labels_ && options_.init_new_skills == "nearest"; ++k) {
+    if (std::find(new_index.begin(), new_index.end(), k) != new_index.end()) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < new_index.size(); ++j) {
+      const double d = (skill_rates_[k] - skill_rates_[new_index[j]]).norm().item<double>();
+      if (d < best) best = d, start_as[k] = static_cast<int64_t>(j);
+    }
+    started[labels[k]] = model_labels[start_as[k]];
+  }
+  policy::InitialiseFrom(saved, new_index, labels_, nets_.model, nets_.discriminator, start_as);
   obs_norm_ = saved.observations;
   state_norm_ = saved.states;
-  sizes_["init"] = {{"checkpoint", path}, {"label_names", model_labels}, {"env_steps", h.value("env_steps", 0L)}};
+  sizes_["init"] = {{"checkpoint", path}, {"label_names", model_labels}, {"env_steps", h.value("env_steps", 0L)},
+                    {"new_skills", options_.init_new_skills}, {"started_as", started}};
   core::LogInfo("starting from ", path, " (", model_labels.size(), " skills, ", h.value("env_steps", 0L), " env steps); ",
-                labels_ - static_cast<int64_t>(model_labels.size()), " new skill(s)");
+                labels_ - static_cast<int64_t>(model_labels.size()), " new skill(s)", started.empty() ? "" : ", started as " + started.dump());
 }
 
 // Rank 0's part: config.json (config_resume_N.json), log.csv and the evaluation's eval.csv.

@@ -138,6 +138,8 @@ struct MujocoSimulation::Impl {
   std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
   double torque_scale = 1.0;
   bool floating = false;
+  // The compiled masses, inertias and inertial-frame positions (SetMassProperties starts from these).
+  std::vector<double> nominal_mass, nominal_inertia, nominal_ipos;
   ~Impl() {
     if (data) mj_deleteData(data);
     if (model) mj_deleteModel(model);
@@ -287,6 +289,22 @@ void MujocoSimulation::SetDynamics(double friction, double gain_scale, double to
   for (int g = 0; g < s.model->ngeom; ++g) s.model->geom_friction[3 * g] = friction;  // sliding; torsional, rolling kept
   for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
   s.torque_scale = torque_scale;
+}
+
+void MujocoSimulation::SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) {
+  Impl& s = *impl_;
+  mjModel* m = s.model;
+  if (s.nominal_mass.empty()) {
+    s.nominal_mass.assign(m->body_mass, m->body_mass + m->nbody);
+    s.nominal_inertia.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
+    s.nominal_ipos.assign(m->body_ipos, m->body_ipos + 3 * m->nbody);
+  }
+  for (int b = 0; b < m->nbody; ++b) {
+    m->body_mass[b] = s.nominal_mass[b] * mass_scale;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] = s.nominal_inertia[3 * b + k] * mass_scale;
+  }
+  const int root = s.body_of_link[0];  // link 0 is the root
+  for (int k = 0; k < 3; ++k) m->body_ipos[3 * root + k] = s.nominal_ipos[3 * root + k] + root_com_offset[k];
 }
 
 void MujocoSimulation::StepPhysicsOnly(int physics_steps) {

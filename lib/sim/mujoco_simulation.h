@@ -36,6 +36,8 @@ class MujocoSimulation : public Physics {
   std::vector<Eigen::Isometry3d> LinkPoses() const override;
   const Eigen::VectorXd& last_torques() const override { return torques_; }
   void SetDynamics(double friction, double gain_scale, double torque_scale) override;
+  // MuJoCo keeps each body's inertial frame apart from its frame: the offset moves the root's.
+  void SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) override;
 
  private:
   struct Impl;

@@ -90,6 +90,11 @@ struct Simulation::Impl {
   std::vector<double> kp, kd, torque_limit;
   std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
   double torque_scale = 1.0;
+  // The URDF's masses and inertias, root first (SetMassProperties scales these), and the root's
+  // centre-of-mass offset in the root frame.
+  std::vector<double> nominal_mass;
+  std::vector<btVector3> nominal_inertia;
+  btVector3 root_com_offset{0, 0, 0};
 };
 
 Simulation::Simulation(const robot::Robot& robot, const SimOptions& options)
@@ -301,6 +306,10 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
       torques_[q] = tau;
       s.body->addJointTorque(link, tau);  // cleared by Bullet after every step
     }
+    if (!s.root_com_offset.isZero()) {
+      const btVector3 r = quatRotate(s.body->getWorldToBaseRot().inverse(), s.root_com_offset);
+      s.body->addBaseTorque(r.cross(btVector3(0, 0, -9.81 * s.body->getBaseMass())));  // cleared after the step
+    }
     s.world->stepSimulation(options_.physics_dt, 0);
   }
   // Blow-up: anything non-finite, or speeds no robot reaches.
@@ -321,6 +330,27 @@ void Simulation::SetDynamics(double friction, double gain_scale, double torque_s
   s.ground->setFriction(friction);
   for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
   s.torque_scale = torque_scale;
+}
+
+void Simulation::SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) {
+  Impl& s = *impl_;
+  btMultiBody& body = *s.body;
+  if (s.nominal_mass.empty()) {
+    s.nominal_mass.push_back(body.getBaseMass());
+    s.nominal_inertia.push_back(body.getBaseInertia());
+    for (int i = 0; i < body.getNumLinks(); ++i) {
+      s.nominal_mass.push_back(body.getLinkMass(i));
+      s.nominal_inertia.push_back(body.getLinkInertia(i));
+    }
+  }
+  const btScalar k = static_cast<btScalar>(mass_scale);
+  body.setBaseMass(s.nominal_mass[0] * k);
+  body.setBaseInertia(s.nominal_inertia[0] * k);
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    body.getLink(i).m_mass = s.nominal_mass[i + 1] * k;
+    body.getLink(i).m_inertiaLocal = s.nominal_inertia[i + 1] * k;
+  }
+  s.root_com_offset = Bt(root_com_offset);
 }
 
 void Simulation::StepPhysicsOnly(int physics_steps) {

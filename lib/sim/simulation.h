@@ -49,6 +49,10 @@ class Physics {
   // `torque_scale` (motor strength; after the PD law's torque limits). (friction, 1, 1) is the
   // world SimOptions built.
   virtual void SetDynamics(double friction, double gain_scale, double torque_scale) = 0;
+  // Domain randomisation of one episode's masses: every link's mass and inertia times
+  // `mass_scale`, and the root's centre of mass displaced by `root_com_offset` (m, in the root
+  // frame). (1, 0) is the robot as its URDF gives it.
+  virtual void SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) = 0;
 };
 
 // The simulator named: "bullet" (Simulation) or "mujoco" (MujocoSimulation; FailureError in a
@@ -78,6 +82,10 @@ class Simulation : public Physics {
   // The torques applied in the last physics step (size nq).
   const Eigen::VectorXd& last_torques() const override { return torques_; }
   void SetDynamics(double friction, double gain_scale, double torque_scale) override;
+  // A Bullet multibody's link frame is its centre of mass, so the root's offset is applied as
+  // the moment gravity gives the displaced mass, r x m g, every physics step: its static effect
+  // (the load moves between the legs), not the small change of the root's rotational inertia.
+  void SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) override;
 
   const robot::Robot& robot() const { return robot_; }
   const SimOptions& options() const { return options_; }

@@ -195,15 +195,52 @@ TEST(DomainRandomization, BadRangesAndUnknownFieldsAreUsageErrors) {
   DomainRandomization delayed;
   delayed.max_delay_steps = -1;
   EXPECT_THROW(delayed.Check(robot), core::UsageError);
+  for (const std::array<double, 2> masses : {std::array<double, 2>{0.01, 1}, {1.2, 0.8}, {1, 50}}) {
+    DomainRandomization heavy;
+    heavy.mass_scale = masses;
+    EXPECT_THROW(heavy.Check(robot), core::UsageError) << masses[0] << " " << masses[1];
+  }
+  DomainRandomization shifted;
+  shifted.com_offset = 2;
+  EXPECT_THROW(shifted.Check(robot), core::UsageError);
   // Recorded and read back (the checkpoint header, the deploy config).
   DomainRandomization dr;
   dr.friction = {0.5, 1.25};
+  dr.mass_scale = {0.9, 1.2};
+  dr.com_offset = 0.05;
   dr.max_delay_steps = 2;
   dr.observation_noise = {{"joint_velocities", 1.5}};
   const DomainRandomization back = DomainRandomizationFromJson(DomainRandomizationToJson(dr));
   EXPECT_EQ(back.friction, dr.friction);
+  EXPECT_EQ(back.mass_scale, dr.mass_scale);
+  EXPECT_EQ(back.com_offset, dr.com_offset);
   EXPECT_EQ(back.max_delay_steps, 2);
   EXPECT_EQ(back.observation_noise, dr.observation_noise);
+}
+
+// Each episode draws its masses and centre-of-mass offset in their ranges, and a snapshot
+// carries them: the restored environment steps as the original does.
+TEST(DomainRandomization, MassesAreDrawnInTheirRangesAndSnapshotted) {
+  const robot::Robot robot = AlienGo();
+  DomainRandomization dr;
+  dr.mass_scale = {0.8, 1.3};
+  dr.com_offset = 0.05;
+  Env env = Make(robot, dr);
+  for (int episode = 0; episode < 8; ++episode) {
+    env.Reset();
+    const nlohmann::json d = Draws(env);
+    EXPECT_GE(d["mass"].get<double>(), 0.8);
+    EXPECT_LE(d["mass"].get<double>(), 1.3);
+    for (const double c : d["com"].get<std::vector<double>>()) EXPECT_LE(std::abs(c), 0.05);
+  }
+  Env copy = Make(robot, dr, 99);
+  copy.Restore(env.Snapshot());
+  for (int t = 0; t < 30; ++t) {
+    const Eigen::VectorXd a = Eigen::VectorXd::Constant(robot.model.nq(), 0.2 * std::sin(0.3 * t));
+    env.Step(a);
+    copy.Step(a);
+  }
+  EXPECT_TRUE(env.state().q == copy.state().q);
 }
 
 // The estimator-free observation: the policy's observation without the root's linear velocity

@@ -173,6 +173,15 @@ TEST(Checkpoint, InitialiseFromCarriesEachSkillToItsNewIndex) {
                                   discriminator->forward(torch::cat({window, new_c}, -1))));
     }
     EXPECT_TRUE(torch::equal(model.model->policy->log_std, grown->policy->log_std));
+    // The new label 1 started as the model's label 0: it acts, values and is judged as that one.
+    ActorCritic started(kObservations, kGrown, kActions, one_hot);
+    Mlp started_discriminator(2 * kState + kGrown, std::vector<int64_t>{512, 256}, 1);
+    InitialiseFrom(model, new_index, kGrown, started, started_discriminator, {-1, 0, -1});
+    const torch::Tensor first = torch::one_hot(torch::full({5}, 0, torch::kLong), kLabels).to(torch::kFloat);
+    const torch::Tensor added = torch::one_hot(torch::full({5}, 1, torch::kLong), kGrown).to(torch::kFloat);
+    EXPECT_TRUE(torch::allclose(model.model->Mean(x, first), started->Mean(x, added))) << "one_hot " << one_hot;
+    EXPECT_TRUE(torch::allclose(model.discriminator->forward(torch::cat({window, first}, -1)),
+                                started_discriminator->forward(torch::cat({window, added}, -1))));
     ActorCritic other(kObservations + 1, kGrown, kActions, one_hot);
     EXPECT_THROW(InitialiseFrom(model, new_index, kGrown, other, discriminator), core::FormatError);
   }

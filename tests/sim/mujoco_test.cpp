@@ -58,6 +58,31 @@ TEST(Mujoco, EachShippedRobotStandsAsHighAsInBullet) {
   }
 }
 
+// Mass randomisation acts alike in both worlds: twice the mass sags the standing AlienGo under
+// the same gains, and the root's centre of mass moved 8 cm forward pitches its nose down.
+TEST(Mujoco, MassAndCentreOfMassOffsetsActAlikeInBothWorlds) {
+  const robot::Robot robot = Load("aliengo");
+  const SimOptions options;
+  Simulation bullet(robot, options);
+  MujocoSimulation mujoco(robot, options);
+  for (Physics* sim : std::initializer_list<Physics*>{&bullet, &mujoco}) {
+    SCOPED_TRACE(sim == &bullet ? "bullet" : "mujoco");
+    auto pitch_down = [&] { return -sim->GetState().world_from_root.linear()(2, 0); };  // the x axis's drop
+    const double height = Stand(*sim, robot, options).first, pitch = pitch_down();
+    sim->SetMassProperties(2.0, Eigen::Vector3d::Zero());
+    const double heavy = Stand(*sim, robot, options).first;
+    sim->SetMassProperties(1.0, Eigen::Vector3d(0.08, 0, 0));
+    Stand(*sim, robot, options);
+    const double forward = pitch_down();
+    sim->SetMassProperties(1.0, Eigen::Vector3d::Zero());
+    const double again = Stand(*sim, robot, options).first;
+    std::printf("  height %.4f m, twice the mass %.4f m; nose drop %.4f, COM 8 cm forward %.4f\n", height, heavy, pitch, forward);
+    EXPECT_LT(heavy, height - 0.005);
+    EXPECT_GT(forward, pitch + 0.005);
+    EXPECT_NEAR(again, height, 1e-6) << "the URDF's masses are not restored";
+  }
+}
+
 // The MJCF places every link where csi's kinematics does, and the state reads back exactly.
 TEST(Mujoco, SetStateIsExactAndLinksSitWhereTheKinematicsPutThem) {
   for (const char* name : {"h1", "aliengo"}) {

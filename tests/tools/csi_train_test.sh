@@ -73,7 +73,7 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
 run 0 "resume with the levers" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_lever" --iterations 3 "${lever[@]}" "${small[@]}" --resume
 grep -q "resuming approximately" "$tmp/stderr" && fail "levers: the resume was not exact: $(cat "$tmp/stderr")"
 # Domain randomisation: recorded in the checkpoint header, and a resume stays exact.
-dr=(--dr_friction 0.5 1.25 --dr_gain_scale 0.9 1.1 --dr_motor_strength 0.9 1.1 --dr_max_delay_steps 2
+dr=(--dr_friction 0.5 1.25 --dr_gain_scale 0.9 1.1 --dr_motor_strength 0.9 1.1 --dr_mass_scale 0.9 1.1 --dr_com_offset 0.03 --dr_max_delay_steps 2
     --dr_push_interval_s 0.1 --dr_push_velocity 0.5 --dr_observation_noise joint_velocities=1.5 projected_gravity=0.05)
 run 0 "smoke training: domain randomisation" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_dr" --iterations 2 "${dr[@]}" "${small[@]}"
 /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['env']['randomization']; assert r['friction'] == [0.5, 1.25] and r['max_delay_steps'] == 2 and r['observation_noise'] == {'joint_velocities': 1.5, 'projected_gravity': 0.05}, r" \
@@ -132,7 +132,14 @@ h = json.load(open(sys.argv[1]))
 assert len(h["label_names"]) == 4 and len(h["init"]["label_names"]) == 3, h["label_names"]
 assert h["init"]["checkpoint"].endswith("run_three/checkpoint_2.pt") and h["init"]["env_steps"] > 0, h["init"]
 assert h["env_steps"] < h["init"]["env_steps"], "the fine-tuning run's own steps count from zero"
+assert list(h["init"]["started_as"]) == ["Turn Left in Place"], h["init"]  # --init_new_skills nearest
+assert h["init"]["started_as"]["Turn Left in Place"] in h["init"]["label_names"], h["init"]
 PY
+run 0 "fine-tune with the new skill fresh" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_fresh" --iterations 1 \
+  --init "$tmp/run_three/checkpoint_2.pt" --init_new_skills fresh "${small[@]}"
+grep -q '"started_as": {}' "$tmp/run_fresh/checkpoint_1.pt.json" || fail "--init_new_skills fresh: a new skill started as an old one"
+run 2 "an unknown --init_new_skills" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" \
+  --init "$tmp/run_three/checkpoint_2.pt" --init_new_skills copy "${small[@]}"
 run 0 "resume the fine-tuning run" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_four" --iterations 2 \
   --init "$tmp/run_three/checkpoint_2.pt" "${small[@]}" --resume
 grep -q '"init"' "$tmp/run_four/checkpoint_2.pt.json" || fail "--init: a resumed fine-tuning run forgot where it began"
