@@ -16,7 +16,7 @@ MODELS_CHECK_DIR := $(OUT)/models-check
 h1_arms_TASK := demo_check
 h1_arms_MANIFEST := data/skills/check_h1.yaml
 h1_arms_CONFIG := data/train/check_h1.yaml
-h1_arms_LIMITS := the pelvis is mounted (h1_fixed.yaml): arms only, the robot does not stand on its own
+h1_arms_LIMITS := the pelvis is mounted (h1_fixed.yaml): arms only, the robot does not stand on its own; shipped from a run at one thread beside other runs (make models-h1_arms trains at the config's two: the same recipe, not the same bits)
 h1_arms_TITLE := H1 arms (fixed base): wave right, wave left, stand
 h1_arms_MAKE := make models-h1_arms
 
