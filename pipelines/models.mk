@@ -114,8 +114,9 @@ finetune_aliengo_ITERATIONS := $(FINETUNE_ITERATIONS)
 # The penalties at full weight from the start (the model already moves), and the action noise
 # floored at 0.15: the model's has shrunk to 0.06, at which the adaptive rate's KL target holds
 # the learning rate at its floor and the new skill does not move (docs/notebook, 2026-12-25).
+# The new skill's columns fresh: the run on the results page (it does not pass yet).
 finetune_aliengo_TRAIN := --config $(model_aliengo_CONFIG) --seed $(FINETUNE_SEED) --threads 1 $(finetune_aliengo_INIT) \
-  --penalty_ramp_start 0 --penalty_ramp_iterations 0 --action_std_floor 0.15
+  --penalty_ramp_start 0 --penalty_ramp_iterations 0 --action_std_floor 0.15 --init_new_skills fresh
 endif
 $(eval $(call task_rules,finetune_aliengo))
 $(finetune_aliengo_DATASET): data/skills/finetune_aliengo.yaml $(BIN)/csi-label
