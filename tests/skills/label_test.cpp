@@ -198,7 +198,7 @@ TEST(Manifests, ShippedManifestsAreConsistent) {
       EXPECT_FALSE(e.captions.empty()) << file.path() << " " << e.name << " has no caption";
     }
   }
-  EXPECT_EQ(manifests, 10);  // demo_h1, demo_bruce, the three checks and the paper's five
+  EXPECT_EQ(manifests, 11);  // demo_h1, demo_bruce, the three checks, the paper's five, the fine-tuning one
   Manifest scalability = LoadManifest(Repo("data/skills/scalability_h1.yaml"), "/data");
   int mirrored = 0;
   for (const auto& e : scalability.clips) mirrored += !e.mirror_label.empty();
