@@ -4,7 +4,7 @@ the two cannot drift.
 
   tool-docs.py BIN_DIR DOCS_TOOLS_DIR [--check]
 
-For every csi-* program in BIN_DIR (and onnx-drive, whose usage line is its help) the page
+For every csi-* program in BIN_DIR (and the onnx-drive example) the page
 DOCS_TOOLS_DIR/TOOL.md must hold the block between `<!-- options -->` and `<!-- /options -->`
 rendered from `TOOL --help`. Without --check the blocks are rewritten in place (the prose around
 them is the page's own); with --check nothing is written and every missing page, missing block
@@ -23,11 +23,9 @@ CONTINUED = re.compile(r"^\s{4,}(\S.*)$")
 
 def help_text(program):
     run = subprocess.run([program, "--help"], capture_output=True, text=True, timeout=60)
-    if run.returncode == 0 and run.stdout.strip():
-        return run.stdout
-    # A tool without CLI11 (onnx-drive) prints its usage as its error line.
-    usage = run.stderr.strip().splitlines()
-    return "\n".join(usage[:1])
+    if run.returncode != 0 or not run.stdout.strip():
+        raise SystemExit(f"tool-docs: error: '{program} --help' exited {run.returncode} with no help\nhint: build the tool again (make build)")
+    return run.stdout
 
 
 def parse(text):
@@ -45,9 +43,7 @@ def parse(text):
             section = m.group(1)
             continue
         if section is None:
-            if ": error: usage: " in line:  # onnx-drive
-                usage = line.split(": error: usage: ", 1)[1]
-            elif not description:
+            if not description:
                 description = line.strip()
             continue
         m = ENTRY.match(line)

@@ -5,24 +5,24 @@
 // starts standing in the default pose, as on hardware; one row per control step is written:
 //   step, root x, y, z (m), then q in the config's joint order (rad).
 // csi-rollout --default_start --schedule list --labels K records the same trajectory from the
-// checkpoint (tests/tools/csi_export_test.sh compares the two).
+// checkpoint (tests/tools/csi_export_test.sh compares the two). The deploy config is read, every
+// value checked, by csi::deploy::ReadDeployedWorld (as csi-sim2sim reads it), and errors leave
+// through csi's one wrapper: exit codes as docs/errors.md documents them, no partial file.
 //
 //   onnx-drive policy.onnx policy.yaml data/robots/bruce/bruce.yaml --skill "Walk Forward" --steps 200 -o drive.csv
 #include <opencv2/dnn.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
-#include "robot/robot_config.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/run_tool.h"
+#include "deploy/deployed_world.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -32,59 +32,16 @@ struct Args {
   int steps = 200;
 };
 
-// A whole positive number, or an error naming the value (std::stoi would take "12abc" as 12 and
-// say only "stoi" for "abc").
-int StepCount(const std::string& text) {
-  size_t used = 0;
-  int steps = 0;
-  try {
-    steps = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || steps < 1) {
-    throw std::invalid_argument("--steps '" + text + "' is not a whole number of steps >= 1");
-  }
-  return steps;
-}
-
-Args ParseArgs(int argc, char** argv) {
-  Args a;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--skill") a.skill = value();
-    else if (arg == "--steps") a.steps = StepCount(value());
-    else if (arg == "-o") a.output = value();
-    else positional.push_back(arg);
-  }
-  if (positional.size() != 3 || a.output.empty() || a.steps < 1) {
-    throw std::invalid_argument("usage: onnx-drive POLICY.onnx POLICY.yaml ROBOT.yaml [--skill NAME|INDEX] [--steps N] -o OUT.csv");
-  }
-  a.policy = positional[0];
-  a.config = positional[1];
-  a.robot = positional[2];
-  return a;
-}
-
 // The skill's one-hot row; by name or index, the first skill when none is given.
-std::vector<float> SkillRow(const YAML::Node& config, const std::string& skill) {
-  if (config["skill_input"].as<std::string>() != "one_hot") {
-    throw std::invalid_argument("this example commands one-hot skills; the policy takes a CALM latent");
-  }
-  const YAML::Node skills = config["skills"];
+std::vector<float> SkillRow(const std::vector<std::string>& skills, const std::string& skill) {
   std::vector<float> row(skills.size(), 0.0f);
   for (size_t i = 0; i < skills.size(); ++i) {
-    if (skill.empty() || skills[i]["name"].as<std::string>() == skill || std::to_string(i) == skill) {
+    if (skill.empty() || skills[i] == skill || std::to_string(i) == skill) {
       row[i] = 1.0f;
       return row;
     }
   }
-  throw std::invalid_argument("skill '" + skill + "' is not in the deploy config's skills");
+  throw csi::core::UsageError("--skill '" + skill + "' is not in the deploy config's skills", "pass a skill name or index from policy.yaml's skills");
 }
 
 // The observation of the deploy config's layout: previous action, root linear (unless the layout
@@ -107,40 +64,25 @@ std::vector<float> Observation(const csi::sim::RobotState& s, const std::vector<
   return o;
 }
 
-int Run(const Args& a) {
-  const YAML::Node config = YAML::LoadFile(a.config);
-  cv::dnn::Net net = cv::dnn::readNetFromONNX(a.policy);
-  csi::robot::Robot robot = csi::robot::LoadRobot(a.robot, {}, false);
-  // The deploy config is the authority on joints, gains, limits and rates.
-  const YAML::Node joints = config["joints"];
-  if (static_cast<int>(joints.size()) != robot.model.nq()) throw std::invalid_argument("the config's joints do not match the robot");
-  for (size_t q = 0; q < joints.size(); ++q) {
-    csi::robot::JointConfig& j = robot.config.joints[q];
-    if (joints[q]["name"].as<std::string>() != j.name) throw std::invalid_argument("joint " + std::to_string(q) + " is not " + j.name);
-    j.kp = joints[q]["kp"].as<double>();
-    j.kd = joints[q]["kd"].as<double>();
-    j.default_pos = joints[q]["default_position"].as<double>();
-    if (joints[q]["torque_limit"].IsScalar()) j.torque_limit = joints[q]["torque_limit"].as<double>();
+void Run(const Args& a) {
+  if (!csi::core::FileExists(a.policy)) throw csi::core::InputError("'" + a.policy + "' does not exist", "export the policy with csi-export");
+  csi::deploy::DeployedWorld world = csi::deploy::ReadDeployedWorld(a.config, a.robot, "bullet");
+  cv::dnn::Net net;
+  try {
+    net = cv::dnn::readNetFromONNX(a.policy);
+  } catch (const cv::Exception& e) {
+    throw csi::core::FormatError("OpenCV cannot read '" + a.policy + "' as ONNX: " + e.msg, "export it again with csi-export");
   }
-  csi::sim::SimOptions sim;
-  sim.physics_dt = config["control"]["physics_dt"].as<double>();
-  sim.physics_steps_per_control = config["control"]["pd_steps_per_policy_step"].as<int>();
-  sim.friction = config["simulation"]["friction"].as<double>();
-  sim.armature = config["simulation"]["armature"].as<double>();
-  sim.self_collision = config["simulation"]["self_collision"].as<bool>();
-  csi::sim::Simulation simulation(robot, sim);
+  const int nq = world.robot.model.nq();
+  const std::vector<float> skill = SkillRow(world.skills, a.skill);
+  csi::sim::Simulation simulation(world.robot, world.env.sim);
   csi::sim::RobotState start;
-  start.world_from_root.translation().z() = config["simulation"]["start_height"].as<double>();
-  start.q = robot.DefaultPose();
-  start.qd = Eigen::VectorXd::Zero(robot.model.nq());
+  start.world_from_root.translation().z() = world.start_height;
+  start.q = world.robot.DefaultPose();
+  start.qd = Eigen::VectorXd::Zero(nq);
   simulation.SetState(start);
 
-  const int nq = robot.model.nq();
-  bool linear_velocity = false;
-  for (const auto& field : config["observation"]["fields"]) {
-    linear_velocity = linear_velocity || field["name"].as<std::string>() == "root_linear_velocity";
-  }
-  std::vector<float> skill = SkillRow(config, a.skill), previous_action(nq, 0.0f);
+  std::vector<float> previous_action(nq, 0.0f);
   // Rows are kept in memory and written once the whole drive succeeded: a failing drive leaves
   // no file, not even a partial .tmp.
   std::ostringstream out;
@@ -150,39 +92,47 @@ int Run(const Args& a) {
     for (int k = 0; k < 3; ++k) out << ',' << std::to_string(s.world_from_root.translation()[k]);
     for (int q = 0; q < nq; ++q) out << ',' << std::to_string(s.q[q]);
     out << '\n';
-    std::vector<float> o = Observation(s, previous_action, linear_velocity);
-    net.setInput(cv::Mat(1, static_cast<int>(o.size()), CV_32F, o.data()).clone(), "observation");
-    net.setInput(cv::Mat(1, static_cast<int>(skill.size()), CV_32F, skill.data()).clone(), "skill");
+    std::vector<float> o = Observation(s, previous_action, world.env.policy_linear_velocity);
+    if (static_cast<int>(o.size()) != world.observation_size) throw csi::core::FormatError("the observation layout does not match the robot");
     std::vector<cv::Mat> outputs;
-    net.forward(outputs, std::vector<cv::String>{"action", "joint_targets"});
+    try {
+      net.setInput(cv::Mat(1, static_cast<int>(o.size()), CV_32F, o.data()).clone(), "observation");
+      net.setInput(cv::Mat(1, static_cast<int>(skill.size()), CV_32F, const_cast<float*>(skill.data())).clone(), "skill");
+      net.forward(outputs, std::vector<cv::String>{"action", "joint_targets"});
+    } catch (const cv::Exception& e) {
+      throw csi::core::FormatError("'" + a.policy + "' does not run on this deploy config's inputs: " + e.msg,
+                                   "pass the policy.onnx the config was exported with");
+    }
+    if (outputs.size() != 2 || outputs[0].total() != static_cast<size_t>(nq) || outputs[1].total() != static_cast<size_t>(nq)) {
+      throw csi::core::FormatError("'" + a.policy + "' does not give " + std::to_string(nq) + " actions and joint targets",
+                                   "pass the policy.onnx the config was exported with");
+    }
     Eigen::VectorXd targets(nq);
     for (int q = 0; q < nq; ++q) {
       previous_action[q] = outputs[0].ptr<float>()[q];
       targets[q] = outputs[1].ptr<float>()[q];
+      if (!std::isfinite(previous_action[q]) || !std::isfinite(targets[q])) {
+        throw csi::core::FormatError("'" + a.policy + "' gives a non-finite action at step " + std::to_string(t), "export it again with csi-export");
+      }
     }
-    if (!simulation.Step(targets)) throw std::runtime_error("the simulation blew up at step " + std::to_string(t));
+    if (!simulation.Step(targets)) throw csi::core::FormatError("the simulation blew up at step " + std::to_string(t), "check the deploy config's gains and rates");
   }
-  const std::string tmp = a.output + ".tmp";
-  std::ofstream file(tmp);
-  file << out.str();
-  file.close();
-  if (!file || std::rename(tmp.c_str(), a.output.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + a.output);
-  }
-  return 0;
+  csi::core::WriteFileAtomically(a.output, out.str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(ParseArgs(argc, argv));
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "onnx-drive: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "onnx-drive: error: " << e.what() << "\n";
-    return 1;
-  }
+  Args a;
+  return csi::core::RunTool(
+      argc, argv, {"onnx-drive", "Drive the Bullet robot with an exported policy.onnx and its policy.yaml alone: one CSV row per control step"},
+      [&](CLI::App& app) {
+        app.add_option("policy", a.policy, "policy.onnx of csi-export")->required();
+        app.add_option("deploy_yaml", a.config, "its deploy config (policy.yaml)")->required();
+        app.add_option("robot", a.robot, "the robot's yaml (data/robots/NAME/NAME.yaml)")->required();
+        app.add_option("--skill", a.skill, "the skill commanded, by name or index (default: the first)");
+        app.add_option("--steps", a.steps, "control steps to drive")->check(CLI::Range(1, 10000000));
+        app.add_option("-o", a.output, "the CSV written: step, root x y z (m), q in the config's joint order (rad)")->required();
+      },
+      [&] { Run(a); });
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "deploy/deploy_format.h"
 #include "deploy/exported_policy.h"
 #include "formats/skill_labels.h"
 #include "robot/robot_config.h"
@@ -27,9 +28,6 @@ struct DeployConfigInputs {
   std::string policy_file;          // the graph's file name, as the config refers to it
   std::string policy_format;        // "onnx" or "torchscript"
 };
-
-inline constexpr const char* kDeployConfigFormat = "csi-deploy";
-inline constexpr int kDeployConfigVersion = 1;
 
 // The config as JSON (the structure docs/tools/csi-export.md documents).
 nlohmann::json DeployConfig(const DeployConfigInputs& inputs);

@@ -97,7 +97,7 @@ tool_name=onnx-drive
 for steps in abc 12abc 0; do
   run 2 "onnx-drive --steps $steps" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
     data/robots/bruce/bruce.yaml --steps "$steps" -o "$tmp/d.csv"
-  grep -q "'$steps'" "$tmp/stderr" || fail "onnx-drive --steps $steps: the error does not name the value"
+  grep -q "Value $steps " "$tmp/stderr" || fail "onnx-drive --steps $steps: the error does not name the value"
 done
 # A drive whose output cannot be written (a directory in its place) leaves no partial .tmp.
 mkdir "$tmp/taken.csv"

@@ -77,4 +77,23 @@ grep -q "physics_dt" "$tmp/stderr" || fail "the error for a list physics_dt does
 head -c 100 "$tmp/policy.onnx" > "$tmp/cut.onnx"
 cp "$tmp/policy.yaml" "$tmp/cut.yaml"
 run 4 "a truncated ONNX" "$tmp/x.npz" -- "$tool" --policy "$tmp/cut.onnx" -o "$tmp/x.npz"
+
+# onnx-drive reads the deploy config through the same reader: the same values refused the same
+# way (exit 4 naming the file), a start height no robot stands at among them, and no CSV left.
+tool_name=onnx-drive
+for edit in 's/^\(  pd_steps_per_policy_step:\).*/\1 100000000/' 's/^\(  friction:\).*/\1 -1/' '0,/^\(    kp:\).*/s//\1 .nan/' \
+            's/^\(  start_height:\).*/\1 1e20/' 's/^\(  start_height:\).*/\1 -1/' 's/^\(  physics_dt:\).*/\1 [1, 2]/'; do
+  sed "$edit" "$tmp/policy.yaml" > "$tmp/bad.yaml"
+  cmp -s "$tmp/bad.yaml" "$tmp/policy.yaml" && fail "the edit $edit changed nothing"
+  run 4 "onnx-drive on a deploy config edited by $edit" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/bad.yaml" \
+    data/robots/bruce/bruce.yaml --steps 5 -o "$tmp/d.csv"
+  grep -q "bad.yaml" "$tmp/stderr" || fail "onnx-drive's error for $edit does not name the file"
+done
+run 4 "onnx-drive on a truncated ONNX" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/cut.onnx" "$tmp/policy.yaml" \
+  data/robots/bruce/bruce.yaml --steps 5 -o "$tmp/d.csv"
+run 2 "onnx-drive with a skill the policy lacks" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
+  data/robots/bruce/bruce.yaml --skill Fly -o "$tmp/d.csv"
+grep -q "'Fly'" "$tmp/stderr" || fail "onnx-drive's error does not name the skill"
+run 4 "onnx-drive with another robot" "$tmp/d.csv" -- "$bin/onnx-drive" "$tmp/policy.onnx" "$tmp/policy.yaml" \
+  data/robots/aliengo/aliengo.yaml -o "$tmp/d.csv"
 finish
