@@ -69,101 +69,136 @@ void DomainRandomization::Check(const robot::Robot& robot, bool linear_velocity)
   }
 }
 
+namespace {
+
+// Each recorded option's JSON key beside its field, in one list that both directions walk, so
+// that what a checkpoint's header writes and what a loader reads cannot drift apart. `R` is a
+// DomainRandomization or a const one; observation_noise (a map) is written and read by hand.
+template <typename R, typename Visit>
+void VisitRandomization(R& r, Visit&& visit) {
+  visit("friction", r.friction);
+  visit("gain_scale", r.gain_scale);
+  visit("motor_strength", r.motor_strength);
+  visit("mass_scale", r.mass_scale);
+  visit("com_offset", r.com_offset);
+  visit("max_delay_steps", r.max_delay_steps);
+  visit("push_interval_s", r.push_interval_s);
+  visit("push_velocity", r.push_velocity);
+}
+
+// The same for EnvOptions, its simulation's options flattened beside its own; randomization
+// nests under its own key.
+template <typename E, typename Visit>
+void VisitEnvOptions(E& o, Visit&& visit) {
+  visit("reference_start_probability", o.reference_start_probability);
+  visit("matched_start_probability", o.matched_start_probability);
+  visit("max_episode_steps", o.max_episode_steps);
+  visit("min_height_fraction", o.min_height_fraction);
+  visit("action_scale", o.action_scale);
+  visit("policy_linear_velocity", o.policy_linear_velocity);
+  visit("physics_dt", o.sim.physics_dt);
+  visit("physics_steps_per_control", o.sim.physics_steps_per_control);
+  visit("friction", o.sim.friction);
+  visit("self_collision", o.sim.self_collision);
+  visit("armature", o.sim.armature);
+  visit("gain_scale", o.sim.gain_scale);
+  visit("max_joint_speed", o.sim.max_joint_speed);
+}
+
+// Visitors: one writes a field under its key, the other reads it back where the key is present.
+struct WriteKey {
+  nlohmann::json* json;
+  template <typename T>
+  void operator()(const char* key, const T& value) const { (*json)[key] = value; }
+};
+struct ReadKey {
+  const nlohmann::json* json;
+  template <typename T>
+  void operator()(const char* key, T& value) const { value = json->value(key, value); }
+};
+
+}  // namespace
+
 nlohmann::json DomainRandomizationToJson(const DomainRandomization& r) {
-  nlohmann::json noise = nlohmann::json::object();
+  nlohmann::json json = nlohmann::json::object(), noise = nlohmann::json::object();
+  VisitRandomization(r, WriteKey{&json});
   for (const auto& [field, scale] : r.observation_noise) noise[field] = scale;
-  return {{"friction", r.friction},
-          {"gain_scale", r.gain_scale},
-          {"motor_strength", r.motor_strength},
-          {"mass_scale", r.mass_scale},
-          {"com_offset", r.com_offset},
-          {"max_delay_steps", r.max_delay_steps},
-          {"push_interval_s", r.push_interval_s},
-          {"push_velocity", r.push_velocity},
-          {"observation_noise", noise}};
+  json["observation_noise"] = noise;
+  return json;
 }
 
 DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json) {
   DomainRandomization r;
   if (!json.is_object()) return r;
-  r.friction = json.value("friction", r.friction);
-  r.gain_scale = json.value("gain_scale", r.gain_scale);
-  r.motor_strength = json.value("motor_strength", r.motor_strength);
-  r.mass_scale = json.value("mass_scale", r.mass_scale);
-  r.com_offset = json.value("com_offset", r.com_offset);
-  r.max_delay_steps = json.value("max_delay_steps", r.max_delay_steps);
-  r.push_interval_s = json.value("push_interval_s", r.push_interval_s);
-  r.push_velocity = json.value("push_velocity", r.push_velocity);
+  VisitRandomization(r, ReadKey{&json});
   const nlohmann::json noise = json.value("observation_noise", nlohmann::json::object());  // items() of a temporary dangles
   for (const auto& [field, scale] : noise.items()) r.observation_noise.emplace_back(field, scale.get<double>());
   return r;
 }
 
 nlohmann::json EnvOptionsToJson(const EnvOptions& o) {
-  return {{"reference_start_probability", o.reference_start_probability},
-          {"matched_start_probability", o.matched_start_probability},
-          {"max_episode_steps", o.max_episode_steps},
-          {"min_height_fraction", o.min_height_fraction},
-          {"action_scale", o.action_scale},
-          {"policy_linear_velocity", o.policy_linear_velocity},
-          {"physics_dt", o.sim.physics_dt},
-          {"physics_steps_per_control", o.sim.physics_steps_per_control},
-          {"friction", o.sim.friction},
-          {"self_collision", o.sim.self_collision},
-          {"armature", o.sim.armature},
-          {"gain_scale", o.sim.gain_scale},
-          {"max_joint_speed", o.sim.max_joint_speed},
-          {"randomization", DomainRandomizationToJson(o.randomization)}};
+  nlohmann::json json = nlohmann::json::object();
+  VisitEnvOptions(o, WriteKey{&json});
+  json["randomization"] = DomainRandomizationToJson(o.randomization);
+  return json;
 }
 
+namespace {
+
+// Each value within what a simulation of a robot can mean (a 1e8 physics steps per control
+// step hung csi-rollout; a physics_dt of 0 gave a deploy config an infinite PD rate, one of
+// 1e-308 a control rate no artifact can record).
+struct Bound {
+  const char* key;
+  double lower, upper;
+  bool open;  // lower bound exclusive
+  double (*value)(const EnvOptions&);
+};
+const Bound kBounds[] = {
+    {"reference_start_probability", 0, 1, false, [](const EnvOptions& o) { return o.reference_start_probability; }},
+    {"matched_start_probability", 0, 1, false, [](const EnvOptions& o) { return o.matched_start_probability; }},
+    {"max_episode_steps", 1, 1e7, false, [](const EnvOptions& o) { return double(o.max_episode_steps); }},
+    {"min_height_fraction", 0, 1, false, [](const EnvOptions& o) { return o.min_height_fraction; }},
+    {"action_scale", 0, 100, true, [](const EnvOptions& o) { return o.action_scale; }},
+    {"physics_dt", 1e-5, 0.1, false, [](const EnvOptions& o) { return o.sim.physics_dt; }},
+    {"physics_steps_per_control", 1, 1000, false, [](const EnvOptions& o) { return double(o.sim.physics_steps_per_control); }},
+    {"friction", 0, 100, false, [](const EnvOptions& o) { return o.sim.friction; }},
+    {"armature", 0, 100, false, [](const EnvOptions& o) { return o.sim.armature; }},
+    {"gain_scale", 0, 100, false, [](const EnvOptions& o) { return o.sim.gain_scale; }},
+    {"max_joint_speed", 0, 1e4, true, [](const EnvOptions& o) { return o.sim.max_joint_speed; }},
+};
+
+std::string Interval(const Bound& b) {
+  std::ostringstream text;
+  text << (b.open ? "(" : "[") << b.lower << ", " << b.upper << "]";
+  return text.str();
+}
+
+}  // namespace
+
 void CheckEnvOptions(const EnvOptions& o, const std::string& source, const std::string& hint) {
-  // Each value within what a simulation of a robot can mean (a 1e8 physics steps per control
-  // step hung csi-rollout; a physics_dt of 0 gave a deploy config an infinite PD rate).
-  struct Bound {
-    const char* key;
-    double value, lower, upper;
-    bool open;  // lower bound exclusive
-  };
-  const Bound bounds[] = {
-      {"reference_start_probability", o.reference_start_probability, 0, 1, false},
-      {"matched_start_probability", o.matched_start_probability, 0, 1, false},
-      {"max_episode_steps", double(o.max_episode_steps), 1, 1e7, false},
-      {"min_height_fraction", o.min_height_fraction, 0, 1, false},
-      {"action_scale", o.action_scale, 0, 100, true},
-      {"physics_dt", o.sim.physics_dt, 0, 0.1, true},
-      {"physics_steps_per_control", double(o.sim.physics_steps_per_control), 1, 1000, false},
-      {"friction", o.sim.friction, 0, 100, false},
-      {"armature", o.sim.armature, 0, 100, false},
-      {"gain_scale", o.sim.gain_scale, 0, 100, false},
-      {"max_joint_speed", o.sim.max_joint_speed, 0, 1e4, true},
-  };
-  for (const Bound& b : bounds) {
-    if (std::isfinite(b.value) && b.value <= b.upper && (b.open ? b.value > b.lower : b.value >= b.lower)) continue;
+  for (const Bound& b : kBounds) {
+    const double value = b.value(o);
+    if (std::isfinite(value) && value <= b.upper && (b.open ? value > b.lower : value >= b.lower)) continue;
     std::ostringstream text;
-    text << source << " " << b.key << " " << b.value << " is outside " << (b.open ? "(" : "[") << b.lower
-         << ", " << b.upper << "]";
+    text << source << " " << b.key << " " << value << " is outside " << Interval(b);
     throw core::FormatError(text.str(), hint);
   }
   if (std::string problem = o.randomization.RangeProblem(); !problem.empty()) throw core::FormatError(source + " randomization " + problem, hint);
+}
+
+std::string EnvOptionBoundsTable() {
+  std::ostringstream table;
+  table << "| option | bound |\n|---|---|\n";
+  for (const Bound& b : kBounds) table << "| `" << b.key << "` | " << Interval(b) << " |\n";
+  return table.str();
 }
 
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json) {
   EnvOptions o;
   if (!json.is_object()) return o;
   try {
-    o.reference_start_probability = json.value("reference_start_probability", o.reference_start_probability);
-    o.matched_start_probability = json.value("matched_start_probability", o.matched_start_probability);
-    o.max_episode_steps = json.value("max_episode_steps", o.max_episode_steps);
-    o.min_height_fraction = json.value("min_height_fraction", o.min_height_fraction);
-    o.action_scale = json.value("action_scale", o.action_scale);
-    o.policy_linear_velocity = json.value("policy_linear_velocity", o.policy_linear_velocity);
-    o.sim.physics_dt = json.value("physics_dt", o.sim.physics_dt);
-    o.sim.physics_steps_per_control = json.value("physics_steps_per_control", o.sim.physics_steps_per_control);
-    o.sim.friction = json.value("friction", o.sim.friction);
-    o.sim.self_collision = json.value("self_collision", o.sim.self_collision);
-    o.sim.armature = json.value("armature", o.sim.armature);
-    o.sim.gain_scale = json.value("gain_scale", o.sim.gain_scale);
-    o.sim.max_joint_speed = json.value("max_joint_speed", o.sim.max_joint_speed);
+    VisitEnvOptions(o, ReadKey{&json});
     o.randomization = DomainRandomizationFromJson(json.value("randomization", nlohmann::json::object()));
   } catch (const nlohmann::json::exception& e) {
     throw core::FormatError(std::string("checkpoint 'env' options: ") + e.what(), "the checkpoint's sidecar is damaged");

@@ -66,9 +66,11 @@ nlohmann::json DomainRandomizationToJson(const DomainRandomization& randomizatio
 DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json);
 // FormatError from EnvOptionsFromJson when a value is outside what it can mean.
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
-// FormatError "`source` physics_dt 0 is outside (0, 0.1]" with `hint` when a value of `options`
+// FormatError "`source` physics_dt 0 is outside [1e-05, 0.1]" with `hint` when a value of `options`
 // is outside what a simulation of a robot can mean (a checkpoint sidecar's, a deploy config's).
 void CheckEnvOptions(const EnvOptions& options, const std::string& source, const std::string& hint);
+// CheckEnvOptions' bounds as the Markdown table docs/errors.md holds (tests/env checks it).
+std::string EnvOptionBoundsTable();
 // Policy steps per second (Hz): the physics rate over the physics steps of one control step.
 double ControlRate(const EnvOptions& options);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "motion/robot_motion.h"
 #include "env/vec_env.h"
 #include "skills/label.h"
@@ -364,6 +366,36 @@ TEST(Env, ControlRateIsThePhysicsRateOverItsStepsPerControl) {
   EXPECT_DOUBLE_EQ(ControlRate(options), 50.0);
   options.sim.physics_steps_per_control = 5;
   EXPECT_DOUBLE_EQ(ControlRate(EnvOptionsFromJson(EnvOptionsToJson(options))), 100.0);
+}
+
+// Values no simulation of a robot can mean are refused naming the key, the value and the bound,
+// the smallest physics step among them (1e-308 s passed as positive and gave a control rate of
+// 1e307 Hz that no artifact records), and the bounds are the table docs/errors.md holds.
+TEST(Env, OptionsOutsideTheirBoundsAreRefusedAndTheBoundsAreTheDocsTable) {
+  EnvOptions fine;
+  EXPECT_NO_THROW(CheckEnvOptions(fine, "test", "hint"));
+  const auto refused = [](EnvOptions o, const std::string& message) {
+    try {
+      CheckEnvOptions(o, "deploy config 'x.yaml'", "hint");
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const core::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  EnvOptions o;
+  o.sim.physics_dt = 1e-308;
+  refused(o, "physics_dt 1e-308 is outside [1e-05, 0.1]");
+  o = fine;
+  o.sim.physics_dt = std::nan("");
+  refused(o, "physics_dt nan");
+  o = fine;
+  o.sim.physics_steps_per_control = 100000000;
+  refused(o, "physics_steps_per_control 1e+08 is outside [1, 1000]");
+  o = fine;
+  o.action_scale = 0;
+  refused(o, "action_scale 0 is outside (0, 100]");
+  const std::string docs = core::ReadFile(csi::testing::SourcePath("docs/errors.md"));
+  EXPECT_NE(docs.find(EnvOptionBoundsTable()), std::string::npos) << "docs/errors.md lacks, verbatim:\n" << EnvOptionBoundsTable();
 }
 
 TEST(Env, FallingTerminatesAndStandingTimesOut) {
