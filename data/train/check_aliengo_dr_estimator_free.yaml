@@ -9,6 +9,7 @@ iterations: 2441               # [ours] 20M env steps, the plain recipe's budget
 minibatch_size: 1024           # [ours] the small budget's batch
 learning_rate: 2.0e-4          # [ours] 4x the table's 5e-5, for a budget 150x smaller
 desired_kl: 0.01               # [ours] rsl_rl's adaptive rate
+gamma: 0.99                    # [ours] the table's 0.95 makes a fall cost only 0.4 s of reward
 discriminator_updates: 8       # [lineage]
 discriminator_batch: 1024      # [lineage]
 discriminator_states: 10       # [ours] 10-state windows: the gaits' cadence
@@ -33,7 +34,7 @@ dr_push_interval_s: 5          # [ours] legged_gym's 15 s, more often for our 6 
 dr_push_velocity: 1.0          # [legged_gym] max_push_vel_xy
 dr_observation_noise: [root_angular_velocity=0.2, projected_gravity=0.05, joint_positions=0.01, joint_velocities=1.5]  # [legged_gym] noise_scales
 checkpoint_every: 50           # [ours]
-eval_trajectories: 60          # [ours] the check's own protocol, on another rollout seed
+eval_trajectories: 120         # [ours] twice the check's rollouts: a steadier choice of checkpoint_best
 eval_steps: 200                # [ours]
 threads: 2                     # [ours] one run alone on 2 cores (THREADS=1 beside another)
 seed: 66                       # [ours] a fresh seed, none of check_seeds.yaml's, written before its run

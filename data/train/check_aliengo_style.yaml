@@ -9,6 +9,7 @@ iterations: 2441               # [ours] 20M env steps, the issue's budget for a 
 minibatch_size: 1024           # [ours] the small budget's batch
 learning_rate: 2.0e-4          # [ours] 4x the table's 5e-5, for a budget 150x smaller
 desired_kl: 0.01               # [ours] rsl_rl's adaptive rate
+gamma: 0.99                    # [ours] the table's 0.95 makes a fall cost only 0.4 s of reward
 discriminator_updates: 8       # [lineage] several steps an iteration (ASE 48, AMP_for_hardware 20)
 discriminator_batch: 1024      # [lineage]
 discriminator_states: 10       # [ours] 10-state windows: the gaits' cadence
@@ -23,7 +24,7 @@ penalty_ramp_start: 300        # [ours] the penalties' early cost made standing 
 penalty_ramp_iterations: 300   # [ours] full weight from iteration 600
 w_skill_velocity: 0.25         # [ours] constant, a quarter of w_style: the bound the issue sets
 checkpoint_every: 50           # [ours]
-eval_trajectories: 60          # [ours] the check's own protocol, on another rollout seed
+eval_trajectories: 120         # [ours] twice the check's rollouts: a steadier choice of checkpoint_best
 eval_steps: 200                # [ours]
 threads: 2                     # [ours] one run alone on 2 cores (THREADS=1 beside another)
-seed: 62                       # [ours] the first of check_seeds.yaml's fresh seeds
+seed: 67                       # [ours] the first of check_seeds.yaml's fresh seeds
