@@ -13,6 +13,7 @@
 #include <opencv2/dnn.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,7 +66,7 @@ std::vector<float> Observation(const csi::sim::RobotState& s, const std::vector<
 }
 
 void Run(const Args& a) {
-  if (!csi::core::FileExists(a.policy)) throw csi::core::InputError("'" + a.policy + "' does not exist", "export the policy with csi-export");
+  if (!std::filesystem::is_regular_file(a.policy)) throw csi::core::InputError("'" + a.policy + "' does not exist", "export the policy with csi-export");
   csi::deploy::DeployedWorld world = csi::deploy::ReadDeployedWorld(a.config, a.robot, "bullet");
   cv::dnn::Net net;
   try {
