@@ -84,6 +84,14 @@ void Run(const Args& a) {
   simulation.SetState(start);
 
   std::vector<float> previous_action(nq, 0.0f);
+  // The layout assembled here against csi's (features::ObservationSize, through the config
+  // reader): the robot and the config fix it, so once before any step is enough.
+  const size_t observation_size = Observation(start, previous_action, world.env.policy_linear_velocity).size();
+  if (observation_size != static_cast<size_t>(world.observation_size)) {
+    throw csi::core::FormatError("onnx-drive assembles " + std::to_string(observation_size) + " observation values, the deploy config's layout has " +
+                                     std::to_string(world.observation_size),
+                                 "build onnx-drive from the csi that exported the policy");
+  }
   // Rows are kept in memory and written once the whole drive succeeded: a failing drive leaves
   // no file, not even a partial .tmp.
   std::ostringstream out;
@@ -94,7 +102,6 @@ void Run(const Args& a) {
     for (int q = 0; q < nq; ++q) out << ',' << std::to_string(s.q[q]);
     out << '\n';
     std::vector<float> o = Observation(s, previous_action, world.env.policy_linear_velocity);
-    if (static_cast<int>(o.size()) != world.observation_size) throw csi::core::FormatError("the observation layout does not match the robot");
     std::vector<cv::Mat> outputs;
     try {
       net.setInput(cv::Mat(1, static_cast<int>(o.size()), CV_32F, o.data()).clone(), "observation");

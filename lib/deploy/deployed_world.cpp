@@ -118,8 +118,6 @@ DeployedWorld ReadFrom(const YAML::Node& config, const std::string& path, const 
 
 }  // namespace
 
-std::string DefaultDeployConfigPath(const std::string& policy) { return std::filesystem::path(policy).replace_extension(".yaml").string(); }
-
 DeployedWorld ReadDeployedWorld(const std::string& config_path, const std::string& robot_override, const std::string& simulator) {
   if (!std::filesystem::is_regular_file(config_path)) throw core::InputError("'" + config_path + "' does not exist", "export the policy with csi-export");
   const YAML::Node config = core::LoadYamlFile(config_path, kHint);

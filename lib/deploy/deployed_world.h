@@ -29,7 +29,4 @@ struct DeployedWorld {
 // env.simulator.
 DeployedWorld ReadDeployedWorld(const std::string& config_path, const std::string& robot_override, const std::string& simulator);
 
-// policy.onnx -> policy.yaml, where csi-export writes the config beside its graph.
-std::string DefaultDeployConfigPath(const std::string& policy);
-
 }  // namespace csi::deploy

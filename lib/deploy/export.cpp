@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/version.h"
 #include "deploy/deploy_config.h"
+#include "deploy/deploy_format.h"
 #include "deploy/onnx_writer.h"
 #include "deploy/torchscript_writer.h"
 #include "formats/artifact.h"
@@ -82,7 +83,7 @@ void Options::Check() const {
 
 std::string Options::ConfigPath() const {
   if (!config.empty()) return config;
-  return std::filesystem::path(output).replace_extension(".yaml").string();
+  return DefaultDeployConfigPath(output);
 }
 
 void Run(const Options& options) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "deploy/deploy_format.h"
 #include "deploy/deployed_world.h"
 #include "features/features.h"
 #include "policy/record_trajectories.h"
