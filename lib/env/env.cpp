@@ -164,7 +164,7 @@ const Bound kBounds[] = {
     {"physics_steps_per_control", 1, 1000, false, [](const EnvOptions& o) { return double(o.sim.physics_steps_per_control); }},
     {"friction", 0, 100, false, [](const EnvOptions& o) { return o.sim.friction; }},
     {"armature", 0, 100, false, [](const EnvOptions& o) { return o.sim.armature; }},
-    {"gain_scale", 0, 100, false, [](const EnvOptions& o) { return o.sim.gain_scale; }},
+    {"gain_scale", 0, 100, true, [](const EnvOptions& o) { return o.sim.gain_scale; }},
     {"max_joint_speed", 0, 1e4, true, [](const EnvOptions& o) { return o.sim.max_joint_speed; }},
 };
 
@@ -176,14 +176,19 @@ std::string Interval(const Bound& b) {
 
 }  // namespace
 
-void CheckEnvOptions(const EnvOptions& o, const std::string& source, const std::string& hint) {
+std::string EnvOptionsProblem(const EnvOptions& o) {
   for (const Bound& b : kBounds) {
     const double value = b.value(o);
     if (std::isfinite(value) && value <= b.upper && (b.open ? value > b.lower : value >= b.lower)) continue;
     std::ostringstream text;
-    text << source << " " << b.key << " " << value << " is outside " << Interval(b);
-    throw core::FormatError(text.str(), hint);
+    text << b.key << " " << value << " is outside " << Interval(b);
+    return text.str();
   }
+  return "";
+}
+
+void CheckEnvOptions(const EnvOptions& o, const std::string& source, const std::string& hint) {
+  if (std::string problem = EnvOptionsProblem(o); !problem.empty()) throw core::FormatError(source + " " + problem, hint);
   if (std::string problem = o.randomization.RangeProblem(); !problem.empty()) throw core::FormatError(source + " randomization " + problem, hint);
 }
 

@@ -66,6 +66,9 @@ nlohmann::json DomainRandomizationToJson(const DomainRandomization& randomizatio
 DomainRandomization DomainRandomizationFromJson(const nlohmann::json& json);
 // FormatError from EnvOptionsFromJson when a value is outside what it can mean.
 EnvOptions EnvOptionsFromJson(const nlohmann::json& json);
+// "physics_dt 0 is outside [1e-05, 0.1]": the first value of `options` outside what a simulation
+// of a robot can mean, or "" (csi-train's options, through rl::EnvOptionsFrom, and the readers).
+std::string EnvOptionsProblem(const EnvOptions& options);
 // FormatError "`source` physics_dt 0 is outside [1e-05, 0.1]" with `hint` when a value of `options`
 // is outside what a simulation of a robot can mean (a checkpoint sidecar's, a deploy config's).
 void CheckEnvOptions(const EnvOptions& options, const std::string& source, const std::string& hint);

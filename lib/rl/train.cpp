@@ -255,12 +255,10 @@ void TrainOptions::Check() const {
   Require(tracking_fade_iterations >= 0, "tracking_fade_iterations", tracking_fade_iterations, "must be >= 0");
   Require(penalty_ramp_start >= 0, "penalty_ramp_start", penalty_ramp_start, "must be >= 0");
   Require(penalty_ramp_iterations >= 0, "penalty_ramp_iterations", penalty_ramp_iterations, "must be >= 0");
-  Require(action_scale > 0, "action_scale", action_scale, "must be > 0");
-  Require(gain_scale > 0, "gain_scale", gain_scale, "must be > 0");
-  Require(reference_start_probability >= 0 && reference_start_probability <= 1, "reference_start_probability",
-          reference_start_probability, "must be in [0, 1]");
-  Require(matched_start_probability >= 0 && matched_start_probability <= 1, "matched_start_probability",
-          matched_start_probability, "must be in [0, 1]");
+  // The environment's values against the bounds every reader of them applies (env::kBounds).
+  if (std::string problem = env::EnvOptionsProblem(EnvOptionsFrom(*this)); !problem.empty()) {
+    throw core::UsageError("--" + problem, "see csi-train --help");
+  }
   if (device != "cpu" && device != "cuda") throw core::UsageError("--device '" + device + "' is neither cpu nor cuda");
 }
 

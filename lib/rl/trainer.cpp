@@ -94,52 +94,33 @@ std::pair<std::string, int> CheckRunDirectory(const TrainOptions& options) {
   return latest;
 }
 
-// A checkpoint's header against what this command would train: the same method, robot, labels,
-// action size and discriminator window (the observation size CheckObservationSize tests).
-void CheckResumable(const nlohmann::json& h, const std::string& path, const TrainOptions& options,
-                    const std::string& robot_name, const std::vector<std::string>& label_names, int64_t action_size) {
-  if (h.value("method", std::string()) == options.method && h.value("robot", std::string()) == robot_name &&
-      h["label_names"] == nlohmann::json(label_names) && h["action_size"] == action_size &&
-      h.value("discriminator_states", 2) == options.discriminator_states) {
-    return;
+// What a checkpoint's model must share with the networks this command trains, resumed or
+// fine-tuned: method, robot, action size and discriminator window (the observation size
+// policy::CheckObservationSize tests). The first difference ("a camp model, this run trains
+// csi"), or "".
+std::string ModelMismatch(const nlohmann::json& h, const TrainOptions& options, const std::string& robot_name, int64_t action_size) {
+  if (h.value("method", std::string()) != options.method) return "a " + h.value("method", std::string("?")) + " model, this run trains " + options.method;
+  if (h.value("robot", std::string()) != robot_name) return "a model of " + h.value("robot", std::string("?")) + ", this run trains " + robot_name;
+  if (h["action_size"] != action_size) return "the model drives " + h["action_size"].dump() + " joints, this robot " + std::to_string(action_size);
+  if (h.value("discriminator_states", 2) != options.discriminator_states) {
+    return "the model's discriminator sees " + std::to_string(h.value("discriminator_states", 2)) + "-state windows, this run " +
+           std::to_string(options.discriminator_states);
   }
-  throw core::UsageError(path + " is a " + h.value("method", std::string("?")) + " run of " +
-                             h.value("robot", std::string("?")) + " with labels " + h["label_names"].dump() +
-                             "; this command trains " + options.method + " on " + robot_name + " with " +
-                             nlohmann::json(label_names).dump() + " (or another --discriminator_states: it was " +
-                             std::to_string(h.value("discriminator_states", 2)) + ")",
-                         "resume with the run's own --dataset, --method and --discriminator_states");
+  return "";
 }
 
-EnvOptions EnvOptionsFrom(const TrainOptions& options) {
-  EnvOptions env;
-  env.max_episode_steps = options.max_episode_steps;
-  env.action_scale = options.action_scale;
-  env.reference_start_probability = options.reference_start_probability;
-  env.matched_start_probability = options.matched_start_probability;
-  env.sim.gain_scale = options.gain_scale;
-  env.policy_linear_velocity = !options.estimator_free;
-  env::DomainRandomization& dr = env.randomization;
-  if (!options.dr_friction.empty()) dr.friction = {options.dr_friction[0], options.dr_friction[1]};
-  if (!options.dr_gain_scale.empty()) dr.gain_scale = {options.dr_gain_scale[0], options.dr_gain_scale[1]};
-  if (!options.dr_motor_strength.empty()) dr.motor_strength = {options.dr_motor_strength[0], options.dr_motor_strength[1]};
-  if (!options.dr_mass_scale.empty()) dr.mass_scale = {options.dr_mass_scale[0], options.dr_mass_scale[1]};
-  dr.com_offset = options.dr_com_offset;
-  dr.max_delay_steps = options.dr_max_delay_steps;
-  dr.push_interval_s = options.dr_push_interval_s;
-  dr.push_velocity = options.dr_push_velocity;
-  for (const std::string& entry : options.dr_observation_noise) {
-    const size_t eq = entry.find('=');
-    const std::string number = eq == std::string::npos ? std::string() : entry.substr(eq + 1);
-    char* end = nullptr;
-    const double scale = number.empty() ? 0.0 : std::strtod(number.c_str(), &end);
-    if (number.empty() || end != number.c_str() + number.size()) {
-      throw core::UsageError("--dr_observation_noise '" + entry + "' is not FIELD=SCALE", "e.g. --dr_observation_noise joint_velocities=1.5");
-    }
-    dr.observation_noise.emplace_back(entry.substr(0, eq), scale);
+// A resumed run goes on with its own model and its own skills, in their order.
+void CheckResumable(const nlohmann::json& h, const std::string& path, const TrainOptions& options,
+                    const std::string& robot_name, const std::vector<std::string>& label_names, int64_t action_size) {
+  std::string mismatch = ModelMismatch(h, options, robot_name, action_size);
+  if (mismatch.empty() && h["label_names"] != nlohmann::json(label_names)) {
+    mismatch = "its skills are " + h["label_names"].dump() + ", this dataset's " + nlohmann::json(label_names).dump();
   }
-  return env;
+  if (!mismatch.empty()) {
+    throw core::UsageError("--resume " + path + ": " + mismatch, "resume with the run's own --dataset, --method and --discriminator_states");
+  }
 }
+
 
 PpoOptions PpoOptionsFrom(const TrainOptions& options) {
   PpoOptions ppo;
@@ -430,13 +411,7 @@ void Trainer::InitialiseFromModel() {
   const std::vector<std::string>& labels = refs_.label_names();
   const std::string hint = "--init starts from a model of this run's method, robot and --discriminator_states whose skills the dataset keeps";
   auto refuse = [&](const std::string& what) { throw core::UsageError("--init " + path + ": " + what, hint); };
-  if (h.value("method", std::string()) != options_.method) refuse("a " + h.value("method", std::string("?")) + " model, this run trains " + options_.method);
-  if (h.value("robot", std::string()) != robot_.config.name) refuse("a model of " + h.value("robot", std::string("?")) + ", this run trains " + robot_.config.name);
-  if (h["action_size"] != na_) refuse("the model drives " + h["action_size"].dump() + " joints, this robot " + std::to_string(na_));
-  if (h.value("discriminator_states", 2) != window_states_) {
-    refuse("the model's discriminator sees " + std::to_string(h.value("discriminator_states", 2)) + "-state windows, this run " +
-           std::to_string(window_states_));
-  }
+  if (std::string mismatch = ModelMismatch(h, options_, robot_.config.name, na_); !mismatch.empty()) refuse(mismatch);
   std::vector<int64_t> new_index;
   for (const std::string& name : model_labels) {
     const auto at = std::find(labels.begin(), labels.end(), name);
@@ -885,6 +860,36 @@ void Trainer::Run() {
 }
 
 }  // namespace
+
+env::EnvOptions EnvOptionsFrom(const TrainOptions& options) {
+  env::EnvOptions env;
+  env.max_episode_steps = options.max_episode_steps;
+  env.action_scale = options.action_scale;
+  env.reference_start_probability = options.reference_start_probability;
+  env.matched_start_probability = options.matched_start_probability;
+  env.sim.gain_scale = options.gain_scale;
+  env.policy_linear_velocity = !options.estimator_free;
+  env::DomainRandomization& dr = env.randomization;
+  if (!options.dr_friction.empty()) dr.friction = {options.dr_friction[0], options.dr_friction[1]};
+  if (!options.dr_gain_scale.empty()) dr.gain_scale = {options.dr_gain_scale[0], options.dr_gain_scale[1]};
+  if (!options.dr_motor_strength.empty()) dr.motor_strength = {options.dr_motor_strength[0], options.dr_motor_strength[1]};
+  if (!options.dr_mass_scale.empty()) dr.mass_scale = {options.dr_mass_scale[0], options.dr_mass_scale[1]};
+  dr.com_offset = options.dr_com_offset;
+  dr.max_delay_steps = options.dr_max_delay_steps;
+  dr.push_interval_s = options.dr_push_interval_s;
+  dr.push_velocity = options.dr_push_velocity;
+  for (const std::string& entry : options.dr_observation_noise) {
+    const size_t eq = entry.find('=');
+    const std::string number = eq == std::string::npos ? std::string() : entry.substr(eq + 1);
+    char* end = nullptr;
+    const double scale = number.empty() ? 0.0 : std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size()) {
+      throw core::UsageError("--dr_observation_noise '" + entry + "' is not FIELD=SCALE", "e.g. --dr_observation_noise joint_velocities=1.5");
+    }
+    dr.observation_noise.emplace_back(entry.substr(0, eq), scale);
+  }
+  return env;
+}
 
 namespace {
 

@@ -117,7 +117,9 @@ steps4=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$tmp/run_csi/checkpoint_4.
 grep -q "resuming approximately" "$tmp/stderr" && fail "resume: did not continue from the training state"
 run 2 "resume a finished run" - -- "$tool" "${small[@]}" --iterations 4 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
 run 2 "resume with another method" - -- "$tool" "${small[@]}" --iterations 6 --method camp --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+grep -q "a csi model, this run trains camp" "$tmp/stderr" || fail "resume with another method: the error does not name both: $(cat "$tmp/stderr")"
 run 2 "resume with another --discriminator_states" - -- "$tool" "${small[@]}" --iterations 6 --discriminator_states 3 --dataset "$tmp/demo.npz" -o "$tmp/run_csi" --resume
+grep -q "windows, this run 3" "$tmp/stderr" || fail "resume with another --discriminator_states: the error does not name both: $(cat "$tmp/stderr")"
 run 2 "resume a missing run" - -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_none" --resume
 # Fine-tuning (--init): a model of three skills goes on with a fourth added (its skills found by
 # name); the header records where it began. A model that does not fit is a usage error.
@@ -154,7 +156,7 @@ run 2 "--init for CALM" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "
   --init "$tmp/run_csi/checkpoint_2.pt" "${small[@]}"
 run 3 "--init a missing model" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --init "$tmp/none.pt" "${small[@]}"
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--max_episode_steps -1"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--max_episode_steps -1" "--action_scale 1000" "--gain_scale 0"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
