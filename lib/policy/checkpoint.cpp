@@ -214,12 +214,9 @@ void CopyParametersGrowingLabels(const torch::nn::Module& from, torch::nn::Modul
 
 void InitialiseFrom(const Checkpoint& from, const std::vector<int64_t>& new_index, int64_t labels, ActorCritic& model,
                     Mlp& discriminator, const std::vector<int64_t>& start_as) {
-  // The layers that see the label (networks.h): CSI's encoder, or CAMP's policy and value, and
-  // the discriminator's input (window, label).
-  const std::set<std::string> model_inputs = model->one_hot ? std::set<std::string>{"policy.mlp.layers.0.weight", "value.layers.0.weight"}
-                                                            : std::set<std::string>{"encoder.layers.0.weight"};
-  CopyParametersGrowingLabels(*from.model, *model, model_inputs, new_index, labels, start_as);
-  CopyParametersGrowingLabels(*from.discriminator, *discriminator, {"layers.0.weight"}, new_index, labels, start_as);
+  // The layers that see the label: the model's, and the discriminator's input (window, label).
+  CopyParametersGrowingLabels(*from.model, *model, model->LabelInputParameters(), new_index, labels, start_as);
+  CopyParametersGrowingLabels(*from.discriminator, *discriminator, {MlpImpl::kInputWeight}, new_index, labels, start_as);
 }
 
 bool RestoreTrainingState(const std::string& path, const Checkpoint& from, ActorCritic& model, Mlp& discriminator,

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace csi::policy {
 
 MlpImpl::MlpImpl(int64_t in, const std::vector<int64_t>& hidden, int64_t out) {
@@ -73,6 +72,12 @@ ActorCriticImpl::ActorCriticImpl(int64_t observation, int64_t labels, int64_t ac
   if (!one_hot) encoder = register_module("encoder", Mlp(labels, encoder_hidden, latent));
   policy = register_module("policy", Policy(observation, z, action, hidden, init_std));
   value = register_module("value", Mlp(observation + z, hidden, 1));
+}
+
+std::set<std::string> ActorCriticImpl::LabelInputParameters() const {
+  const std::string input = MlpImpl::kInputWeight;
+  if (one_hot) return {"policy.mlp." + input, "value." + input};
+  return {"encoder." + input};
 }
 
 torch::Tensor ActorCriticImpl::Latent(const torch::Tensor& conditions) {

@@ -5,6 +5,8 @@
 
 #include <torch/torch.h>
 
+#include <set>
+#include <string>
 #include <vector>
 
 namespace csi::policy {
@@ -15,6 +17,8 @@ struct MlpImpl : torch::nn::Module {
   torch::Tensor forward(torch::Tensor x);
   // The weight matrices (not biases) of every layer: what weight decay sums over.
   std::vector<torch::Tensor> weights() const;
+  // The parameter whose columns are the MLP's inputs (its first layer's weight), by name.
+  static constexpr const char* kInputWeight = "layers.0.weight";
   torch::nn::Sequential layers;
 };
 TORCH_MODULE(Mlp);
@@ -51,6 +55,9 @@ struct ActorCriticImpl : torch::nn::Module {
   torch::Tensor Latent(const torch::Tensor& conditions);
   torch::Tensor Mean(const torch::Tensor& observations, const torch::Tensor& conditions);
   torch::Tensor Value(const torch::Tensor& observations, const torch::Tensor& conditions);
+  // The parameters, by name, whose last input columns are the label: the encoder's first layer,
+  // or with one-hot conditions the policy's and the value's (what fine-tuning grows, checkpoint.h).
+  std::set<std::string> LabelInputParameters() const;
   Policy policy{nullptr};
   Mlp value{nullptr}, encoder{nullptr};
   bool one_hot;
