@@ -6,7 +6,7 @@ find_package(Bullet REQUIRED CONFIG)
 # generate step fails), so the library and header are found directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY NAMES mujoco libmujoco.so.2.2.2)
-set(sim_sources simulation.cpp physics.cpp)
+set(sim_sources simulation.cpp physics.cpp pd_law.cpp)
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   list(APPEND sim_sources mujoco_simulation.cpp)
   set(CSI_HAVE_MUJOCO ON CACHE INTERNAL "MuJoCo found: lib/sim has MujocoSimulation")

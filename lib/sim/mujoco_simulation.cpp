@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "sim/pd_law.h"
 
 namespace csi::sim {
 namespace {
@@ -134,9 +135,7 @@ struct MujocoSimulation::Impl {
   std::vector<int> body_of_link;    // model link -> MuJoCo body
   std::vector<int> group_of_body;   // MuJoCo body -> the model link of its rigid group
   std::vector<int> qpos_of_q, dof_of_q;
-  std::vector<double> kp, kd, torque_limit;
-  std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
-  double torque_scale = 1.0;
+  PdLaw pd;
   bool floating = false;
   // The compiled masses, inertias and inertial-frame positions (SetMassProperties starts from these).
   std::vector<double> nominal_mass, nominal_inertia, nominal_ipos;
@@ -183,13 +182,8 @@ MujocoSimulation::MujocoSimulation(const robot::Robot& robot, const SimOptions& 
     const int joint = mj_name2id(s.model, mjOBJ_JOINT, model.actuated_joint(q).name.c_str());
     s.qpos_of_q.push_back(s.model->jnt_qposadr[joint]);
     s.dof_of_q.push_back(s.model->jnt_dofadr[joint]);
-    const robot::JointConfig& c = robot.config.joints[q];
-    s.kp.push_back(c.kp * options.gain_scale);
-    s.kd.push_back(c.kd * options.gain_scale);
-    s.torque_limit.push_back(robot.TorqueLimit(q));
   }
-  s.nominal_kp = s.kp;
-  s.nominal_kd = s.kd;
+  s.pd = PdLaw(robot, options.gain_scale);
   torques_ = Eigen::VectorXd::Zero(model.nq());
   RobotState state;
   state.world_from_root.translation().z() = robot.config.base_height;
@@ -263,8 +257,7 @@ bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
   for (int k = 0; k < options_.physics_steps_per_control; ++k) {
     // The PD law at the physics rate, as in the Bullet world: tau = kp (a - q) - kd qd, clamped.
     for (int q = 0; q < nq; ++q) {
-      double tau = s.kp[q] * (targets[q] - s.data->qpos[s.qpos_of_q[q]]) - s.kd[q] * s.data->qvel[s.dof_of_q[q]];
-      tau = s.torque_scale * std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
+      const double tau = s.pd.Torque(q, targets[q], s.data->qpos[s.qpos_of_q[q]], s.data->qvel[s.dof_of_q[q]]);
       torques_[q] = tau;
       s.data->qfrc_applied[s.dof_of_q[q]] = tau;
     }
@@ -287,8 +280,7 @@ bool MujocoSimulation::Step(const Eigen::VectorXd& targets) {
 void MujocoSimulation::SetDynamics(double friction, double gain_scale, double torque_scale) {
   Impl& s = *impl_;
   for (int g = 0; g < s.model->ngeom; ++g) s.model->geom_friction[3 * g] = friction;  // sliding; torsional, rolling kept
-  for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
-  s.torque_scale = torque_scale;
+  s.pd.Scale(gain_scale, torque_scale);
 }
 
 void MujocoSimulation::SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) {

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "sim/pd_law.h"
 
 namespace csi::sim {
 namespace {
@@ -87,9 +88,7 @@ struct Simulation::Impl {
   std::vector<Body> bodies;
   std::vector<int> body_of_link;  // model link -> body
   std::vector<int> bt_link_of_q;  // q index -> Bullet link index
-  std::vector<double> kp, kd, torque_limit;
-  std::vector<double> nominal_kp, nominal_kd;  // as SimOptions built them (SetDynamics scales these)
-  double torque_scale = 1.0;
+  PdLaw pd;
   // The URDF's masses and inertias, root first (SetMassProperties scales these), and the root's
   // centre-of-mass offset in the root frame.
   std::vector<double> nominal_mass;
@@ -232,13 +231,8 @@ Simulation::Simulation(const robot::Robot& robot, const SimOptions& options)
       s.world->addMultiBodyConstraint(limit.get());
       s.limits.push_back(std::move(limit));
     }
-    const robot::JointConfig& c = robot.config.joints[q];
-    s.kp.push_back(c.kp * options.gain_scale);
-    s.kd.push_back(c.kd * options.gain_scale);
-    s.torque_limit.push_back(robot.TorqueLimit(q));
   }
-  s.nominal_kp = s.kp;
-  s.nominal_kd = s.kd;
+  s.pd = PdLaw(robot, options.gain_scale);
   torques_ = Eigen::VectorXd::Zero(model.nq());
   RobotState state;
   state.world_from_root.translation().z() = robot.config.base_height;
@@ -301,8 +295,7 @@ bool Simulation::Step(const Eigen::VectorXd& targets) {
   for (int k = 0; k < options_.physics_steps_per_control; ++k) {
     for (int q = 0; q < nq; ++q) {
       int link = s.bt_link_of_q[q];
-      double tau = s.kp[q] * (targets[q] - s.body->getJointPos(link)) - s.kd[q] * s.body->getJointVel(link);
-      tau = s.torque_scale * std::clamp(tau, -s.torque_limit[q], s.torque_limit[q]);
+      const double tau = s.pd.Torque(q, targets[q], s.body->getJointPos(link), s.body->getJointVel(link));
       torques_[q] = tau;
       s.body->addJointTorque(link, tau);  // cleared by Bullet after every step
     }
@@ -328,8 +321,7 @@ void Simulation::SetDynamics(double friction, double gain_scale, double torque_s
   Impl& s = *impl_;
   for (auto& collider : s.colliders) collider->setFriction(friction);
   s.ground->setFriction(friction);
-  for (size_t q = 0; q < s.kp.size(); ++q) s.kp[q] = s.nominal_kp[q] * gain_scale, s.kd[q] = s.nominal_kd[q] * gain_scale;
-  s.torque_scale = torque_scale;
+  s.pd.Scale(gain_scale, torque_scale);
 }
 
 void Simulation::SetMassProperties(double mass_scale, const Eigen::Vector3d& root_com_offset) {

@@ -8,23 +8,16 @@
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "sim/mujoco_simulation.h"
+#include "standing.h"
 #include "test_util.h"
 
 namespace csi::sim {
 namespace {
 
-robot::Robot Load(const std::string& name) {
-  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
-}
-
 // One second holding the default pose from a standing start; the root's final height and the
 // least upright its trunk was.
 std::pair<double, double> Stand(Physics& sim, const robot::Robot& robot, const SimOptions& options) {
-  RobotState start;
-  start.world_from_root.translation().z() = robot.config.base_height + 0.005;
-  start.q = robot.DefaultPose();
-  start.qd = Eigen::VectorXd::Zero(robot.model.nq());
-  sim.SetState(start);
+  sim.SetState(StandingStart(robot));
   double upright = 1;
   const int steps = static_cast<int>(1.0 / (options.physics_dt * options.physics_steps_per_control));
   for (int k = 0; k < steps; ++k) {
@@ -39,7 +32,7 @@ std::pair<double, double> Stand(Physics& sim, const robot::Robot& robot, const S
 TEST(Mujoco, EachShippedRobotStandsAsHighAsInBullet) {
   for (const char* name : {"h1", "bruce", "aliengo"}) {
     SCOPED_TRACE(name);
-    const robot::Robot robot = Load(name);
+    const robot::Robot robot = LoadShippedRobot(name);
     const SimOptions options;
     Simulation bullet(robot, options);
     MujocoSimulation mujoco(robot, options);
@@ -61,7 +54,7 @@ TEST(Mujoco, EachShippedRobotStandsAsHighAsInBullet) {
 // Mass randomisation acts alike in both worlds: twice the mass sags the standing AlienGo under
 // the same gains, and the root's centre of mass moved 8 cm forward pitches its nose down.
 TEST(Mujoco, MassAndCentreOfMassOffsetsActAlikeInBothWorlds) {
-  const robot::Robot robot = Load("aliengo");
+  const robot::Robot robot = LoadShippedRobot("aliengo");
   const SimOptions options;
   Simulation bullet(robot, options);
   MujocoSimulation mujoco(robot, options);
@@ -87,7 +80,7 @@ TEST(Mujoco, MassAndCentreOfMassOffsetsActAlikeInBothWorlds) {
 TEST(Mujoco, SetStateIsExactAndLinksSitWhereTheKinematicsPutThem) {
   for (const char* name : {"h1", "aliengo"}) {
     SCOPED_TRACE(name);
-    const robot::Robot robot = Load(name);
+    const robot::Robot robot = LoadShippedRobot(name);
     MujocoSimulation sim(robot, SimOptions());
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.5, 0.5);
@@ -117,7 +110,7 @@ TEST(Mujoco, SetStateIsExactAndLinksSitWhereTheKinematicsPutThem) {
 
 // Without gains the robot falls in MuJoCo as in Bullet: the PD law is what holds it up.
 TEST(Mujoco, ALimpRobotFalls) {
-  const robot::Robot robot = Load("aliengo");
+  const robot::Robot robot = LoadShippedRobot("aliengo");
   SimOptions limp;
   limp.gain_scale = 0;
   MujocoSimulation sim(robot, limp);
@@ -127,7 +120,7 @@ TEST(Mujoco, ALimpRobotFalls) {
 // An unstable state is a blow-up Step reports; MuJoCo's warning about it leaves no
 // MUJOCO_LOG.TXT in the working directory (its default handler appends one there).
 TEST(Mujoco, AnUnstableStepBlowsUpAndWritesNoLogFile) {
-  const robot::Robot robot = Load("aliengo");
+  const robot::Robot robot = LoadShippedRobot("aliengo");
   const std::filesystem::path before = std::filesystem::current_path();
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("csi_mujoco_log_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -150,7 +143,7 @@ TEST(Mujoco, AnUnstableStepBlowsUpAndWritesNoLogFile) {
 }
 
 TEST(Mujoco, AnUnknownSimulatorIsAUsageError) {
-  const robot::Robot robot = Load("aliengo");
+  const robot::Robot robot = LoadShippedRobot("aliengo");
   EXPECT_NE(dynamic_cast<MujocoSimulation*>(MakePhysics("mujoco", robot, SimOptions()).get()), nullptr);
   EXPECT_NE(dynamic_cast<Simulation*>(MakePhysics("bullet", robot, SimOptions()).get()), nullptr);
   EXPECT_THROW(MakePhysics("ode", robot, SimOptions()), core::UsageError);

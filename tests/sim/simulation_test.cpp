@@ -8,14 +8,11 @@
 #include "motion/targets.h"
 #include "robot/kinematics.h"
 #include "sim/simulation.h"
+#include "standing.h"
 #include "test_util.h"
 
 namespace csi::sim {
 namespace {
-
-robot::Robot Load(const std::string& name) {
-  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
-}
 
 struct Outcome {
   double final_height = 0, min_upright = 1;
@@ -27,11 +24,7 @@ Outcome Stand(const robot::Robot& robot, double gain_scale) {
   SimOptions options;
   options.gain_scale = gain_scale;
   Simulation sim(robot, options);
-  RobotState start;
-  start.world_from_root.translation().z() = robot.config.base_height + 0.005;
-  start.q = robot.DefaultPose();
-  start.qd = Eigen::VectorXd::Zero(robot.model.nq());
-  sim.SetState(start);
+  sim.SetState(StandingStart(robot));
   Outcome out;
   const Eigen::VectorXd targets = robot.DefaultPose();
   const int steps = static_cast<int>(10.0 / (options.physics_dt * options.physics_steps_per_control));
@@ -51,7 +44,7 @@ Outcome Stand(const robot::Robot& robot, double gain_scale) {
 }
 
 void CheckStands(const char* name) {
-  robot::Robot robot = Load(name);
+  robot::Robot robot = LoadShippedRobot(name);
   Outcome held = Stand(robot, 1.0);
   std::printf("  %s with gains: height %.3f of %.3f m, min upright %.3f\n", name, held.final_height,
               robot.config.base_height, held.min_upright);
@@ -73,7 +66,7 @@ TEST(Stand, AlienGoStandsTenSecondsUnderPdAndFallsWithoutGains) { CheckStands("a
 // A csi-play style check: with the root held (fixed base), PD tracking of the retargeted demo
 // walk keeps the joints close to the reference.
 TEST(Simulation, PdTracksARetargetedWalkWithTheRootHeld) {
-  robot::Robot robot = Load("h1");
+  robot::Robot robot = LoadShippedRobot("h1");
   motion::SkeletonMap map = motion::LoadSkeletonMap(csi::testing::SourcePath("data/maps/cmu_cgspeed_bvh_h1.yaml"));
   mocap::Clip clip = mocap::Resample(motion::LoadSourceClip(csi::testing::SourcePath("data/mocap/demo/walk.bvh"), map.path, "h1").clip, 50);
   motion::Quality quality;
@@ -104,7 +97,7 @@ TEST(Simulation, PdTracksARetargetedWalkWithTheRootHeld) {
 
 TEST(Simulation, SetStateIsExact) {
   for (const char* name : {"h1", "aliengo"}) {
-    robot::Robot robot = Load(name);
+    robot::Robot robot = LoadShippedRobot(name);
     Simulation sim(robot, SimOptions());
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.5, 0.5);
