@@ -30,9 +30,7 @@ $(2)/%_skills.npz: $(2)/policy.onnx $$(BIN)/csi-sim2sim
 	  --num_trajectories $(5) --steps 250 --log_level warning
 
 $(2)/%_coverage.json: $(2)/%.npz $$(BIN)/csi-match
-	$$(BIN)/csi-match --trajectories $$< --dataset $$(or $(4),$$(shell /usr/bin/python3 -c \
-	  "import json,zipfile,sys; print(json.loads(zipfile.ZipFile(sys.argv[1]).read('meta.json'))['dataset'])" $$<)) \
-	  -o $$@ --log_level warning
+	$$(BIN)/csi-match --trajectories $$< $(if $(4),--dataset $(4)) -o $$@ --log_level warning
 
 $(2)/%_summary.json: $(2)/%_coverage.json $$(BIN)/csi-check
 	$$(BIN)/csi-check $$< -o $$@ --log_level warning

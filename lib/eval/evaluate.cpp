@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "charts/charts.h"
@@ -28,7 +29,7 @@ double NormalizedEntropy(const std::vector<double>& p) {
 void MatchOptions::Register(CLI::App& app) {
   app.add_option("--trajectories", trajectories,
                  "trajectories .npz (csi-rollout); several files: one APD sample per file")->required();
-  app.add_option("--dataset", dataset, "the reference dataset .npz")->required();
+  app.add_option("--dataset", dataset, "the reference dataset .npz (default: the one the trajectories record, their policy's)");
   app.add_option("--robot", robot, "robot yaml (default data/robots/NAME/NAME.yaml)");
   app.add_option("-o,--output", output, "metrics .json to write")->required();
   app.add_option("--plots", plots, "PNG prefix for the coverage, confusion and transition plots");
@@ -339,7 +340,17 @@ nlohmann::json ApdMetrics(const std::vector<formats::Artifact>& files, int sampl
 void RunMatch(const MatchOptions& options) {
   options.Check();
   formats::Artifact trajectories = formats::ReadArtifact(options.trajectories, "trajectories");
-  formats::Artifact dataset = formats::ReadArtifact(options.dataset, "dataset");
+  // csi-rollout and csi-sim2sim record the dataset their policy trained on, as its run gave it.
+  std::string dataset_path = options.dataset;
+  if (dataset_path.empty()) {
+    dataset_path = trajectories.meta().value("dataset", std::string());
+    if (dataset_path.empty()) throw core::UsageError("'" + options.trajectories + "' records no dataset", "pass --dataset");
+    if (!std::filesystem::is_regular_file(dataset_path)) {
+      throw core::InputError("the dataset '" + dataset_path + "' that '" + options.trajectories + "' records does not exist",
+                             "pass --dataset where it is now");
+    }
+  }
+  formats::Artifact dataset = formats::ReadArtifact(dataset_path, "dataset");
   std::string robot = options.robot;
   if (robot.empty()) {
     // The robot the rollouts ran (the mounted H1 of a fixed-base policy), else the dataset's.

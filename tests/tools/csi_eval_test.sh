@@ -66,6 +66,13 @@ for f in m.json m_coverage.png m_confusion.png m_transitions.png; do [ -s "$tmp/
 grep -q '"transitions"' "$tmp/m.json" || fail "no transition matrix for a switch schedule"
 grep -q '"distance": "grouped"' "$tmp/m.json" || fail "the default distance is not grouped"
 grep -q '"fall_rate"' "$tmp/m.json" && grep -q '"motion"' "$tmp/m.json" || fail "no motion check in the metrics"
+# Without --dataset: the one the trajectories record (their policy's), and the same metrics.
+run 0 "match, the recorded dataset" - -- "$bin/csi-match" --trajectories "$tmp/switch.npz" -o "$tmp/m_recorded.json"
+cmp -s "$tmp/m.json" "$tmp/m_recorded.json" || fail "match without --dataset differs from match with the recorded one"
+mv "$tmp/demo.npz" "$tmp/demo_moved.npz"
+run 3 "match, the recorded dataset moved" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/switch.npz" -o "$tmp/out.json"
+grep -q "demo.npz' that .* records does not exist" "$tmp/stderr" || fail "a moved dataset is not named: $(cat "$tmp/stderr")"
+mv "$tmp/demo_moved.npz" "$tmp/demo.npz"
 run 0 "match, raw distance" - -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/raw.json" --distance raw
 grep -q '"distance": "raw"' "$tmp/raw.json" || fail "--distance raw is not recorded"
 run 2 "unknown distance" "$tmp/out.json" -- "$bin/csi-match" --trajectories "$tmp/random.npz" --dataset "$tmp/demo.npz" -o "$tmp/out.json" --distance cosine
