@@ -80,7 +80,7 @@ probe-values: build
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= artifact npy zip bvh fbx keypoints asf_amc urdf robot_yaml map_yaml manifest frames_json \
-  checkpoint_header config_yaml command_script tokenizer wordnet
+  checkpoint_header config_yaml command_script tokenizer wordnet deploy_config
 fuzz:
 	bash scripts/install-deps.sh --fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCSI_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

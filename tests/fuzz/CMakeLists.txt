@@ -9,7 +9,7 @@ set(fuzz_targets
   map_yaml:csi_motion frames_json:csi_motion
   manifest:csi_skills
   checkpoint_header:csi_formats config_yaml:csi_core command_script:csi_command
-  tokenizer:csi_language wordnet:csi_language)
+  tokenizer:csi_language wordnet:csi_language deploy_config:csi_deployed_world)
 foreach(entry IN LISTS fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 target)

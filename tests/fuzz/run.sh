@@ -32,6 +32,7 @@ seeds() {
     manifest) find "$src/data/skills" -name '*.yaml' ;;
     frames_json) [ -d "$shared/reference" ] && find "$shared/reference" -name '*.txt' -size -64k | head -10 ;;
     config_yaml) find "$src/data/train" -name '*.yaml' ;;
+    deploy_config) find "$src/models" -name 'policy.yaml' ;;
     command_script) find "$src/data/language" -name '*.tsv' ;;
     checkpoint_header | tokenizer | wordnet) ;;  # the kept seeds (corpus/TARGET)
   esac
@@ -43,7 +44,7 @@ dictionary() {
   case $1 in
     bvh) words=bvh.dict ;;
     urdf) words=xml.dict ;;
-    robot_yaml | map_yaml | manifest | config_yaml) words=yaml.dict ;;
+    robot_yaml | map_yaml | manifest | config_yaml | deploy_config) words=yaml.dict ;;
     artifact | frames_json | checkpoint_header | tokenizer) words=json.dict ;;
     *) words= ;;
   esac
