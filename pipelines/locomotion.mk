@@ -12,7 +12,9 @@
 # its learning curves (csi-curves), videos of every skill in turn and of every skill switching
 # to the next, and the pass/fail summary
 # of csi-check (commanded-skill accuracy, per-skill rows, falls, root rates against the
-# references, the gait), written to summary.json. SCALE=smoke runs the same at seconds of
+# references, the gait), written to summary.json. The falls are counted on a rollout of their own,
+# FALL_TRAJ trajectories from other starts (pipelines/task.mk's falls.npz): on the check's 60 one
+# fall is 1.7 points, as much as the criterion's margin (lib/eval/locomotion_check.h). SCALE=smoke runs the same at seconds of
 # training (the summary is printed, not enforced).
 SHARED_DATA ?= $(abspath ../shared/data)
 # SEED=N trains on seed N instead of the config's (a fresh seed for a check of the recipe);
@@ -40,6 +42,7 @@ ifeq ($$(SCALE),smoke)
 $(1)_ITERATIONS := $$(SMOKE_ITERATIONS)
 $(1)_TRAIN := $$(SMOKE_TRAIN) --eval_trajectories 2 --eval_steps 10
 $(1)_TRAJ := $$(SMOKE_TRAJ)
+$(1)_FALL_TRAJ := $$(SMOKE_TRAJ)
 $(1)_STEPS := $$(SMOKE_STEPS)
 $(1)_APD := $$(SMOKE_APD)
 $(1)_ENFORCE :=
@@ -48,6 +51,7 @@ $(1)_CONFIG := $$(or $$(LOCOMOTION_CONFIG),data/train/$(2).yaml)
 $(1)_ITERATIONS := $$(shell sed -n 's/^iterations: *\([0-9]*\).*/\1/p' $$($(1)_CONFIG))
 $(1)_TRAIN := --config $$($(1)_CONFIG) $$(if $$(SEED),--seed $$(SEED)) $$(if $$(THREADS),--threads $$(THREADS))
 $(1)_TRAJ := 60
+$(1)_FALL_TRAJ := 600
 $(1)_STEPS := 200
 $(1)_APD := --samplings 10 --sample_size 30
 $(1)_ENFORCE := --enforce
@@ -76,7 +80,7 @@ $(eval $(call locomotion_dataset,loco_humanoid,check_humanoid,mocap/cmu))
 # label), on the check's dataset, under OUT/check_NAME_control, judged by csi-check
 # --control: at most chance accuracy. $(1) the check's task, $(2) its title.
 define locomotion_control
-$$(foreach v,DATASET METHODS ROBOT PAPER SELECT ITERATIONS TRAJ STEPS APD ENFORCE SKILLS,\
+$$(foreach v,DATASET METHODS ROBOT PAPER SELECT ITERATIONS TRAJ FALL_TRAJ STEPS APD ENFORCE SKILLS,\
   $$(eval $(1)_control_$$(v) := $$($(1)_$$(v))))
 $(1)_control_DIR := $$($(1)_DIR)_control
 $(1)_control_TITLE := $(2)
@@ -109,8 +113,8 @@ $$($(1)_DIR)/switches.mp4: $$($(1)_DIR)/csi/switches.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< $$($(1)_ROBOT) -o $$@ --sheet $$(@:.mp4=.png) --size 480x360 --log_level warning \
 	  --play switch_chain --sheet_frames 0
 
-$$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json $$(BIN)/csi-check
-	$$(BIN)/csi-check $$< -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK) --log_level warning
+$$($(1)_DIR)/summary.json: $$($(1)_DIR)/csi/coverage.json $$($(1)_DIR)/csi/falls.npz $$(BIN)/csi-check
+	$$(BIN)/csi-check $$< --falls $$(word 2,$$^) -o $$@ $$($(1)_ENFORCE) $$($(1)_CHECK) --log_level warning
 endef
 $(eval $(call locomotion_extras,loco_aliengo))
 $(eval $(call locomotion_extras,loco_humanoid))

@@ -48,9 +48,9 @@ $$($(1)_OUT)/model.pt: $$($(2)_csi_CHECKPOINT) $$(BIN)/csi-export
 	@mkdir -p $$(@D)
 	$$(BIN)/csi-export --checkpoint $$($(2)_csi_EVAL_CHECKPOINT) $$($(2)_ROBOT) --dataset $$($(2)_DATASET) \
 	  -o $$(@D)/policy.onnx --slim_checkpoint $$@ --retrain "$$($(1)_MAKE)" --log_level warning
-$$($(1)_OUT)/summary.json: $$($(2)_DIR)/csi/coverage.json $$(BIN)/csi-check
+$$($(1)_OUT)/summary.json: $$($(2)_DIR)/csi/coverage.json $$($(2)_DIR)/csi/falls.npz $$(BIN)/csi-check
 	@mkdir -p $$(@D)
-	$$(BIN)/csi-check $$< -o $$@ --log_level warning
+	$$(BIN)/csi-check $$< --falls $$(word 2,$$^) -o $$@ --log_level warning
 $$($(1)_OUT)/sheet.png: $$($(2)_DIR)/csi/rollouts.npz $$(BIN)/csi-render
 	@mkdir -p $$(@D)
 	$$(BIN)/csi-render $$< $$($(2)_ROBOT) --sheet $$@ --size 320x240 --play each_skill --sheet_frames 0 --log_level warning
@@ -65,9 +65,13 @@ models-check-$(1): $$($(2)_DATASET) $$(BIN)/csi-rollout $$(BIN)/csi-match $$(BIN
 	@mkdir -p $$(MODELS_CHECK_DIR)/$(1)
 	$$(BIN)/csi-rollout --checkpoint models/$(1)/model.pt --dataset $$($(2)_DATASET) $$($(2)_ROBOT) \
 	  -o $$(MODELS_CHECK_DIR)/$(1)/rollouts.npz --num_trajectories $$($(2)_TRAJ) --steps $$($(2)_STEPS) --log_level warning
+	$$(BIN)/csi-rollout --checkpoint models/$(1)/model.pt --dataset $$($(2)_DATASET) $$($(2)_ROBOT) \
+	  -o $$(MODELS_CHECK_DIR)/$(1)/falls.npz --num_trajectories $$(or $$($(2)_FALL_TRAJ),600) --steps $$($(2)_STEPS) \
+	  --seed 2 --log_level warning
 	$$(BIN)/csi-match --trajectories $$(MODELS_CHECK_DIR)/$(1)/rollouts.npz --dataset $$($(2)_DATASET) $$($(2)_ROBOT) \
 	  -o $$(MODELS_CHECK_DIR)/$(1)/coverage.json --log_level warning
-	$$(BIN)/csi-check $$(MODELS_CHECK_DIR)/$(1)/coverage.json -o $$(MODELS_CHECK_DIR)/$(1)/summary.json --enforce --log_level warning
+	$$(BIN)/csi-check $$(MODELS_CHECK_DIR)/$(1)/coverage.json --falls $$(MODELS_CHECK_DIR)/$(1)/falls.npz \
+	  -o $$(MODELS_CHECK_DIR)/$(1)/summary.json --enforce --log_level warning
 	@echo "models-check: $(1) passes ($$(MODELS_CHECK_DIR)/$(1)/summary.json)"
 endef
 $(foreach m,$(MODELS) $(MODELS_PLANNED),$(eval $(call model_rules,$(m),$($(m)_TASK))))
@@ -101,7 +105,7 @@ $(foreach m,$(DEMO_MODELS_READY),$(eval $(call demo_model_rules,$(m))))
 # of the from-scratch budget), judged by the AlienGo check's protocol over all seven skills.
 FINETUNE_ITERATIONS ?= 500
 FINETUNE_SEED ?= 81
-$(foreach v,METHODS ROBOT PAPER SELECT TRAJ STEPS APD ENFORCE,$(eval finetune_aliengo_$(v) := $(loco_aliengo_$(v))))
+$(foreach v,METHODS ROBOT PAPER SELECT TRAJ FALL_TRAJ STEPS APD ENFORCE,$(eval finetune_aliengo_$(v) := $(loco_aliengo_$(v))))
 finetune_aliengo_DIR := $(OUT)/finetune_aliengo
 finetune_aliengo_DATASET := $(finetune_aliengo_DIR)/dataset.npz
 finetune_aliengo_TITLE := Fine-tuning: the shipped AlienGo gaits and Pace Backward (CSI --init)
@@ -124,8 +128,8 @@ $(finetune_aliengo_DATASET): data/skills/finetune_aliengo.yaml $(BIN)/csi-label
 	  { echo "finetune-aliengo: $(SHARED_DATA)/reference/amp_for_hardware_aliengo is missing (SHARED_DATA=DIR)"; exit 3; }
 	@mkdir -p $(@D)
 	$(BIN)/csi-label $< -o $@ --data_dir $(SHARED_DATA) --log_level warning
-$(finetune_aliengo_DIR)/summary.json: $(finetune_aliengo_DIR)/csi/coverage.json $(BIN)/csi-check
-	$(BIN)/csi-check $< -o $@ $(finetune_aliengo_ENFORCE) --log_level warning
+$(finetune_aliengo_DIR)/summary.json: $(finetune_aliengo_DIR)/csi/coverage.json $(finetune_aliengo_DIR)/csi/falls.npz $(BIN)/csi-check
+	$(BIN)/csi-check $< --falls $(word 2,$^) -o $@ $(finetune_aliengo_ENFORCE) --log_level warning
 $(finetune_aliengo_DIR)/curves.png: $(finetune_aliengo_csi_CHECKPOINT) $(BIN)/csi-curves
 	$(BIN)/csi-curves $(dir $<) -o $@ --log_level warning
 # help: finetune-aliengo  add Pace Backward to the shipped AlienGo gaits (csi-train --init), judged by the check

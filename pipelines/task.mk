@@ -12,6 +12,8 @@
 #                 different samples" read as N separate rollouts of T_APD_TRAJ trajectories (csi-rollout
 #                 --seed 1..N), one APD sample each of all its trajectories, into apd.json, and the subsets'
 #                 APD (T_APD) into apd_subsets.json
+#   T_FALL_TRAJ   trajectories of falls.npz, the rollout whose falls csi-check --falls counts (600
+#                 when unset), from other starts than rollouts.npz's (csi-rollout --seed 2)
 #   T_SELECT      best: roll out run/checkpoint_best.pt (the checkpoint csi-train's evaluation
 #                 measured best, needs --eval_trajectories) instead of the last one
 # Every stage writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
@@ -33,6 +35,10 @@ $$($(1)_$(2)_CHECKPOINT): $$($(1)_DATASET) $$(BIN)/csi-train
 $$($(1)_DIR)/$(2)/rollouts.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
 	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
 	  --num_trajectories $$($(1)_TRAJ) --steps $$($(1)_STEPS) --log_level warning
+
+$$($(1)_DIR)/$(2)/falls.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
+	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ \
+	  --num_trajectories $$(or $$($(1)_FALL_TRAJ),600) --steps $$($(1)_STEPS) --seed 2 --log_level warning
 
 $$($(1)_DIR)/$(2)/switches.npz: $$($(1)_$(2)_CHECKPOINT) $$(BIN)/csi-rollout
 	$$(BIN)/csi-rollout --checkpoint $$($(1)_$(2)_EVAL_CHECKPOINT) --dataset $$($(1)_DATASET) $$($(1)_ROBOT) -o $$@ --schedule switch \

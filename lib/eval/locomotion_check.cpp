@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json.h"
+#include "formats/artifact.h"
 
 namespace csi::eval {
 namespace {
@@ -79,7 +80,30 @@ double ChanceBound(int trajectories, int skills, double quantile) {
   return 1.0;
 }
 
-nlohmann::json LocomotionVerdict(const nlohmann::json& m, const std::string& source, bool control) {
+FallCount CountFalls(const std::string& path) {
+  const formats::Artifact trajectories = formats::ReadArtifact(path, "trajectories");
+  // ReadArtifact validated it: at least one trajectory of one step.
+  const auto& shape = trajectories.Get("terminated").shape;
+  const int64_t n = shape[0], steps = shape[1];
+  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  FallCount count{0, static_cast<int>(n), std::filesystem::absolute(path).string(),
+                  trajectories.meta().value("label_names", nlohmann::json::array())};
+  for (int64_t i = 0; i < n; ++i) {
+    bool fell = false;
+    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
+    count.falls += fell;
+  }
+  return count;
+}
+
+nlohmann::json LocomotionVerdict(const nlohmann::json& m, const std::string& source, bool control,
+                                 const FallCount* fall_count) {
+  if (fall_count && fall_count->label_names != m.value("label_names", nlohmann::json())) {
+    throw core::FormatError("the falls rollout '" + fall_count->source + "' has the skills " +
+                                fall_count->label_names.dump() + ", the metrics '" + source + "' " +
+                                m.value("label_names", nlohmann::json()).dump(),
+                            "roll out the checkpoint the metrics measured, on its dataset");
+  }
   nlohmann::json summary;
   try {
     const nlohmann::json &names = m.at("label_names"), &confusion = m.at("confusion"), &motion = m.at("motion");
@@ -103,12 +127,19 @@ nlohmann::json LocomotionVerdict(const nlohmann::json& m, const std::string& sou
       rates = rates && RatesPassed(s);
       gait = gait && GaitPassed(s.at("ok"));
     }
-    const double accuracy = m.at("accuracy").get<double>(), falls = motion.at("fall_rate").get<double>();
+    const double accuracy = m.at("accuracy").get<double>(), matched_falls = motion.at("fall_rate").get<double>();
+    const double falls =
+        fall_count ? static_cast<double>(fall_count->falls) / fall_count->trajectories : matched_falls;
+    nlohmann::json fall_rate = {{"value", falls}, {"threshold", kCheckFalls}, {"passed", falls < kCheckFalls}};
+    if (fall_count) {
+      fall_rate.update({{"falls", fall_count->falls}, {"trajectories", fall_count->trajectories},
+                        {"rollout", fall_count->source}, {"matched_rollout", matched_falls}});
+    }
     const nlohmann::json& tolerance = motion.at("tolerance");
     nlohmann::json criteria = {
         {"accuracy", {{"value", accuracy}, {"threshold", kCheckAccuracy}, {"passed", accuracy >= kCheckAccuracy}}},
         {"every_row", {{"value", lowest_row}, {"threshold", kCheckRow}, {"passed", rows}}},
-        {"fall_rate", {{"value", falls}, {"threshold", kCheckFalls}, {"passed", falls < kCheckFalls}}},
+        {"fall_rate", fall_rate},
         // margin: how far inside its tolerances the closest skill moves (csi-match's; 0 the edge)
         {"motion", {{"passed", rates}, {"margin", motion.value("margin", nlohmann::json())}}},
         {"gait",
@@ -183,6 +214,9 @@ nlohmann::json SeedsVerdict(const std::vector<std::pair<long, std::string>>& sum
 
 void CheckOptions::Register(CLI::App& app) {
   app.add_option("coverage", coverage, "csi-match's metrics .json of a random-label rollout");
+  app.add_option("--falls", falls,
+                 "csi-rollout trajectories .npz of the same checkpoint whose fall rate the falls criterion judges "
+                 "(the pipelines: 600 trajectories; default: the matched rollout's)");
   app.add_option("--seeds", seeds, "SEED=SUMMARY pairs instead: the verdict over seeds (seeds.json)");
   app.add_option("-o,--output", output, "summary.json (or seeds.json) to write")->required();
   app.add_flag("--enforce", enforce, "exit 1 when the verdict is failed");
@@ -198,6 +232,9 @@ void CheckOptions::Check() const {
     throw core::UsageError("output '" + output + "' must end in .json");
   }
   if (required < 0) throw core::UsageError("--required " + std::to_string(required) + " must be >= 0");
+  if (!falls.empty() && coverage.empty()) {
+    throw core::UsageError("--falls " + falls + " needs a coverage.json to judge", "--falls goes with one check, not --seeds");
+  }
 }
 
 void RunCheck(const CheckOptions& options) {
@@ -230,11 +267,14 @@ void RunCheck(const CheckOptions& options) {
                 verdict["passed_count"].get<int>(), verdict["of"].get<int>(), verdict["required"].get<int>());
   } else {
     const std::string source = std::filesystem::absolute(options.coverage).string();
+    FallCount falls;
+    if (!options.falls.empty()) falls = CountFalls(options.falls);
     verdict = LocomotionVerdict(core::ParseJson(core::ReadFile(options.coverage), options.coverage), source,
-                                options.control);
+                                options.control, options.falls.empty() ? nullptr : &falls);
     const nlohmann::json& c = verdict["criteria"];
-    std::printf("accuracy %.3f (>= %g), fall rate %.3f (< %g), %s distance\n", c["accuracy"]["value"].get<double>(),
-                kCheckAccuracy, c["fall_rate"]["value"].get<double>(), kCheckFalls,
+    const std::string of = options.falls.empty() ? "" : " of " + std::to_string(falls.trajectories) + " trajectories";
+    std::printf("accuracy %.3f (>= %g), fall rate %.3f%s (< %g), %s distance\n", c["accuracy"]["value"].get<double>(),
+                kCheckAccuracy, c["fall_rate"]["value"].get<double>(), of.c_str(), kCheckFalls,
                 verdict["distance"].get<std::string>().c_str());
     for (const auto& s : verdict["skills"]) PrintSkill(s);
     if (options.control) {

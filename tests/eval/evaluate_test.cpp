@@ -329,6 +329,43 @@ TEST(LocomotionCheck, TheControlsBoundIsTheBinomialsQuantile) {
   EXPECT_NEAR(ChanceBound(1, 1), 1.0, 1e-12);
 }
 
+
+// csi-check --falls: the falls criterion counts the rollout of its own, whatever the matched
+// rollout's rate, and says so; a rollout of other skills, or a file that is none, is refused.
+TEST(LocomotionCheck, AFallsRolloutOfItsOwnDecidesTheFallCriterion) {
+  std::vector<std::pair<int, int>> plan = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  const nlohmann::json metrics = MatchMetrics(Trajectories(plan, plan, 50), Dataset(), kRobot);
+  ASSERT_EQ(metrics["motion"]["fall_rate"], 0.0);
+  csi::testing::TempDir dir;
+  // 20 trajectories, 1 falling: 5 %, not under the threshold; 19 of them with that one: 0 %.
+  std::vector<std::pair<int, int>> twenty(20, {0, 0});
+  formats::Artifact falls = Trajectories(twenty, twenty, 10);
+  std::vector<bool> terminated(20 * 10, false);
+  terminated[7 * 10 + 4] = true;
+  falls.Set("terminated", formats::Array::From<bool>({20, 10}, terminated));
+  formats::WriteArtifact(dir / "falls.npz", falls);
+  const FallCount count = CountFalls(dir / "falls.npz");
+  EXPECT_EQ(count.falls, 1);
+  EXPECT_EQ(count.trajectories, 20);
+  const nlohmann::json judged = LocomotionVerdict(metrics, "coverage.json", false, &count)["criteria"]["fall_rate"];
+  EXPECT_DOUBLE_EQ(judged["value"].get<double>(), 0.05);
+  EXPECT_FALSE(judged["passed"].get<bool>());
+  EXPECT_EQ(judged["falls"], 1);
+  EXPECT_EQ(judged["trajectories"], 20);
+  EXPECT_EQ(judged["matched_rollout"], 0.0);
+  EXPECT_TRUE(LocomotionVerdict(metrics, "coverage.json", false)["criteria"]["fall_rate"]["passed"].get<bool>());
+  FallCount none = count;
+  none.falls = 0;
+  EXPECT_TRUE(LocomotionVerdict(metrics, "coverage.json", false, &none)["criteria"]["fall_rate"]["passed"].get<bool>());
+
+  FallCount other = count;
+  other.label_names = {"Walk"};
+  EXPECT_THROW(LocomotionVerdict(metrics, "coverage.json", false, &other), core::FormatError);
+  formats::Artifact dataset = Dataset();
+  formats::WriteArtifact(dir / "dataset.npz", dataset);
+  EXPECT_THROW(CountFalls(dir / "dataset.npz"), core::FormatError);
+  EXPECT_THROW(CountFalls(dir / "missing.npz"), core::InputError);
+}
 TEST(SkillMotion, ToleranceIsRelativeWithAFloorAndKeepsTheDirection) {
   EXPECT_TRUE(WithinTolerance(0.8, 1.0, 0.25, 0.1));
   EXPECT_FALSE(WithinTolerance(0.7, 1.0, 0.25, 0.1));

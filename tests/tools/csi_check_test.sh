@@ -76,4 +76,9 @@ run 4 "metrics without the confusion" "$tmp/s6.json" -- "$tool" "$tmp/not_metric
 metrics 0.0 0 1.0 > "$tmp/empty.json"
 run 4 "metrics of no trajectory" "$tmp/s8.json" -- "$tool" "$tmp/empty.json" -o "$tmp/s8.json" --control
 run 3 "a missing file" "$tmp/s7.json" -- "$tool" "$tmp/missing.json" -o "$tmp/s7.json" --control
+# --falls (its counting: tests/eval/evaluate_test.cpp): a missing rollout, a file that is none, and with --seeds.
+run 3 "a missing falls rollout" "$tmp/s11.json" -- "$tool" "$tmp/learned.json" --falls "$tmp/missing.npz" -o "$tmp/s11.json"
+grep -q "missing.npz" "$tmp/stderr" || fail "the missing falls rollout is not named: $(cat "$tmp/stderr")"
+run 4 "a falls rollout that is not an npz" "$tmp/s12.json" -- "$tool" "$tmp/learned.json" --falls "$tmp/learned.json" -o "$tmp/s12.json"
+run 2 "--falls with --seeds" "$tmp/seeds4.json" -- "$tool" --seeds 1="$tmp/s1.json" --falls "$tmp/learned.json" -o "$tmp/seeds4.json"
 finish

@@ -49,6 +49,10 @@ sys.exit(0 if m['checkpoint'].endswith('/checkpoint_best.pt') else 1)" "$dir/csi
   skills=$(grep -o 'label: [^,}]*' "data/skills/check_$name.yaml" | sort -u | wc -l)
   got=$(/usr/bin/env python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['skills']))" "$dir/summary.json")
   [ "$got" -eq "$skills" ] || fail "$name: summary has $got skills, the manifest $skills"
+  # Its falls are counted on the rollout of their own (csi/falls.npz), not the matched one.
+  /usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['criteria']['fall_rate']
+sys.exit(0 if f['rollout'].endswith('/csi/falls.npz') and f['trajectories'] > 0 and 'matched_rollout' in f else 1)" "$dir/summary.json" ||
+    fail "$name: the summary's falls are not falls.npz's"
   # The videos play every skill in turn, and every switch to the next that the switch rollouts
   # hold (by their labels; at smoke scale only some), not the first trajectory only: their
   # contact sheets hold a row of four 240x180 frames each.
