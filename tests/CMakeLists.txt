@@ -53,6 +53,7 @@ add_test(NAME tools/csi-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cs
 csi_test(sim simulation SOURCES sim/simulation_test.cpp LIBS csi_sim csi_motion csi_mocap)
 csi_test(env env SOURCES env/env_test.cpp LIBS csi_env csi_skills csi_motion)
 csi_test(env randomization SOURCES env/domain_randomization_test.cpp LIBS csi_env)
+csi_test(env fall_starts SOURCES env/fall_starts_test.cpp LIBS csi_env csi_skills)
 csi_test(rl losses SOURCES rl/losses_test.cpp LIBS csi_rl)
 csi_test(rl ppo SOURCES rl/ppo_test.cpp LIBS csi_rl)
 csi_test(rl rollout_storage SOURCES rl/rollout_storage_test.cpp LIBS csi_rl)

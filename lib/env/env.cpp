@@ -318,12 +318,17 @@ void Env::Reset() {
   // A matched start draws the skill first and starts from one of its clips; otherwise the label
   // is drawn independently of the start state (after it: the random stream of runs without
   // matched starts is unchanged), which is what teaches switching.
-  int label = -1;
-  if (from_reference && options_.matched_start_probability > 0 && unit(rng_) < options_.matched_start_probability) {
+  int label = -1, frame = -1;
+  // A start where episodes fall (csi-train --fall_start_share) brings its skill; drawn only with
+  // the option, so that the random stream of runs without it is unchanged.
+  if (from_reference && fall_starts_ && unit(rng_) < fall_start_share_) fall_starts_->Draw(rng_, &frame, &label);
+  if (frame < 0 && from_reference && options_.matched_start_probability > 0 &&
+      unit(rng_) < options_.matched_start_probability) {
     label = DrawLabel();
   }
   // Drawn before either start is built: the same random stream for floating and fixed bases.
-  const features::KinematicState* ref = from_reference ? &DrawReferenceFrame(label) : nullptr;
+  const features::KinematicState* ref =
+      !from_reference ? nullptr : frame >= 0 ? &references_->frames()[frame] : &DrawReferenceFrame(label);
   if (ref && robot_.config.floating_base) {
     start.world_from_root = ref->world_from_root;
     // Episodes start over the origin whatever the clip's position: only its height matters.

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "env/fall_starts.h"
 #include "features/reference.h"
 #include "sim/simulation.h"
 
@@ -131,6 +132,12 @@ class Env {
   // The probabilities (summing to 1, one per label) with which later episodes draw their
   // skill; empty: uniform (csi-train --adjust_ratio).
   void set_label_weights(const std::vector<double>& weights) { label_weights_ = weights; }
+  // From now on `share` of the reference starts are drawn by `starts` (env/fall_starts.h), which
+  // the caller owns and updates between steps; null: none.
+  void set_fall_starts(const FallStarts* starts, double share) {
+    fall_starts_ = starts;
+    fall_start_share_ = share;
+  }
   int steps() const { return steps_; }
   // The reference frame this episode started from (into references' frames), -1 for a start in
   // the default pose.
@@ -169,6 +176,8 @@ class Env {
   Eigen::VectorXd previous_action_;
   int label_ = 0, steps_ = 0;
   std::vector<double> label_weights_;
+  const FallStarts* fall_starts_ = nullptr;
+  double fall_start_share_ = 0;
   int tracked_clip_ = -1;
   double tracked_time_ = 0;
   int start_frame_ = -1;

@@ -58,6 +58,10 @@ void TrainOptions::Register(CLI::App& app) {
                  "--style_termination_reward (0: never; ProtoMotions uses 10)");
   app.add_option("--style_termination_reward", style_termination_reward,
                  "the style reward below which a step counts towards --style_termination_steps");
+  app.add_option("--fall_start_share", fall_start_share,
+                 "share of the reference starts drawn where episodes fall: by the running fall rate of each bin of "
+                 "a clip and skill commanded from it (0: the paper's draw for all)");
+  app.add_option("--fall_start_bin_s", fall_start_bin_s, "seconds of a clip in one bin of --fall_start_share");
   app.add_option("--w_style", w_style, "style reward weight");
   app.add_option("--w_weight_decay", w_weight_decay,
                  "discriminator weight-decay loss weight (the paper's 1e-4; Baseline-II has none)");
@@ -212,6 +216,13 @@ void TrainOptions::Check() const {
   }
   Require(w_weight_decay >= 0, "w_weight_decay", w_weight_decay, "must be >= 0");
   Require(adjust_ratio >= 0 && adjust_ratio <= 1, "adjust_ratio", adjust_ratio, "must be in [0, 1] (0: uniform skills)");
+  Require(fall_start_share >= 0 && fall_start_share <= 1, "fall_start_share", fall_start_share,
+          "must be in [0, 1] (0: the paper's draw)");
+  Require(fall_start_bin_s > 0 && fall_start_bin_s <= 60, "fall_start_bin_s", fall_start_bin_s, "must be in (0, 60] s");
+  if (method == "calm" && fall_start_share > 0) {
+    throw core::UsageError("--fall_start_share " + std::to_string(fall_start_share) + " with --method calm",
+                           "CALM commands latents, not the skills the fall rates are kept by");
+  }
   if (method == "calm" && adjust_ratio > 0) {
     throw core::UsageError("--adjust_ratio " + std::to_string(adjust_ratio) + " with --method calm",
                            "CALM commands latents, not labels: its skill draw cannot be weighted");

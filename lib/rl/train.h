@@ -51,6 +51,11 @@ struct TrainOptions {
   // steps in a row, so that the policy does not spend the rest of it far from every clip.
   int style_termination_steps = 0;
   double style_termination_reward = 0.0;
+  // Ours, off at 0: this share of the reference starts is drawn where episodes fall, by the
+  // running fall rate of each bin of fall_start_bin_s seconds of a clip and skill commanded from
+  // it (env/fall_starts.h); the rest as the paper draws them.
+  double fall_start_share = 0.0;
+  double fall_start_bin_s = 0.5;
   // The weight of the discriminator's L_WD (the paper's table, for every method but Baseline-II,
   // which is CSI without it): `--method camp --w_weight_decay 0` is CAMP as AMP's loss alone.
   double w_weight_decay = 1e-4;

@@ -146,6 +146,10 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
   }
   if (!s.label_weights.empty()) archive.write("label_weights", torch::tensor(s.label_weights, torch::kDouble));
   if (s.low_style_steps.defined()) archive.write("low_style_steps", s.low_style_steps);
+  if (s.episode_starts.defined()) {
+    archive.write("fall_start_rates", torch::tensor(s.fall_start_rates, torch::kDouble));
+    archive.write("episode_starts", s.episode_starts);
+  }
   if (s.history.defined()) {
     archive.write("history", s.history);
     archive.write("history_fresh", s.history_fresh);
@@ -216,6 +220,10 @@ TrainState LoadTrainState(const std::string& path) {
     }
     if (try_read("history", &s.history)) s.history_fresh = read("history_fresh");
     try_read("low_style_steps", &s.low_style_steps);
+    if (try_read("episode_starts", &s.episode_starts)) {
+      const torch::Tensor rates = read("fall_start_rates").to(torch::kDouble).contiguous();
+      s.fall_start_rates.assign(rates.data_ptr<double>(), rates.data_ptr<double>() + rates.numel());
+    }
     torch::Tensor weights;
     if (try_read("label_weights", &weights)) {
       weights = weights.to(torch::kDouble).contiguous();

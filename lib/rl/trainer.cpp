@@ -234,6 +234,9 @@ class Trainer {
   // --discriminator_history reference: the windows of episodes that `started` (a reference start)
   // begin with their clip's frames.
   void SeedHistories(const std::vector<uint8_t>& started);
+  // --fall_start_share: each ended episode's outcome into the fall rates of its start, and the
+  // start of the episode that follows it.
+  void RecordEpisodeStarts(const std::vector<uint8_t>& ended);
   // --style_termination_steps: ends (as falls) the episodes whose style reward on `windows` has
   // been low for that many steps in a row; marks them in `ended` and `terminated`.
   void EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Tensor& conditions, std::vector<uint8_t>& ended,
@@ -287,6 +290,10 @@ class Trainer {
   std::unique_ptr<ReferenceHistory> reference_history_;  // --discriminator_history reference
   std::vector<int64_t> low_style_steps_;                  // --style_termination_steps: each env's run
   std::vector<double> label_weights_;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
+  // --fall_start_share: the fall rates the environments draw starts by, and each env's episode
+  // start (reference frame or -1, skill) whose outcome they await.
+  std::unique_ptr<env::FallStarts> fall_starts_;
+  std::vector<std::pair<int, int>> episode_starts_;
   long env_steps_ = 0;
   RecentEpisodes recent_episodes_;  // log.csv's episode length (not kept by checkpoints)
   const TrainingLog log_table_;
@@ -362,6 +369,16 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
   }
   state_norm_.Update(reference_.windows.slice(1, 0, ds_));
   SeedHistories(std::vector<uint8_t>(n_, 1));  // the first episodes (an exact resume restores its own)
+  if (options_.fall_start_share > 0) {
+    const int bin_frames = std::max(1, static_cast<int>(std::lround(options_.fall_start_bin_s * refs_.fps())));
+    fall_starts_ = std::make_unique<env::FallStarts>(refs_, static_cast<int>(labels_), bin_frames);
+    for (int i = 0; i < n_; ++i) {
+      envs_.env(i).set_fall_starts(fall_starts_.get(), options_.fall_start_share);
+      episode_starts_.push_back({envs_.env(i).start_frame(), envs_.env(i).label()});
+    }
+    core::LogInfo("fall starts: ", options_.fall_start_share, " of the reference starts from ",
+                  fall_starts_->cells() / labels_, " bins of ", bin_frames, " frames x ", labels_, " skills");
+  }
   if (options_.resume) {
     Resume();
   } else if (!options_.init.empty()) {
@@ -473,6 +490,12 @@ TrainState Trainer::CaptureState(int done) {
   }
   if (calm_) st.calm = latents_->Save();
   if (options_.style_termination_steps > 0) st.low_style_steps = torch::tensor(low_style_steps_, torch::kLong);
+  if (fall_starts_) {
+    st.fall_start_rates = fall_starts_->rates();
+    std::vector<int64_t> starts;
+    for (const auto& [frame, label] : episode_starts_) starts.insert(starts.end(), {frame, label});
+    st.episode_starts = torch::tensor(starts, torch::kLong).view({n_, 2});
+  }
   return st;
 }
 
@@ -494,6 +517,10 @@ std::string Trainer::Mismatch(const TrainState& st) const {
       (!st.low_style_steps.defined() || st.low_style_steps.numel() != n_)) {
     return "it holds no low-style step counts (--style_termination_steps)";
   }
+  if (fall_starts_ && (!st.episode_starts.defined() || st.episode_starts.numel() != 2 * n_ ||
+                       static_cast<int>(st.fall_start_rates.size()) != fall_starts_->cells())) {
+    return "it holds no fall rates of this dataset and --fall_start_bin_s (--fall_start_share)";
+  }
   return "";
 }
 
@@ -514,6 +541,11 @@ void Trainer::RestoreState(const TrainState& st) {
   if (options_.style_termination_steps > 0) {
     torch::Tensor counts = st.low_style_steps.to(torch::kLong).contiguous();
     low_style_steps_.assign(counts.data_ptr<int64_t>(), counts.data_ptr<int64_t>() + counts.numel());
+  }
+  if (fall_starts_) {
+    fall_starts_->Restore(st.fall_start_rates);
+    torch::Tensor starts = st.episode_starts.to(torch::kLong).contiguous();
+    for (int i = 0; i < n_; ++i) episode_starts_[i] = {static_cast<int>(starts[i][0].item<int64_t>()), static_cast<int>(starts[i][1].item<int64_t>())};
   }
 }
 
@@ -641,6 +673,15 @@ void Trainer::EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Ten
   }
 }
 
+void Trainer::RecordEpisodeStarts(const std::vector<uint8_t>& ended) {
+  if (!fall_starts_) return;
+  for (int i = 0; i < n_; ++i) {
+    if (!ended[i]) continue;
+    fall_starts_->Record(episode_starts_[i].first, episode_starts_[i].second, envs_.terminated()[i]);
+    episode_starts_[i] = {envs_.env(i).start_frame(), envs_.env(i).label()};
+  }
+}
+
 void Trainer::SeedHistories(const std::vector<uint8_t>& started) {
   if (!reference_history_) return;
   for (int i = 0; i < n_; ++i) {
@@ -694,6 +735,7 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     for (int i = 0; i < n_; ++i) {
       if (ended[i]) recent_episodes_.Add(envs_.ended_episode_steps()[i]);
     }
+    RecordEpisodeStarts(ended);
     if (calm_) latents_->Step(ended, state_norm_);
     storage.Add({obs_n, cond, policy_cond, action, log_prob, value, windows, label,
                  FromVector(envs_.regularizers(), n_, 4), FromVector(envs_.tracking(), n_, 1).squeeze(1),

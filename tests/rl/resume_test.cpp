@@ -4,6 +4,7 @@
 // checkpoint's training state the continuation differs, which is what makes the test bite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/log.h"
@@ -35,15 +36,19 @@ class Resume : public ::testing::TestWithParam<std::string> {
     o.dataset = (*dir_) / "demo.npz";
     o.robot = csi::testing::SourcePath("data/robots/bruce/bruce.yaml");
     o.run_dir = (*dir_) / (GetParam() + "_" + run);
-    // "csi+window": CSI with a discriminator over windows of 4 states, weighted skill draws and
-    // the tracking reward (the state history, the skill weights and each episode's tracked
-    // reference resume too).
+    // "csi+window": CSI with a discriminator over windows of 4 states, weighted skill draws, the
+    // tracking reward and starts where episodes fall (the state history, the skill weights, each
+    // episode's tracked reference, the fall rates and the episodes' starts resume too).
     const bool window = GetParam() == "csi+window";
     o.method = window ? "csi" : GetParam();
     if (window) {
       o.discriminator_states = 4;
       o.adjust_ratio = 0.5;
       o.w_tracking = 0.5;
+      o.fall_start_share = 0.5;
+      // Every episode ends by a termination after 3 steps: the fall rates fill and are drawn from.
+      o.style_termination_steps = 3;
+      o.style_termination_reward = 1e9;
     }
     o.iterations = iterations;
     o.num_envs = 8;
@@ -80,7 +85,9 @@ bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) 
   TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
   same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator) &&
          sa.envs.size() == 8 && sb.envs.size() == 8 && sa.history.defined() == sb.history.defined() &&
-         sa.label_weights == sb.label_weights;
+         sa.label_weights == sb.label_weights && sa.fall_start_rates == sb.fall_start_rates &&
+         sa.episode_starts.defined() == sb.episode_starts.defined();
+  if (sa.episode_starts.defined()) same = same && torch::equal(sa.episode_starts, sb.episode_starts);
   if (sa.history.defined()) {
     same = same && torch::equal(sa.history, sb.history) && torch::equal(sa.history_fresh, sb.history_fresh);
   }
@@ -98,6 +105,10 @@ TEST_P(Resume, StraightEqualsCheckpointThenResume) {
   more.resume = true;
   RunTraining(more);
   EXPECT_TRUE(SameRun(Options("straight", 4).run_dir, more.run_dir, 4));
+  if (GetParam() == "csi+window") {
+    const std::vector<double> rates = LoadTrainState(TrainStatePath(more.run_dir, 4, 0, 1)).fall_start_rates;
+    EXPECT_TRUE(std::any_of(rates.begin(), rates.end(), [](double r) { return r > 0; })) << "no fall rate to draw from";
+  }
   // Only the latest training state is kept (the replay buffer can be large).
   EXPECT_FALSE(fs::exists(TrainStatePath(more.run_dir, 2, 0, 1)));
 }
@@ -127,6 +138,8 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   saved.history = torch::rand({2, 6});
   saved.history_fresh = torch::ones({2}, torch::kBool);
   saved.label_weights = {0.125, 0.25, 0.625};
+  saved.fall_start_rates = {0.0, 0.1, 0.19};
+  saved.episode_starts = torch::tensor(std::vector<int64_t>{-1, 2, 40, 0}).view({2, 2});
   saved.calm = CalmLatents::Snapshot{torch::rand({2, 4}), {5, 1}, {0, 2}, "1 2 3"};
   const std::string path = dir / "s.state.pt";
   SaveTrainState(path, saved);
@@ -138,6 +151,8 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   EXPECT_TRUE(torch::equal(back.history, saved.history));
   EXPECT_TRUE(torch::equal(back.history_fresh, saved.history_fresh));
   EXPECT_EQ(back.label_weights, saved.label_weights);
+  EXPECT_EQ(back.fall_start_rates, saved.fall_start_rates);
+  EXPECT_TRUE(torch::equal(back.episode_starts, saved.episode_starts));
   ASSERT_TRUE(back.calm.has_value());
   EXPECT_TRUE(torch::equal(back.calm->latents, saved.calm->latents));
   EXPECT_EQ(back.calm->hold, saved.calm->hold);

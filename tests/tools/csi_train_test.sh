@@ -61,9 +61,10 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
   fail "tracking: log.csv $(cat "$tmp/stdout")"
 # The lineage's levers: windows from the clip an episode starts in, a floored action noise, and
 # the early end of an episode whose style reward stays low: with a threshold no step reaches,
-# every episode ends after its second step (its length in log.csv), and the run resumes exactly.
+# every episode ends after its second step (its length in log.csv), and the run resumes exactly,
+# starts where episodes fall (ours) among them.
 lever=(--discriminator_states 3 --discriminator_history reference --action_std_floor 0.5
-       --style_termination_steps 2 --style_termination_reward 1e9)
+       --style_termination_steps 2 --style_termination_reward 1e9 --fall_start_share 0.5)
 run 0 "smoke training: the discriminator lineage's levers" - -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_lever" --iterations 2 "${lever[@]}" "${small[@]}"
 awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
          { if (!($col["episode_length"] <= 2)) bad = "episode_length " $col["episode_length"]
@@ -156,7 +157,7 @@ run 2 "--init for CALM" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "
   --init "$tmp/run_csi/checkpoint_2.pt" "${small[@]}"
 run 3 "--init a missing model" "$tmp/run_bad" -- "$tool" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" --init "$tmp/none.pt" "${small[@]}"
 # An option out of its range: exit 2, the error names the option and the value it got.
-for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--max_episode_steps -1" "--action_scale 1000" "--gain_scale 0"; do
+for bad in "--desired_kl -1" "--desired_kl_start -3" "--entropy_coefficient -0.1" "--gamma 1.5" "--epochs 0" "--reference_start_probability 2" "--matched_start_probability 1.5" "--discriminator_states 1" "--w_weight_decay -1" "--adjust_ratio 1.5" "--skill_velocity_width 0" "--skill_velocity_yaw_width 0" "--w_tracking -1" "--tracking_fade_iterations -5" "--skill_velocity_floor 0.5" "--skill_velocity_floor_start -1" "--action_std_fixed -1" "--action_std_floor 11" "--style_termination_steps -1" "--fall_start_share 1.5" "--fall_start_bin_s 0" "--max_episode_steps -1" "--action_scale 1000" "--gain_scale 0"; do
   run 2 "$bad" "$tmp/run_bad" -- "$tool" "${small[@]}" --dataset "$tmp/demo.npz" -o "$tmp/run_bad" $bad
   grep -qF -- "$bad " "$tmp/stderr" || fail "$bad: the error does not name the value: $(cat "$tmp/stderr")"
 done
