@@ -9,7 +9,7 @@ iterations: 2441               # [ours] 20M env steps, the plain recipe's budget
 minibatch_size: 1024           # [ours] the small budget's batch
 learning_rate: 2.0e-4          # [ours] 4x the table's 5e-5, for a budget 150x smaller
 desired_kl: 0.01               # [ours] rsl_rl's adaptive rate
-gamma: 0.99                    # [ours] the table's 0.95 makes a fall cost only 0.4 s of reward
+gamma: 0.97                    # [ours] 0.67 s ahead: 0.95 fell more (seeds 62, 63), 0.99 slowed the turns (61)
 discriminator_updates: 8       # [lineage]
 discriminator_batch: 1024      # [lineage]
 discriminator_states: 10       # [ours] 10-state windows: the gaits' cadence
