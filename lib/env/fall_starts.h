@@ -6,7 +6,8 @@
 // by `smoothing` toward each of its episodes' outcomes (1 it ended by a termination, 0 it timed
 // out); a draw picks a cell in proportion to its rate and a frame of its bin uniformly. A cell
 // no episode has fallen from is never drawn: the share of starts Env draws the paper's way
-// keeps every cell in training, and so its rate up to date.
+// keeps every cell in training, and so its rate up to date. Each rank of a run on several
+// processes keeps its own rates, from its own episodes.
 #pragma once
 
 #include <random>
