@@ -108,6 +108,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
   const auto states = trajectories.Get("states").Values<float>();
   const auto commanded = trajectories.Get("labels").Values<int32_t>();
   const auto terminated = trajectories.Get("terminated").Values<bool>();
+  const std::vector<bool> fell = FellTrajectories(trajectories);
   // Every usable transition of every trajectory (none across a termination), tagged by half.
   std::vector<float> query;
   std::vector<int64_t> owner;
@@ -175,9 +176,7 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
     int matched = winner(votes[i]);
     if (matched < 0) continue;
     counts[matched] += 1;
-    bool fell = false;
-    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
-    if (!fell) standing_counts[matched] += 1;
+    if (!fell[i]) standing_counts[matched] += 1;
     int first = commanded[i * steps], last = commanded[i * steps + steps - 1];
     two_labels = two_labels || first != last;
     confusion[first][matched] += 1;
@@ -240,17 +239,30 @@ struct TrajectoryRows {
   std::vector<int64_t> all, standing;  // row indices: every trajectory, those that never fell
 };
 
+}  // namespace
+
+std::vector<bool> FellTrajectories(const formats::Artifact& trajectories) {
+  const auto& shape = trajectories.Get("terminated").shape;
+  const int64_t n = shape[0], steps = shape[1];
+  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  std::vector<bool> fell(n, false);
+  for (int64_t i = 0; i < n; ++i) {
+    for (int64_t t = 0; t < steps && !fell[i]; ++t) fell[i] = terminated[i * steps + t];
+  }
+  return fell;
+}
+
+namespace {
+
 TrajectoryRows RowsOf(const formats::Artifact& trajectories) {
   const auto& shape = trajectories.Get("states").shape;
   const int64_t n = shape[0], steps = shape[1], width = shape[1] * shape[2];
   auto states = trajectories.Get("states").Values<float>();
-  const auto terminated = trajectories.Get("terminated").Values<bool>();
+  const std::vector<bool> fell = FellTrajectories(trajectories);
   TrajectoryRows out{Eigen::Map<Matrix>(states.data(), n, width), {}, {}};
   for (int64_t i = 0; i < n; ++i) {
     out.all.push_back(i);
-    bool fell = false;
-    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
-    if (!fell) out.standing.push_back(i);
+    if (!fell[i]) out.standing.push_back(i);
   }
   return out;
 }

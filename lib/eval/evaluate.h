@@ -63,6 +63,9 @@ nlohmann::json MatchMetrics(const formats::Artifact& trajectories, const formats
 // trajectories or of another trajectory shape.
 nlohmann::json ApdMetrics(const std::vector<formats::Artifact>& files, int samplings, int sample_size, uint64_t seed);
 
+// Per trajectory of a csi-rollout file: whether it fell (terminated at any step).
+std::vector<bool> FellTrajectories(const formats::Artifact& trajectories);
+
 void RunMatch(const MatchOptions& options);
 void RunApd(const ApdOptions& options);
 

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json.h"
+#include "eval/evaluate.h"
 #include "formats/artifact.h"
 
 namespace csi::eval {
@@ -82,17 +83,10 @@ double ChanceBound(int trajectories, int skills, double quantile) {
 
 FallCount CountFalls(const std::string& path) {
   const formats::Artifact trajectories = formats::ReadArtifact(path, "trajectories");
-  // ReadArtifact validated it: at least one trajectory of one step.
-  const auto& shape = trajectories.Get("terminated").shape;
-  const int64_t n = shape[0], steps = shape[1];
-  const auto terminated = trajectories.Get("terminated").Values<bool>();
-  FallCount count{0, static_cast<int>(n), std::filesystem::absolute(path).string(),
+  const std::vector<bool> fell = FellTrajectories(trajectories);
+  FallCount count{static_cast<int>(std::count(fell.begin(), fell.end(), true)), static_cast<int>(fell.size()),
+                  std::filesystem::absolute(path).string(),
                   trajectories.meta().value("label_names", nlohmann::json::array())};
-  for (int64_t i = 0; i < n; ++i) {
-    bool fell = false;
-    for (int64_t t = 0; t < steps; ++t) fell = fell || terminated[i * steps + t];
-    count.falls += fell;
-  }
   return count;
 }
 
