@@ -354,6 +354,7 @@ void Env::Reset() {
   steps_ = 0;
   state_ = ReadKinematicState(robot_, *sim_);
   start_frame_ = ref ? static_cast<int>(ref - references_->frames().data()) : -1;
+  start_label_ = label_;
   Track(start_frame_);
   if (options_.randomization.Any()) {
     DrawDynamics();
@@ -401,6 +402,8 @@ EnvSnapshot Env::Snapshot() const {
   s.steps = steps_;
   s.tracked_clip = tracked_clip_;
   s.tracked_time = tracked_time_;
+  s.start_frame = start_frame_;
+  s.start_label = start_label_;
   s.rng = core::RandomStateText(rng_);
   if (options_.randomization.Any()) {
     nlohmann::json pending = nlohmann::json::array();
@@ -469,6 +472,10 @@ void Env::Restore(const EnvSnapshot& s) {
       randomization_rng_ = core::RandomStateFromText(r.at("rng").get<std::string>(), "environment snapshot");
     }
   }
+  // A start the references do not hold counts as unknown (FallStarts records no outcome for it).
+  const bool known_start = references_ && s.start_frame >= 0 && s.start_frame < static_cast<int>(references_->frames().size());
+  start_frame_ = known_start ? s.start_frame : -1;
+  start_label_ = s.start_label >= 0 && s.start_label < num_labels_ ? s.start_label : label_;
   // A snapshot from before tracking (or of an episode tracking nothing) finds its frame anew.
   const bool tracks = references_ && s.tracked_clip >= 0 &&
                       s.tracked_clip < static_cast<int>(references_->clips().size()) &&

@@ -107,6 +107,9 @@ struct EnvSnapshot {
   // The reference the episode tracks: a clip (-1: none) and the time into it, s.
   int tracked_clip = -1;
   double tracked_time = 0;
+  // Where the episode started: its reference frame (-1: the default pose, or unknown in states
+  // from before it was kept) and the skill it was commanded then.
+  int start_frame = -1, start_label = 0;
   std::string rng;  // the mt19937_64 in its standard text form
   // Domain randomisation's state (empty without it): the episode's draws, the actions on their
   // way to the PD loop, the observation noise of this step and its random stream, as JSON.
@@ -142,6 +145,8 @@ class Env {
   // The reference frame this episode started from (into references' frames), -1 for a start in
   // the default pose.
   int start_frame() const { return start_frame_; }
+  // The skill this episode was commanded at its start (label() may have changed since).
+  int start_label() const { return start_label_; }
   // Moves the episode a uniformly random number of steps, in [0, max_episode_steps), into its
   // time limit (from this env's stream), as legged_gym's init_at_random_ep_len: environments
   // that restart together would otherwise time out together for as long as none falls.
@@ -180,7 +185,7 @@ class Env {
   double fall_start_share_ = 0;
   int tracked_clip_ = -1;
   double tracked_time_ = 0;
-  int start_frame_ = -1;
+  int start_frame_ = -1, start_label_ = 0;
   // Domain randomisation: its random stream, the episode's draws, the actions waiting out the
   // delay (oldest first), the policy observation's noise of this step.
   std::mt19937_64 randomization_rng_;

@@ -27,6 +27,7 @@ VecEnv::VecEnv(const robot::Robot& robot, const features::ReferenceMotions* refe
   terminated_.assign(num_envs, 0);
   timed_out_.assign(num_envs, 0);
   ended_episode_steps_.assign(num_envs, 0);
+  ended_episode_starts_.assign(num_envs, {-1, 0});
   blown_.assign(num_envs, 0);
   for (int i = 0; i < num_envs; ++i) Write(i);
 }
@@ -35,6 +36,12 @@ void VecEnv::Write(int i) {
   envs_[i]->Observation(&observations_[static_cast<size_t>(i) * no_]);
   envs_[i]->DiscState(&states_[static_cast<size_t>(i) * ds_]);
   labels_[i] = envs_[i]->label();
+}
+
+void VecEnv::EndEpisode(int i) {
+  ended_episode_steps_[i] = envs_[i]->steps();
+  ended_episode_starts_[i] = {envs_[i]->start_frame(), envs_[i]->start_label()};
+  envs_[i]->Reset();
 }
 
 void VecEnv::ResetAll() {
@@ -86,8 +93,7 @@ void VecEnv::SetLabelWeights(const std::vector<double>& weights) {
 void VecEnv::Terminate(int i) {
   if (terminated_[i] || timed_out_[i]) return;  // it ended already
   terminated_[i] = 1;
-  ended_episode_steps_[i] = envs_[i]->steps();
-  envs_[i]->Reset();
+  EndEpisode(i);
   Write(i);
 }
 
@@ -108,9 +114,11 @@ void VecEnv::Step(const float* actions) {
       terminated_[i] = r.terminated;
       timed_out_[i] = r.timed_out;
       blown_[i] = r.blew_up;
-      const bool ended = r.terminated || r.timed_out;
-      ended_episode_steps_[i] = ended ? envs_[i]->steps() : 0;
-      if (ended) envs_[i]->Reset();
+      if (r.terminated || r.timed_out) {
+        EndEpisode(i);
+      } else {
+        ended_episode_steps_[i] = 0;
+      }
       Write(i);
     }
   });

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/thread_pool.h"
@@ -53,17 +54,23 @@ class VecEnv {
   const std::vector<uint8_t>& timed_out() const { return timed_out_; }
   // Per env: the steps of the episode that ended at the last step (0: it goes on).
   const std::vector<int>& ended_episode_steps() const { return ended_episode_steps_; }
+  // Per env: where the episode that ended at the last step started, (Env::start_frame,
+  // Env::start_label); meaningful only where ended_episode_steps is non-zero.
+  const std::vector<std::pair<int, int>>& ended_episode_starts() const { return ended_episode_starts_; }
   long blow_ups() const { return blow_ups_; }
   void set_blow_ups(long count) { blow_ups_ = count; }
   Env& env(int i) { return *envs_[i]; }
 
  private:
   void Write(int i);
+  // Records env i's ended episode (length, start) and resets it (Write follows).
+  void EndEpisode(int i);
   std::vector<std::unique_ptr<Env>> envs_;
   core::ThreadPool pool_;
   int nq_, no_, ds_;
   std::vector<float> observations_, states_, next_states_, next_observations_, regularizers_, tracking_;
   std::vector<int> labels_, ended_episode_steps_;
+  std::vector<std::pair<int, int>> ended_episode_starts_;
   std::vector<uint8_t> terminated_, timed_out_, blown_;
   long blow_ups_ = 0;
 };

@@ -127,6 +127,12 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
     tracking[i][1] = s.envs[i].tracked_time;
   }
   archive.write("env_tracking", tracking);  // (clip, time) of each env's tracked reference
+  torch::Tensor starts = torch::zeros({static_cast<int64_t>(s.envs.size()), 2}, torch::kLong);
+  for (size_t i = 0; i < s.envs.size(); ++i) {
+    starts[i][0] = s.envs[i].start_frame;
+    starts[i][1] = s.envs[i].start_label;
+  }
+  archive.write("episode_starts", starts);  // (reference frame or -1, skill) each env's episode started from
   if (!s.envs.empty() && !s.envs[0].randomization.empty()) {  // domain randomisation's state, a JSON line per env
     std::vector<std::string> lines;
     for (const EnvSnapshot& e : s.envs) lines.push_back(e.randomization);
@@ -146,10 +152,7 @@ void SaveTrainState(const std::string& path, const TrainState& s) {
   }
   if (!s.label_weights.empty()) archive.write("label_weights", torch::tensor(s.label_weights, torch::kDouble));
   if (s.low_style_steps.defined()) archive.write("low_style_steps", s.low_style_steps);
-  if (s.episode_starts.defined()) {
-    archive.write("fall_start_rates", torch::tensor(s.fall_start_rates, torch::kDouble));
-    archive.write("episode_starts", s.episode_starts);
-  }
+  if (!s.fall_start_rates.empty()) archive.write("fall_start_rates", torch::tensor(s.fall_start_rates, torch::kDouble));
   if (s.history.defined()) {
     archive.write("history", s.history);
     archive.write("history_fresh", s.history_fresh);
@@ -199,6 +202,20 @@ TrainState LoadTrainState(const std::string& path) {
         s.envs[i].tracked_time = tracking[i][1].item<double>();
       }
     }
+    // States from before starts were kept for every run have them for --fall_start_share runs
+    // only; without them the running episodes' outcomes go unrecorded.
+    if (torch::Tensor starts; try_read("episode_starts", &starts)) {
+      starts = starts.to(torch::kLong).contiguous();
+      if (starts.dim() != 2 || starts.size(0) != static_cast<int64_t>(s.envs.size()) || starts.size(1) != 2) {
+        throw core::FormatError(path + ": episode_starts does not hold (frame, skill) of " + std::to_string(s.envs.size()) +
+                                    " environments",
+                                "the file is damaged; delete it to resume approximately from the checkpoint alone");
+      }
+      for (size_t i = 0; i < s.envs.size(); ++i) {
+        s.envs[i].start_frame = static_cast<int>(starts[i][0].item<int64_t>());
+        s.envs[i].start_label = static_cast<int>(starts[i][1].item<int64_t>());
+      }
+    }
     if (c10::IValue lines; archive.try_read("env_randomization", lines)) {
       const std::vector<std::string> split = SplitLines(lines.toStringRef());
       if (split.size() != s.envs.size()) {
@@ -220,8 +237,8 @@ TrainState LoadTrainState(const std::string& path) {
     }
     if (try_read("history", &s.history)) s.history_fresh = read("history_fresh");
     try_read("low_style_steps", &s.low_style_steps);
-    if (try_read("episode_starts", &s.episode_starts)) {
-      const torch::Tensor rates = read("fall_start_rates").to(torch::kDouble).contiguous();
+    if (torch::Tensor rates; try_read("fall_start_rates", &rates)) {
+      rates = rates.to(torch::kDouble).contiguous();
       s.fall_start_rates.assign(rates.data_ptr<double>(), rates.data_ptr<double>() + rates.numel());
     }
     torch::Tensor weights;

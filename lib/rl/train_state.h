@@ -36,10 +36,8 @@ struct TrainState {
   std::vector<double> label_weights;
   // --style_termination_steps > 0 only: each env's run of steps with a low style reward.
   torch::Tensor low_style_steps;
-  // --fall_start_share > 0 only: every cell's fall rate (env/fall_starts.h) and each env's
-  // episode start [N, 2] (reference frame or -1, skill), whose outcome the rates await.
+  // --fall_start_share > 0 only: every cell's fall rate (env/fall_starts.h).
   std::vector<double> fall_start_rates;
-  torch::Tensor episode_starts;
 };
 
 // The state file of checkpoint `iteration` for `rank` of `ranks`.

@@ -236,7 +236,7 @@ class Trainer {
   void SeedHistories(const std::vector<uint8_t>& started);
   // --fall_start_share: each ended episode's outcome into the fall rates of its start, and the
   // start of the episode that follows it.
-  void RecordEpisodeStarts(const std::vector<uint8_t>& ended);
+  void RecordFallStarts(const std::vector<uint8_t>& ended);
   // --style_termination_steps: ends (as falls) the episodes whose style reward on `windows` has
   // been low for that many steps in a row; marks them in `ended` and `terminated`.
   void EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Tensor& conditions, std::vector<uint8_t>& ended,
@@ -293,7 +293,6 @@ class Trainer {
   // --fall_start_share: the fall rates the environments draw starts by, and each env's episode
   // start (reference frame or -1, skill) whose outcome they await.
   std::unique_ptr<env::FallStarts> fall_starts_;
-  std::vector<std::pair<int, int>> episode_starts_;
   long env_steps_ = 0;
   RecentEpisodes recent_episodes_;  // log.csv's episode length (not kept by checkpoints)
   const TrainingLog log_table_;
@@ -372,10 +371,7 @@ Trainer::Trainer(RunStart start, const Distributed& ranks)
   if (options_.fall_start_share > 0) {
     const int bin_frames = std::max(1, static_cast<int>(std::lround(options_.fall_start_bin_s * refs_.fps())));
     fall_starts_ = std::make_unique<env::FallStarts>(refs_, static_cast<int>(labels_), bin_frames);
-    for (int i = 0; i < n_; ++i) {
-      envs_.env(i).set_fall_starts(fall_starts_.get(), options_.fall_start_share);
-      episode_starts_.push_back({envs_.env(i).start_frame(), envs_.env(i).label()});
-    }
+    for (int i = 0; i < n_; ++i) envs_.env(i).set_fall_starts(fall_starts_.get(), options_.fall_start_share);
     core::LogInfo("fall starts: ", options_.fall_start_share, " of the reference starts from ",
                   fall_starts_->cells() / labels_, " bins of ", bin_frames, " frames x ", labels_, " skills");
   }
@@ -490,12 +486,7 @@ TrainState Trainer::CaptureState(int done) {
   }
   if (calm_) st.calm = latents_->Save();
   if (options_.style_termination_steps > 0) st.low_style_steps = torch::tensor(low_style_steps_, torch::kLong);
-  if (fall_starts_) {
-    st.fall_start_rates = fall_starts_->rates();
-    std::vector<int64_t> starts;
-    for (const auto& [frame, label] : episode_starts_) starts.insert(starts.end(), {frame, label});
-    st.episode_starts = torch::tensor(starts, torch::kLong).view({n_, 2});
-  }
+  if (fall_starts_) st.fall_start_rates = fall_starts_->rates();
   return st;
 }
 
@@ -517,8 +508,7 @@ std::string Trainer::Mismatch(const TrainState& st) const {
       (!st.low_style_steps.defined() || st.low_style_steps.numel() != n_)) {
     return "it holds no low-style step counts (--style_termination_steps)";
   }
-  if (fall_starts_ && (!st.episode_starts.defined() || st.episode_starts.numel() != 2 * n_ ||
-                       static_cast<int>(st.fall_start_rates.size()) != fall_starts_->cells())) {
+  if (fall_starts_ && static_cast<int>(st.fall_start_rates.size()) != fall_starts_->cells()) {
     return "it holds no fall rates of this dataset and --fall_start_bin_s (--fall_start_share)";
   }
   return "";
@@ -542,11 +532,7 @@ void Trainer::RestoreState(const TrainState& st) {
     torch::Tensor counts = st.low_style_steps.to(torch::kLong).contiguous();
     low_style_steps_.assign(counts.data_ptr<int64_t>(), counts.data_ptr<int64_t>() + counts.numel());
   }
-  if (fall_starts_) {
-    fall_starts_->Restore(st.fall_start_rates);
-    torch::Tensor starts = st.episode_starts.to(torch::kLong).contiguous();
-    for (int i = 0; i < n_; ++i) episode_starts_[i] = {static_cast<int>(starts[i][0].item<int64_t>()), static_cast<int>(starts[i][1].item<int64_t>())};
-  }
+  if (fall_starts_) fall_starts_->Restore(st.fall_start_rates);
 }
 
 // A resumed run continues exactly when its checkpoint's training state is there and fits.
@@ -673,12 +659,12 @@ void Trainer::EndLowStyleEpisodes(const torch::Tensor& windows, const torch::Ten
   }
 }
 
-void Trainer::RecordEpisodeStarts(const std::vector<uint8_t>& ended) {
+void Trainer::RecordFallStarts(const std::vector<uint8_t>& ended) {
   if (!fall_starts_) return;
   for (int i = 0; i < n_; ++i) {
     if (!ended[i]) continue;
-    fall_starts_->Record(episode_starts_[i].first, episode_starts_[i].second, envs_.terminated()[i]);
-    episode_starts_[i] = {envs_.env(i).start_frame(), envs_.env(i).label()};
+    const auto [frame, label] = envs_.ended_episode_starts()[i];
+    fall_starts_->Record(frame, label, envs_.terminated()[i]);
   }
 }
 
@@ -735,7 +721,7 @@ RolloutStorage Trainer::Collect(Iteration& iteration) {
     for (int i = 0; i < n_; ++i) {
       if (ended[i]) recent_episodes_.Add(envs_.ended_episode_steps()[i]);
     }
-    RecordEpisodeStarts(ended);
+    RecordFallStarts(ended);
     if (calm_) latents_->Step(ended, state_norm_);
     storage.Add({obs_n, cond, policy_cond, action, log_prob, value, windows, label,
                  FromVector(envs_.regularizers(), n_, 4), FromVector(envs_.tracking(), n_, 1).squeeze(1),

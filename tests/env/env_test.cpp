@@ -312,9 +312,12 @@ TEST(Tracking, ASnapshotKeepsTheTrackedFrame) {
   for (int k = 0; k < 7; ++k) env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
   const EnvSnapshot snapshot = env.Snapshot();
   Env copy(robot, &refs, static_cast<int>(refs.label_names().size()), options, 99);
+  ASSERT_GE(snapshot.start_frame, 0) << "a start in a clip";
   copy.Restore(snapshot);
   env.Restore(snapshot);  // both in fresh Bullet worlds (env.h: Restore)
   EXPECT_EQ(copy.tracked_frame(), env.tracked_frame());
+  EXPECT_EQ(copy.start_frame(), snapshot.start_frame) << "the episode's start comes back with it";
+  EXPECT_EQ(copy.start_label(), snapshot.start_label);
   const StepResult a = env.Step(Eigen::VectorXd::Zero(robot.model.nq()));
   const StepResult b = copy.Step(Eigen::VectorXd::Zero(robot.model.nq()));
   EXPECT_EQ(copy.tracked_frame(), env.tracked_frame());
@@ -472,6 +475,37 @@ TEST(VecEnv, EndedEpisodesReportTheirLengthAndStaggeredEnvsTimeOutApart) {
   std::sort(ended_at.begin(), ended_at.end());
   EXPECT_GE(ended_at.front(), 0) << "every env timed out within one time limit";
   EXPECT_GE(std::unique(ended_at.begin(), ended_at.end()) - ended_at.begin(), 6) << "not all at once";
+}
+
+// Whoever learns of an ended episode after the auto-reset (the trainer's fall starts) still
+// learns where it started, whether it timed out, fell, or was ended by the caller.
+TEST(VecEnv, EndedEpisodesReportWhereTheyStarted) {
+  robot::Robot robot = Load("bruce");
+  features::ReferenceMotions refs(robot, DemoDataset("bruce"));
+  EnvOptions options = OwnClipStarts();
+  options.max_episode_steps = 4;
+  const int n = 6, labels = static_cast<int>(refs.label_names().size());
+  VecEnv vec(robot, &refs, labels, n, 1, options, 11);
+  std::vector<float> actions(n * robot.model.nq(), 0.0f);
+  std::vector<std::pair<int, int>> starts;
+  for (int i = 0; i < n; ++i) starts.push_back({vec.env(i).start_frame(), vec.env(i).start_label()});
+  vec.Terminate(2);  // a caller's early termination
+  EXPECT_EQ(vec.ended_episode_starts()[2], starts[2]);
+  starts[2] = {vec.env(2).start_frame(), vec.env(2).start_label()};
+  int ended = 0, moved = 0;
+  for (int k = 0; k < 4; ++k) {
+    vec.Step(actions.data());
+    for (int i = 0; i < n; ++i) {
+      if (!vec.ended_episode_steps()[i]) continue;
+      ++ended;
+      EXPECT_EQ(vec.ended_episode_starts()[i], starts[i]) << "env " << i << " step " << k;
+      ASSERT_GE(starts[i].first, 0);
+      starts[i] = {vec.env(i).start_frame(), vec.env(i).start_label()};
+      moved += starts[i] != vec.ended_episode_starts()[i];
+    }
+  }
+  EXPECT_GE(ended, n) << "every episode ends within its time limit";
+  EXPECT_GT(moved, 0) << "new episodes start elsewhere";
 }
 
 TEST(VecEnv, SameSeedSameTrajectoriesWhateverTheThreads) {

@@ -85,15 +85,14 @@ bool SameRun(const std::string& a_dir, const std::string& b_dir, int iteration) 
   TrainState sb = LoadTrainState(TrainStatePath(b_dir, iteration, 0, 1));
   same = same && torch::equal(sa.replay, sb.replay) && torch::equal(sa.generator, sb.generator) &&
          sa.envs.size() == 8 && sb.envs.size() == 8 && sa.history.defined() == sb.history.defined() &&
-         sa.label_weights == sb.label_weights && sa.fall_start_rates == sb.fall_start_rates &&
-         sa.episode_starts.defined() == sb.episode_starts.defined();
-  if (sa.episode_starts.defined()) same = same && torch::equal(sa.episode_starts, sb.episode_starts);
+         sa.label_weights == sb.label_weights && sa.fall_start_rates == sb.fall_start_rates;
   if (sa.history.defined()) {
     same = same && torch::equal(sa.history, sb.history) && torch::equal(sa.history_fresh, sb.history_fresh);
   }
   for (size_t i = 0; i < sa.envs.size(); ++i) {
     same = same && sa.envs[i].robot.q == sb.envs[i].robot.q && sa.envs[i].rng == sb.envs[i].rng &&
-           sa.envs[i].steps == sb.envs[i].steps;
+           sa.envs[i].steps == sb.envs[i].steps && sa.envs[i].start_frame == sb.envs[i].start_frame &&
+           sa.envs[i].start_label == sb.envs[i].start_label;
   }
   return same;
 }
@@ -139,7 +138,14 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   saved.history_fresh = torch::ones({2}, torch::kBool);
   saved.label_weights = {0.125, 0.25, 0.625};
   saved.fall_start_rates = {0.0, 0.1, 0.19};
-  saved.episode_starts = torch::tensor(std::vector<int64_t>{-1, 2, 40, 0}).view({2, 2});
+  for (const auto& [frame, label] : {std::pair{-1, 2}, std::pair{40, 0}}) {
+    env::EnvSnapshot env;
+    env.robot.q = env.robot.qd = env.previous_action = Eigen::VectorXd::Constant(2, 0.5);
+    env.rng = "7 8 9";
+    env.start_frame = frame;
+    env.start_label = label;
+    saved.envs.push_back(env);
+  }
   saved.calm = CalmLatents::Snapshot{torch::rand({2, 4}), {5, 1}, {0, 2}, "1 2 3"};
   const std::string path = dir / "s.state.pt";
   SaveTrainState(path, saved);
@@ -152,7 +158,12 @@ TEST(TrainState, RoundTripsEveryFieldWithItsType) {
   EXPECT_TRUE(torch::equal(back.history_fresh, saved.history_fresh));
   EXPECT_EQ(back.label_weights, saved.label_weights);
   EXPECT_EQ(back.fall_start_rates, saved.fall_start_rates);
-  EXPECT_TRUE(torch::equal(back.episode_starts, saved.episode_starts));
+  ASSERT_EQ(back.envs.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.envs[i].start_frame, saved.envs[i].start_frame);
+    EXPECT_EQ(back.envs[i].start_label, saved.envs[i].start_label);
+    EXPECT_EQ(back.envs[i].robot.q, saved.envs[i].robot.q);
+  }
   ASSERT_TRUE(back.calm.has_value());
   EXPECT_TRUE(torch::equal(back.calm->latents, saved.calm->latents));
   EXPECT_EQ(back.calm->hold, saved.calm->hold);
