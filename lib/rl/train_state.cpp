@@ -189,14 +189,19 @@ TrainState LoadTrainState(const std::string& path) {
       return true;
     };
     s.envs = UnpackEnvs(read("env_rows"), read("env_counters"), SplitLines(ReadString(archive, "env_rngs")));
-    // States from before tracking have none: their environments find their frames anew.
-    if (torch::Tensor tracking; try_read("env_tracking", &tracking)) {
-      tracking = tracking.to(torch::kDouble).contiguous();
-      if (tracking.dim() != 2 || tracking.size(0) != static_cast<int64_t>(s.envs.size()) || tracking.size(1) != 2) {
-        throw core::FormatError(path + ": env_tracking does not hold (clip, time) of " + std::to_string(s.envs.size()) +
+    // A pair of numbers per environment, as a double tensor [N, 2]; false when the key is absent.
+    auto try_read_pairs = [&](const char* key, const char* what, torch::Tensor* out) {
+      if (!try_read(key, out)) return false;
+      *out = out->to(torch::kDouble).contiguous();
+      if (out->dim() != 2 || out->size(0) != static_cast<int64_t>(s.envs.size()) || out->size(1) != 2) {
+        throw core::FormatError(path + ": " + key + " does not hold (" + what + ") of " + std::to_string(s.envs.size()) +
                                     " environments",
                                 "the file is damaged; delete it to resume approximately from the checkpoint alone");
       }
+      return true;
+    };
+    // States from before tracking have none: their environments find their frames anew.
+    if (torch::Tensor tracking; try_read_pairs("env_tracking", "clip, time", &tracking)) {
       for (size_t i = 0; i < s.envs.size(); ++i) {
         s.envs[i].tracked_clip = static_cast<int>(tracking[i][0].item<double>());
         s.envs[i].tracked_time = tracking[i][1].item<double>();
@@ -204,16 +209,10 @@ TrainState LoadTrainState(const std::string& path) {
     }
     // States from before starts were kept for every run have them for --fall_start_share runs
     // only; without them the running episodes' outcomes go unrecorded.
-    if (torch::Tensor starts; try_read("episode_starts", &starts)) {
-      starts = starts.to(torch::kLong).contiguous();
-      if (starts.dim() != 2 || starts.size(0) != static_cast<int64_t>(s.envs.size()) || starts.size(1) != 2) {
-        throw core::FormatError(path + ": episode_starts does not hold (frame, skill) of " + std::to_string(s.envs.size()) +
-                                    " environments",
-                                "the file is damaged; delete it to resume approximately from the checkpoint alone");
-      }
+    if (torch::Tensor starts; try_read_pairs("episode_starts", "frame, skill", &starts)) {
       for (size_t i = 0; i < s.envs.size(); ++i) {
-        s.envs[i].start_frame = static_cast<int>(starts[i][0].item<int64_t>());
-        s.envs[i].start_label = static_cast<int>(starts[i][1].item<int64_t>());
+        s.envs[i].start_frame = static_cast<int>(starts[i][0].item<double>());
+        s.envs[i].start_label = static_cast<int>(starts[i][1].item<double>());
       }
     }
     if (c10::IValue lines; archive.try_read("env_randomization", lines)) {
