@@ -10,7 +10,12 @@
 MODELS := aliengo_gaits h1_arms
 # Recipes whose models are not under models/ yet (make models-NAME builds one; make models too).
 MODELS_PLANNED :=
+# Each model is built under OUT/models/NAME; at full scale models-NAME then copies it into
+# models/NAME. The shipped files have no rule of their own: a pipeline that reads one (the demo,
+# sim2sim, the fine-tune) uses it as committed and never retrains it.
 MODELS_DIR := $(if $(filter smoke,$(SCALE)),$(OUT)/models,models)
+MODELS_BUILD_DIR := $(OUT)/models
+MODEL_FILES := model.pt model.pt.json policy.onnx policy.yaml summary.json sheet.png MODEL_CARD.md
 MODELS_CHECK_DIR := $(OUT)/models-check
 
 h1_arms_TASK := demo_check
@@ -43,7 +48,7 @@ aliengo_gaits_LIMITS := interim: seed $(model_aliengo_SEED) is one the recipe wa
 
 # $(1) the model, $(2) its task.
 define model_rules
-$(1)_OUT := $$(MODELS_DIR)/$(1)
+$(1)_OUT := $$(MODELS_BUILD_DIR)/$(1)
 $$($(1)_OUT)/model.pt: $$($(2)_csi_CHECKPOINT) $$(BIN)/csi-export
 	@mkdir -p $$(@D)
 	$$(BIN)/csi-export --checkpoint $$($(2)_csi_EVAL_CHECKPOINT) $$($(2)_ROBOT) --dataset $$($(2)_DATASET) \
@@ -59,6 +64,11 @@ $$($(1)_OUT)/MODEL_CARD.md: $$($(1)_OUT)/model.pt $$($(1)_OUT)/summary.json $$($
 	  --config $$($(1)_CONFIG) --title "$$($(1)_TITLE)" --make "$$($(1)_MAKE)" --limits "$$($(1)_LIMITS)" -o $$@
 .PHONY: models-$(1) models-check-$(1)
 models-$(1): $$($(1)_OUT)/MODEL_CARD.md
+ifneq ($$(MODELS_DIR),$$(MODELS_BUILD_DIR))
+	@mkdir -p $$(MODELS_DIR)/$(1)
+	cp $$(addprefix $$($(1)_OUT)/,$$(MODEL_FILES)) $$(MODELS_DIR)/$(1)/
+	@echo "models-$(1): $$(MODELS_DIR)/$(1)/"
+endif
 # The check's protocol on the shipped model: its task's rollouts, csi-match and csi-check --enforce.
 models-check-$(1): $$($(2)_DATASET) $$(BIN)/csi-rollout $$(BIN)/csi-match $$(BIN)/csi-check
 	@test -s models/$(1)/model.pt || { echo "models-check: models/$(1)/model.pt is missing (make models-$(1))"; exit 3; }

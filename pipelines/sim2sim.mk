@@ -1,19 +1,21 @@
 # The sim-to-sim report of an exported policy: the check's protocol (TRAJ trajectories of STEPS
-# steps, csi-match, csi-check) in Bullet, where it was trained, and in MuJoCo, both driven by
-# csi-export's ONNX and deploy config through csi-sim2sim; a video of every skill in turn in each;
-# the two side by side in sim2sim.md (scripts/sim2sim-table.py).
+# steps, csi-match, csi-check; falls counted over S2S_FALL_TRAJ other starts, as the check counts
+# them) in Bullet, where it was trained, and in MuJoCo, both driven by csi-export's ONNX and
+# deploy config through csi-sim2sim; a video of every skill in turn in each; the two side by side
+# in sim2sim.md (scripts/sim2sim-table.py).
 #   make sim2sim CHECKPOINT=run/checkpoint_best.pt [DATASET=dataset.npz]   under OUT/sim2sim
 #   make sim2sim-aliengo, sim2sim-humanoid     a check's kept checkpoint (make learning-check-NAME first)
 CHECKPOINT ?=
 DATASET ?=
 S2S_TRAJ ?= 60
 S2S_STEPS ?= 200
+S2S_FALL_TRAJ ?= 600
 
 # $(1) the report's name, $(2) its directory, $(3) the checkpoint, $(4) the dataset (empty: the
 # checkpoint's), $(5) the skill count (for the videos).
 define sim2sim_rules
 .PHONY: $(1)
-.PRECIOUS: $(2)/%.npz $(2)/%_coverage.json
+.PRECIOUS: $(2)/%.npz $(2)/%_falls.npz $(2)/%_coverage.json
 $(1): $(2)/sim2sim.md
 	@echo "$(1): $(2)/sim2sim.md"
 
@@ -25,6 +27,10 @@ $(2)/%.npz: $(2)/policy.onnx $$(BIN)/csi-sim2sim
 	$$(BIN)/csi-sim2sim --policy $$< --simulator $$* $(if $(4),--dataset $(4)) -o $$@ \
 	  --num_trajectories $$(S2S_TRAJ) --steps $$(S2S_STEPS) --log_level warning
 
+$(2)/%_falls.npz: $(2)/policy.onnx $$(BIN)/csi-sim2sim
+	$$(BIN)/csi-sim2sim --policy $$< --simulator $$* $(if $(4),--dataset $(4)) -o $$@ \
+	  --num_trajectories $$(S2S_FALL_TRAJ) --steps $$(S2S_STEPS) --seed 2 --log_level warning
+
 $(2)/%_skills.npz: $(2)/policy.onnx $$(BIN)/csi-sim2sim
 	$$(BIN)/csi-sim2sim --policy $$< --simulator $$* $(if $(4),--dataset $(4)) -o $$@ --schedule each \
 	  --num_trajectories $(5) --steps 250 --log_level warning
@@ -32,8 +38,8 @@ $(2)/%_skills.npz: $(2)/policy.onnx $$(BIN)/csi-sim2sim
 $(2)/%_coverage.json: $(2)/%.npz $$(BIN)/csi-match
 	$$(BIN)/csi-match --trajectories $$< $(if $(4),--dataset $(4)) -o $$@ --log_level warning
 
-$(2)/%_summary.json: $(2)/%_coverage.json $$(BIN)/csi-check
-	$$(BIN)/csi-check $$< -o $$@ --log_level warning
+$(2)/%_summary.json: $(2)/%_coverage.json $(2)/%_falls.npz $$(BIN)/csi-check
+	$$(BIN)/csi-check $$< --falls $(2)/$$*_falls.npz -o $$@ --log_level warning
 
 $(2)/%.mp4: $(2)/%_skills.npz $$(BIN)/csi-render
 	$$(BIN)/csi-render $$< -o $$@ --size 480x360 --play each_skill --log_level warning

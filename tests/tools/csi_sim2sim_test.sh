@@ -35,12 +35,15 @@ assert not np.allclose(m["states"][:, -1], b["states"][:, -1], atol=1e-3)
 PY
 # The side-by-side report (pipelines/sim2sim.mk's last step) from the two simulators' summaries.
 for sim in mujoco bullet; do
-  "$bin/csi-check" "$tmp/$sim.json" -o "$tmp/${sim}_summary.json" --log_level quiet >/dev/null || fail "csi-check $sim"
+  "$bin/csi-check" "$tmp/$sim.json" --falls "$tmp/$sim.npz" -o "$tmp/${sim}_summary.json" --log_level quiet >/dev/null \
+    || fail "csi-check $sim"
 done
 "$python" scripts/sim2sim-table.py bullet="$tmp/bullet_summary.json" mujoco="$tmp/mujoco_summary.json" -o "$tmp/sim2sim.md" \
   --video mujoco="$tmp/mujoco.mp4" >/dev/null || fail "sim2sim-table.py"
 grep -q "^| criterion | bullet | mujoco |" "$tmp/sim2sim.md" || fail "the report has no column per simulator"
 grep -q "^| Walk Forward | " "$tmp/sim2sim.md" || fail "the report has no row per skill"
+grep -q "^| falls (< 0.05) | [0-9.]* [a-zA-Z]* of 8 | [0-9.]* [a-zA-Z]* of 8 |" "$tmp/sim2sim.md" \
+  || fail "the report does not say how many trajectories its falls are of: $(grep '^| falls' "$tmp/sim2sim.md")"
 "$python" scripts/sim2sim-table.py bullet="$tmp/policy.yaml" -o "$tmp/bad.md" 2>/dev/null
 [ $? -eq 4 ] && [ ! -e "$tmp/bad.md" ] || fail "sim2sim-table.py took a file that is no summary"
 

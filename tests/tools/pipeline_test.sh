@@ -27,6 +27,15 @@ for task in h_locomotion h_walkstyle q_locomotion h_interaction; do
 done
 "${mk[@]}" -n scalability SCALE=full > "$tmp/plan" 2>&1 && [ "$(grep -c 'bin/csi-train ' "$tmp/plan")" -eq 1 ] || fail "scalability: not one CSI training"
 "${mk[@]}" -n language SCALE=full > "$tmp/plan" 2>&1 && grep -q "bin/csi-command .*paper_commands.txt" "$tmp/plan" || fail "language: no csi-command stage"
+# The shipped models are read as committed: the full demo trains its H1 check alone, and neither
+# it nor a sim-to-sim report of a shipped model retrains or rewrites anything under models/.
+"${mk[@]}" -n demo-artifacts SCALE=full > "$tmp/plan" 2>&1 || fail "make -n demo-artifacts SCALE=full"
+[ "$(grep -c 'bin/csi-train ' "$tmp/plan")" -eq 1 ] || fail "the full demo trains more than its H1 check"
+grep -E -- "(-o|--slim_checkpoint) models/|^cp .* models/" "$tmp/plan" && fail "the full demo writes under models/"
+"${mk[@]}" -n sim2sim CHECKPOINT=models/aliengo_gaits/model.pt > "$tmp/plan" 2>&1 || fail "make -n sim2sim of the shipped model"
+grep -q 'bin/csi-train ' "$tmp/plan" && fail "sim2sim of the shipped model retrains it"
+"${mk[@]}" -n models-aliengo_gaits SCALE=full > "$tmp/plan" 2>&1 && grep -q "^cp .* models/aliengo_gaits/$" "$tmp/plan" ||
+  fail "make models-aliengo_gaits does not install its model into models/"
 "${mk[@]}" -n demo-artifacts SCALE=bogus > "$tmp/plan" 2>&1 && fail "SCALE=bogus accepted"
 
 echo "smoke demo (about a minute)"
