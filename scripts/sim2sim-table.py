@@ -74,11 +74,10 @@ def main(argv):
         cells = []
         for _, s in loaded:
             c = s["criteria"].get(key, {})
-            cells.append("%.3f %s" % (c.get("value", float("nan")), verdict(c.get("passed", False))))
+            # Falls: of the rollout csi-check --falls counted (or of the matched one, unnamed).
+            over = " of %d" % c["trajectories"] if key == "fall_rate" and c.get("trajectories") else ""
+            cells.append("%.3f%s %s" % (c.get("value", float("nan")), over, verdict(c.get("passed", False))))
         threshold = loaded[0][1]["criteria"].get(key, {}).get("threshold", "?")
-        if key == "fall_rate":  # over the rollout csi-check --falls counted, else the matched one
-            counts = [s["criteria"].get(key, {}).get("trajectories") for _, s in loaded]
-            cells = ["%s of %s" % (c, n) if n else c for c, n in zip(cells, counts)]
         lines.append("| " + label % threshold + " | " + " | ".join(cells) + " |")
     def margin(m):  # null when no skill could be measured (too few steps)
         return ("%+.2f" % m["margin"] if m.get("margin") is not None else "-") + " " + verdict(m.get("passed", False))

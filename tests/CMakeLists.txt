@@ -112,6 +112,7 @@ add_test(NAME tools/csi-export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cs
 add_test(NAME tools/csi-sim2sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csi_sim2sim_test.sh
   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PYTHON3})
 csi_test(report claims SOURCES report/claims_test.cpp LIBS csi_report)
+csi_test(report curves SOURCES report/curves_test.cpp LIBS csi_report)
 
 # Every parser's fuzz target; here (without CSI_FUZZ) each replays its kept corpus.
 add_subdirectory(fuzz)

@@ -176,6 +176,19 @@ std::string RunName(const std::string& run_dir) {
 
 }  // namespace
 
+std::vector<std::string> RunLabels(const CurvesOptions& options) {
+  if (!options.labels.empty()) return options.labels;
+  std::vector<std::string> runs = {options.run_dir};
+  runs.insert(runs.end(), options.more_runs.begin(), options.more_runs.end());
+  std::vector<std::string> names;
+  for (const std::string& dir : runs) names.push_back(RunName(dir));
+  // Runs of one seed (an ablation) are told apart by their directories instead.
+  if (std::set<std::string>(names.begin(), names.end()).size() < names.size()) {
+    for (size_t r = 0; r < runs.size(); ++r) names[r] = DirectoryName(runs[r]);
+  }
+  return names;
+}
+
 CsvTable ReadCsvTable(const std::string& path) {
   std::istringstream in(core::ReadFile(path));
   CsvTable table;
@@ -214,10 +227,17 @@ void CurvesOptions::Register(CLI::App& app) {
   app.add_option("run_dir", run_dir, "csi-train run directory (log.csv, eval.csv)")->required();
   app.add_option("more_runs", more_runs, "further run directories: one figure comparing all the runs");
   app.add_option("-o,--output", output, "PNG to write")->required();
+  app.add_option("--labels", labels,
+                 "series names of a comparison, one per run in order (default: each run's seed, or its directory where "
+                 "seeds repeat)");
 }
 
 void CurvesOptions::Check() const {
   if (output.size() < 5 || output.substr(output.size() - 4) != ".png") throw core::UsageError("output must end in .png");
+  if (!labels.empty() && labels.size() != more_runs.size() + 1) {
+    throw core::UsageError(std::to_string(labels.size()) + " --labels for " + std::to_string(more_runs.size() + 1) + " runs",
+                           "give one label per run directory, in order");
+  }
   for (const std::string& dir : more_runs) {
     if (!core::FileExists(dir + "/log.csv")) {
       throw core::InputError("'" + dir + "' holds no log.csv", "give csi-train run directories");
@@ -235,17 +255,11 @@ void CompareRuns(const CurvesOptions& options) {
   std::vector<std::string> runs = {options.run_dir};
   runs.insert(runs.end(), options.more_runs.begin(), options.more_runs.end());
   std::vector<CsvTable> logs, evals;
-  std::vector<std::string> names;
   for (const std::string& dir : runs) {
     logs.push_back(ReadCsvTable(dir + "/log.csv"));
     evals.push_back(core::FileExists(dir + "/eval.csv") ? ReadCsvTable(dir + "/eval.csv") : CsvTable{});
-    names.push_back(RunName(dir));
   }
-  // Runs of one seed (an ablation) are told apart by their directories instead.
-  std::set<std::string> distinct(names.begin(), names.end());
-  if (distinct.size() < names.size()) {
-    for (size_t r = 0; r < runs.size(); ++r) names[r] = DirectoryName(runs[r]);
-  }
+  const std::vector<std::string> names = RunLabels(options);
   auto across = [&](const std::vector<CsvTable>& tables, const std::string& column, double floor) {
     std::vector<Series> out;
     for (size_t r = 0; r < tables.size(); ++r) {

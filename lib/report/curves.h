@@ -27,10 +27,17 @@ struct CurvesOptions {
   // Further run directories: with any, one figure comparing the runs (seeds of a check), a
   // series per run in each panel (accuracy, falls, motion margin, style reward, episode length).
   std::vector<std::string> more_runs;
+  // A comparison's series names, one per run in order; empty: RunLabels' defaults.
+  std::vector<std::string> labels;
   std::string output;  // .png
   void Register(CLI::App& app);
   void Check() const;
 };
+
+// The series name of each run of a comparison (run_dir, then more_runs): the options' labels
+// where given, else "seed N" from each run's config.json, else (no seed, or seeds that repeat:
+// an ablation) its directory's name, or its parent's where it is the pipelines' `run`.
+std::vector<std::string> RunLabels(const CurvesOptions& options);
 
 void RunCurves(const CurvesOptions& options);
 

@@ -42,7 +42,7 @@ done
   --video mujoco="$tmp/mujoco.mp4" >/dev/null || fail "sim2sim-table.py"
 grep -q "^| criterion | bullet | mujoco |" "$tmp/sim2sim.md" || fail "the report has no column per simulator"
 grep -q "^| Walk Forward | " "$tmp/sim2sim.md" || fail "the report has no row per skill"
-grep -q "^| falls (< 0.05) | [0-9.]* [a-zA-Z]* of 8 | [0-9.]* [a-zA-Z]* of 8 |" "$tmp/sim2sim.md" \
+grep -q "^| falls (< 0.05) | [0-9.]* of 8 [a-zA-Z]* | [0-9.]* of 8 [a-zA-Z]* |" "$tmp/sim2sim.md" \
   || fail "the report does not say how many trajectories its falls are of: $(grep '^| falls' "$tmp/sim2sim.md")"
 "$python" scripts/sim2sim-table.py bullet="$tmp/policy.yaml" -o "$tmp/bad.md" 2>/dev/null
 [ $? -eq 4 ] && [ ! -e "$tmp/bad.md" ] || fail "sim2sim-table.py took a file that is no summary"

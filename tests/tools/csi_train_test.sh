@@ -181,6 +181,8 @@ run 0 "curves of the resumed older run" - -- "$(dirname "$tool")/csi-curves" "$t
 # Several runs on one figure (a check's seeds, an ablation): a panel per measure, a series per run.
 run 0 "curves of three runs compared" - -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/run_calm" "$tmp/run_camp" -o "$tmp/compare.png"
 [ -s "$tmp/compare.png" ] || fail "csi-curves wrote no comparison"
+run 0 "curves of two runs named by --labels" - -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/run_calm" --labels "CSI" "CALM" -o "$tmp/labelled.png"
+run 2 "more --labels than runs" "$tmp/labelled2.png" -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/run_calm" --labels a b c -o "$tmp/labelled2.png"
 run 3 "a comparison with a run that is not one" "$tmp/compare2.png" -- "$(dirname "$tool")/csi-curves" "$tmp/run_csi" "$tmp/nowhere" -o "$tmp/compare2.png"
 tool_name=csi-train
 sed -i '1s/^iteration,env_steps/iteration,steps/' "$tmp/run_old/log.csv"
