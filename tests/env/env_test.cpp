@@ -9,14 +9,13 @@
 #include "motion/robot_motion.h"
 #include "env/vec_env.h"
 #include "skills/label.h"
+#include "shipped_robot.h"
 #include "test_util.h"
 
 namespace csi::env {
 namespace {
 
-robot::Robot Load(const std::string& name) {
-  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
-}
+robot::Robot Load(const std::string& name) { return csi::testing::LoadShippedRobot(name); }
 
 formats::Artifact DemoDataset(const std::string& robot) {
   skills::Options options;

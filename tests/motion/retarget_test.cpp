@@ -13,14 +13,13 @@
 #include "motion/quadruped_ik.h"
 #include "motion/spacetime_ik.h"
 #include "motion/targets.h"
+#include "shipped_robot.h"
 #include "test_util.h"
 
 namespace csi::motion {
 namespace {
 
-robot::Robot Robot(const std::string& name) {
-  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
-}
+robot::Robot Robot(const std::string& name) { return csi::testing::LoadShippedRobot(name); }
 
 SkeletonMap Map(const std::string& name) { return LoadSkeletonMap(csi::testing::SourcePath("data/maps/" + name + ".yaml")); }
 

@@ -17,6 +17,7 @@
 #include "motion/map_choice.h"
 #include "motion/map_inference.h"
 #include "motion/retarget_clip.h"
+#include "shipped_robot.h"
 #include "test_util.h"
 
 namespace csi::motion {
@@ -377,7 +378,7 @@ void CheckFamily(const Family& family, const std::string& robot_name, const std:
   EXPECT_NEAR(source.import.units_m / family.metres_per_unit, 1.0, 1e-9) << source.detected.units_name;
   EXPECT_EQ(source.import.up_axis, family.up);
   EXPECT_EQ(source.import.forward_axis, family.forward);
-  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+  robot::Robot robot = csi::testing::LoadShippedRobot(robot_name);
   RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
   for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
   EXPECT_TRUE(solved.gates[3].checked) << "every shipped humanoid map names its feet";
@@ -636,7 +637,7 @@ Rename Convention(const std::string& style, int swap = 1) {
 }
 
 double KeypointError(const SourceClip& source, const std::string& robot_name) {
-  robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+  robot::Robot robot = csi::testing::LoadShippedRobot(robot_name);
   RetargetedClip solved = RetargetClip(robot, source.map, source.clip, 50, SpacetimeOptions::WithIterations(6));
   for (const auto& g : solved.gates) EXPECT_TRUE(!g.checked || g.passed) << g.name << ": " << g.detail;
   return solved.quality.keypoint_error_mean_m;
@@ -810,7 +811,7 @@ TEST(MapInference, TheWrittenMapReadsBackAsTheSameMap) {
               std::string::npos)
         << text;
     SourceClip reread = LoadSourceClip(dir / "clip.bvh", dir / "map.yaml", robot_name);
-    robot::Robot robot = robot::LoadRobot(csi::testing::SourcePath("data/robots/" + robot_name + "/" + robot_name + ".yaml"), {}, false);
+    robot::Robot robot = csi::testing::LoadShippedRobot(robot_name);
     RetargetedClip a = RetargetClip(robot, inferred.map, inferred.clip, 50, SpacetimeOptions::WithIterations(6));
     RetargetedClip b = RetargetClip(robot, reread.map, reread.clip, 50, SpacetimeOptions::WithIterations(6));
     ASSERT_EQ(a.motion.num_frames(), b.motion.num_frames());

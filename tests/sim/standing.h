@@ -4,15 +4,12 @@
 
 #include <string>
 
-#include "robot/robot_config.h"
+#include "shipped_robot.h"
 #include "sim/simulation.h"
-#include "test_util.h"
 
 namespace csi::sim {
 
-inline robot::Robot LoadShippedRobot(const std::string& name) {
-  return robot::LoadRobot(csi::testing::SourcePath("data/robots/" + name + "/" + name + ".yaml"), {}, false);
-}
+using csi::testing::LoadShippedRobot;
 
 // The default pose at rest, its feet 5 mm above the ground.
 inline RobotState StandingStart(const robot::Robot& robot) {
