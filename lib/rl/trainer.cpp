@@ -234,8 +234,8 @@ class Trainer {
   // --discriminator_history reference: the windows of episodes that `started` (a reference start)
   // begin with their clip's frames.
   void SeedHistories(const std::vector<uint8_t>& started);
-  // --fall_start_share: each ended episode's outcome into the fall rates of its start, and the
-  // start of the episode that follows it.
+  // --fall_start_share: each ended episode's outcome into the fall rate of its start's cell
+  // (VecEnv::ended_episode_starts).
   void RecordFallStarts(const std::vector<uint8_t>& ended);
   // --style_termination_steps: ends (as falls) the episodes whose style reward on `windows` has
   // been low for that many steps in a row; marks them in `ended` and `terminated`.
@@ -290,8 +290,7 @@ class Trainer {
   std::unique_ptr<ReferenceHistory> reference_history_;  // --discriminator_history reference
   std::vector<int64_t> low_style_steps_;                  // --style_termination_steps: each env's run
   std::vector<double> label_weights_;  // --adjust_ratio: the skill draw of later episodes (empty: uniform)
-  // --fall_start_share: the fall rates the environments draw starts by, and each env's episode
-  // start (reference frame or -1, skill) whose outcome they await.
+  // --fall_start_share: the fall rates the environments draw starts by.
   std::unique_ptr<env::FallStarts> fall_starts_;
   long env_steps_ = 0;
   RecentEpisodes recent_episodes_;  // log.csv's episode length (not kept by checkpoints)
