@@ -12,7 +12,7 @@ BIN := $(BUILD)/bin
 
 # help: build            install the dependencies (scripts/install-deps.sh) and build into BUILD (build/)
 # help: test             the test suite (about 20 minutes on 2 cores; the `slow` and `locomotion` labels left out)
-# help: test-slow        the H1 learning check (about 12 minutes): CSI performs the commanded skill
+# help: test-slow        the H1 learning check (about 7 minutes): CSI performs the commanded skill
 # help: test-locomotion  the AlienGo locomotion check's test (about 40 minutes; needs ../shared/data)
 # help: test-sanitize    the test suite under ASan + UBSan, then the threaded parts under TSan
 # help: fuzz             every parser's libFuzzer target for FUZZ_SECONDS (clang)
@@ -37,7 +37,7 @@ build: configure
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE 'slow|locomotion' $(CTEST_FLAGS)
 
-# The learning check (about 12 minutes on 2 cores): CSI must perform the commanded skill.
+# The learning check (about 7 minutes on 2 cores): CSI must perform the commanded skill.
 test-slow: build
 	cd $(BUILD) && ctest --output-on-failure -L slow $(CTEST_FLAGS)
 
@@ -92,7 +92,7 @@ clean:
 	rm -rf $(BUILD) $(OUT)
 
 # SCALE=smoke: every pipeline at a few seconds of training (CI); full: the paper's budgets
-# (experiments) and the 12-minute demo training.
+# (experiments) and the demo's few-minute training.
 SCALE ?= full
 ifeq ($(filter $(SCALE),smoke full),)
 $(error SCALE must be smoke or full, not '$(SCALE)')

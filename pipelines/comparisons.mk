@@ -1,7 +1,7 @@
 # Method comparisons beyond the paper's tables (not CI):
 #   make learning-check-compare   CSI, Baseline-I and CALM on the learning-check task (the
 #                                 demo's: wave right / wave left / stand, fixed-base H1), the
-#                                 learning check's budget each (about 12 minutes per method here)
+#                                 learning check's budget each (about 7 minutes per method here)
 #   make compare-floating         CSI and Baseline-I on the floating-base H1 demo task (6 skills,
 #                                 demo_h1), 2000 iterations of 256 environments x 32 steps each
 #                                 (16M environment steps, about 1.5 hours per method here)

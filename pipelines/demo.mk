@@ -11,7 +11,7 @@
 #   7. the shipped locomotion controllers (models/, docs/models.md), no training: each driven by
 #      free text through csi-command (data/language/NAME_commands.txt), switching skills, and
 #      rendered; both go into the report   -> $(OUT)/demo/models/<model>/commanded.{npz,mp4}
-# SCALE=smoke (CI) trains for seconds; otherwise training takes about 12 minutes on 2 cores.
+# SCALE=smoke (CI) trains for seconds; otherwise training takes a few minutes on 2 cores (the whole demo about 8 once built).
 # Every rule writes NAME.tmp and renames it (the tools do so themselves), so a failed stage
 # leaves no output and Make stops with that stage's exit code.
 DEMO_ROBOTS := h1 bruce aliengo
@@ -37,7 +37,7 @@ demo_check_TRAJ := $(SMOKE_TRAJ)
 demo_check_STEPS := $(SMOKE_STEPS)
 demo_check_APD := $(SMOKE_APD)
 else
-# Settings of the learning check (tests/tools/learning_check_test.sh): about 12 minutes here.
+# Settings of the learning check (tests/tools/learning_check_test.sh): about 7 minutes here.
 demo_check_ITERATIONS := $(CHECK_ITERATIONS)
 demo_check_TRAIN := $(CHECK_TRAIN)
 demo_check_TRAJ := 60
